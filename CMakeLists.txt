@@ -1,0 +1,99 @@
+cmake_minimum_required(VERSION 3.16)
+
+# The version is written once, in version.h; read it from there.
+file(STRINGS include/CGAL/Point_set_processing_ext/version.h psx_version_lines
+     REGEX "#define CGAL_POINT_SET_PROCESSING_EXT_VERSION_(MAJOR|MINOR|PATCH) ")
+foreach(line IN LISTS psx_version_lines)
+  string(REGEX MATCH "(MAJOR|MINOR|PATCH) ([0-9]+)" _ "${line}")
+  set(psx_version_${CMAKE_MATCH_1} ${CMAKE_MATCH_2})
+endforeach()
+
+project(CGAL_Point_set_processing_ext
+        VERSION ${psx_version_MAJOR}.${psx_version_MINOR}.${psx_version_PATCH}
+        LANGUAGES CXX)
+
+option(PSX_BUILD_TESTS "Build the Catch2 test suite" ON)
+option(PSX_BUILD_EXAMPLES "Build the examples" ON)
+option(PSX_BUILD_BENCHMARKS "Build the benchmarks and studies" ON)
+option(PSX_BUILD_APPS "Build the psx command line tool" ON)
+option(PSX_BUILD_DOC "Add the doc target (Doxygen)" ON)
+option(PSX_SANITIZERS "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+find_package(CGAL 5.5 REQUIRED)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(TBB REQUIRED)
+
+# --- the header-only library -------------------------------------------------------------------
+add_library(Point_set_processing_ext INTERFACE)
+add_library(CGAL::Point_set_processing_ext ALIAS Point_set_processing_ext)
+target_include_directories(Point_set_processing_ext INTERFACE
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:include>)
+target_compile_features(Point_set_processing_ext INTERFACE cxx_std_17)
+target_link_libraries(Point_set_processing_ext INTERFACE CGAL::CGAL Eigen3::Eigen TBB::tbb)
+# CGAL enables its Eigen and TBB code paths (Eigen diagonalization, Parallel_tag) on these macros.
+target_compile_definitions(Point_set_processing_ext INTERFACE CGAL_EIGEN3_ENABLED CGAL_LINKED_WITH_TBB)
+
+if(PSX_SANITIZERS)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+# Where scripts/setup unpacked CGAL's sample data (data/meshes, data/points_3).
+set(PSX_DATA_DIR "${CMAKE_BINARY_DIR}/data" CACHE PATH "CGAL sample data folder")
+
+# Precompiled CGAL/Eigen headers, shared by every target of the project.
+add_library(psx_pch INTERFACE)
+target_link_libraries(psx_pch INTERFACE CGAL::Point_set_processing_ext)
+target_compile_definitions(psx_pch INTERFACE PSX_DATA_DIR="${PSX_DATA_DIR}")
+set(PSX_PCH_HEADERS
+  <CGAL/Exact_predicates_inexact_constructions_kernel.h> <CGAL/Point_set_3.h>
+  <CGAL/Kd_tree.h> <CGAL/Orthogonal_k_neighbor_search.h> <CGAL/Search_traits_adapter.h>
+  <Eigen/Dense> <vector> <algorithm> <functional>)
+
+function(psx_add_executable name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE psx_pch)
+  target_precompile_headers(${name} PRIVATE ${PSX_PCH_HEADERS})
+endfunction()
+
+if(PSX_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(test/Point_set_processing_ext)
+endif()
+if(PSX_BUILD_EXAMPLES)
+  add_subdirectory(examples/Point_set_processing_ext)
+endif()
+if(PSX_BUILD_BENCHMARKS)
+  add_subdirectory(benchmark/Point_set_processing_ext)
+endif()
+if(PSX_BUILD_APPS)
+  add_subdirectory(apps/psx)
+endif()
+if(PSX_BUILD_DOC)
+  add_subdirectory(doc/Point_set_processing_ext)
+endif()
+
+# --- install + CMake package config ------------------------------------------------------------
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(TARGETS Point_set_processing_ext EXPORT CGAL_Point_set_processing_extTargets)
+set(psx_cmake_dir ${CMAKE_INSTALL_LIBDIR}/cmake/CGAL_Point_set_processing_ext)
+install(EXPORT CGAL_Point_set_processing_extTargets NAMESPACE CGAL:: DESTINATION ${psx_cmake_dir})
+configure_package_config_file(cmake/CGAL_Point_set_processing_extConfig.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/CGAL_Point_set_processing_extConfig.cmake
+  INSTALL_DESTINATION ${psx_cmake_dir})
+write_basic_package_version_file(
+  ${CMAKE_CURRENT_BINARY_DIR}/CGAL_Point_set_processing_extConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion ARCH_INDEPENDENT)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/CGAL_Point_set_processing_extConfig.cmake
+              ${CMAKE_CURRENT_BINARY_DIR}/CGAL_Point_set_processing_extConfigVersion.cmake
+        DESTINATION ${psx_cmake_dir})

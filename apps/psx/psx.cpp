@@ -1,0 +1,427 @@
+// psx: the command-line front end of Point_set_processing_ext, a thin layer over the headers.
+//
+//   psx normals IN OUT [--method pca|jet] [--k 16] [--orient mst|none]
+//   psx neighborhoods IN OUT [--k-min 6] [--k-max 20] [--sigmoid-a A] [--sigmoid-b B|inf]
+//                            [--normals mesh|pca|input] [--json]
+//   psx pipeline [IN] [--out DIR]
+//
+// Formats by extension (PLY/OFF/XYZ); per-point results as named PLY properties; progress on
+// stderr; exit codes: 0 ok, 2 usage error, 3 unreadable or invalid input, 4 computation failed.
+#include <CGAL/Point_set_processing_ext/estimate_pca_normals.h>
+#include <CGAL/Point_set_processing_ext/shape_aware_neighborhoods.h>
+#include <CGAL/Point_set_processing_ext/synthetic_point_sets.h>
+#include <CGAL/Point_set_processing_ext/version.h>
+
+#include <CGAL/Point_set_3.h>
+#include <CGAL/Point_set_3/IO.h>
+#include <CGAL/Polygon_mesh_processing/IO/polygon_mesh_io.h>
+#include <CGAL/Polygon_mesh_processing/compute_normal.h>
+#include <CGAL/Surface_mesh.h>
+#include <CGAL/jet_estimate_normals.h>
+#include <CGAL/mst_orient_normals.h>
+
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <map>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace psx = CGAL::Point_set_processing_ext;
+using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
+using Point = Kernel::Point_3;
+using Vector = Kernel::Vector_3;
+using Point_set = CGAL::Point_set_3<Point>;
+
+namespace {
+
+enum Exit_code { ok = 0, usage_error = 2, input_error = 3, computation_error = 4 };
+
+struct Failure : std::runtime_error
+{
+  Exit_code code;
+  Failure(Exit_code c, const std::string& message) : std::runtime_error(message), code(c) {}
+};
+
+// Positional arguments and --options; flags listed in `flags` take no value.
+struct Arguments
+{
+  std::vector<std::string> positional;
+  std::map<std::string, std::string> options;
+
+  Arguments(int argc, char** argv, int first, const std::vector<std::string>& allowed,
+            const std::vector<std::string>& flags)
+  {
+    for(int i = first; i < argc; ++i) {
+      const std::string a = argv[i];
+      if(a.rfind("--", 0) != 0) {
+        positional.push_back(a);
+        continue;
+      }
+      const std::string name = a.substr(2);
+      if(std::find(allowed.begin(), allowed.end(), name) == allowed.end())
+        throw Failure(usage_error, "unknown option " + a);
+      if(std::find(flags.begin(), flags.end(), name) != flags.end())
+        options[name] = "1";
+      else if(i + 1 < argc)
+        options[name] = argv[++i];
+      else
+        throw Failure(usage_error, "option " + a + " needs a value");
+    }
+  }
+  bool has(const std::string& name) const { return options.count(name) > 0; }
+  std::string text(const std::string& name, const std::string& fallback) const
+  {
+    auto it = options.find(name);
+    return it == options.end() ? fallback : it->second;
+  }
+  double number(const std::string& name, double fallback) const
+  {
+    if(!has(name))
+      return fallback;
+    const std::string v = options.at(name);
+    if(v == "inf" || v == "infinity")
+      return std::numeric_limits<double>::infinity();
+    try {
+      std::size_t used = 0;
+      const double d = std::stod(v, &used);
+      if(used == v.size())
+        return d;
+    } catch(const std::exception&) {
+    }
+    throw Failure(usage_error, "--" + name + " expects a number, got '" + v + "'");
+  }
+  unsigned count(const std::string& name, unsigned fallback) const
+  {
+    const double d = number(name, fallback);
+    if(!(d >= 0. && d == std::floor(d) && d < 1e9))
+      throw Failure(usage_error, "--" + name + " expects a non-negative integer");
+    return unsigned(d);
+  }
+};
+
+void progress(const std::string& stage) { std::cerr << "psx: " << stage << "\n"; }
+
+std::function<bool(double)> progress_bar(const std::string& stage)
+{
+  return [stage, last = -1](double fraction) mutable {
+    const int percent = int(fraction * 100.);
+    if(percent / 10 != last / 10) {
+      std::cerr << "psx:   " << stage << " " << percent << "%\n";
+      last = percent;
+    }
+    return true;
+  };
+}
+
+void require_valid_points(const Point_set& points, const std::string& path)
+{
+  if(points.empty())
+    throw Failure(input_error, "psx: invalid input " + path + ": no points");
+  for(auto it = points.begin(); it != points.end(); ++it) {
+    const Point& p = points.point(*it);
+    if(!(std::isfinite(p.x()) && std::isfinite(p.y()) && std::isfinite(p.z())))
+      throw Failure(input_error, "psx: invalid input " + path + ": non-finite coordinate at point " +
+                                   std::to_string(std::distance(points.begin(), it)));
+  }
+}
+
+Point_set read_points(const std::string& path)
+{
+  if(!std::filesystem::exists(path))
+    throw Failure(input_error, "psx: cannot read " + path + ": no such file");
+  Point_set points;
+  bool read = false;
+  try {
+    read = CGAL::IO::read_point_set(path, points);
+  } catch(const std::exception& e) {
+    throw Failure(input_error, "psx: cannot read " + path + ": " + e.what());
+  }
+  if(!read)
+    throw Failure(input_error, "psx: cannot read " + path + " (PLY, OFF or XYZ expected, by extension)");
+  require_valid_points(points, path);
+  return points;
+}
+
+void write_points(const std::string& path, Point_set& points)
+{
+  const std::filesystem::path parent = std::filesystem::path(path).parent_path();
+  if(!parent.empty())
+    std::filesystem::create_directories(parent);
+  if(!CGAL::IO::write_point_set(path, points, CGAL::parameters::stream_precision(17)))
+    throw Failure(computation_error, "psx: cannot write " + path + " (PLY, OFF or XYZ, by extension)");
+}
+
+// PCA (through the package's layer) or jet normals, optionally MST-oriented. Returns the number
+// of normals MST could not orient.
+std::size_t estimate_normals(Point_set& points, const std::string& method, unsigned k, bool orient)
+{
+  if(!points.has_normal_map())
+    points.add_normal_map();
+  if(method == "pca")
+    psx::estimate_pca_normals<CGAL::Parallel_tag>(points, k, psx::parameters::normal_map(points.normal_map())
+                                                               .callback(progress_bar("PCA normals")));
+  else if(method == "jet")
+    CGAL::jet_estimate_normals<CGAL::Parallel_tag>(points, k, CGAL::parameters::normal_map(points.normal_map()));
+  else
+    throw Failure(usage_error, "--method must be pca or jet, got '" + method + "'");
+  if(!orient)
+    return 0;
+  const auto unoriented = CGAL::mst_orient_normals(
+    points, k, CGAL::parameters::point_map(points.point_map()).normal_map(points.normal_map()));
+  return std::size_t(std::distance(unoriented, points.end()));
+}
+
+int run_normals(int argc, char** argv)
+{
+  const Arguments args(argc, argv, 2, {"method", "k", "orient"}, {});
+  if(args.positional.size() != 2)
+    throw Failure(usage_error, "usage: psx normals IN OUT [--method pca|jet] [--k 16] [--orient mst|none]");
+  const unsigned k = args.count("k", 16);
+  if(k < 2)
+    throw Failure(usage_error, "--k must be >= 2");
+  const std::string orient = args.text("orient", "mst");
+  if(orient != "mst" && orient != "none")
+    throw Failure(usage_error, "--orient must be mst or none");
+  Point_set points = read_points(args.positional[0]);
+  progress("estimating normals (" + args.text("method", "pca") + ", k = " + std::to_string(k) + ")");
+  const std::size_t unoriented = estimate_normals(points, args.text("method", "pca"), k, orient == "mst");
+  if(unoriented > 0)
+    std::cerr << "psx: warning: " << unoriented << " normals could not be oriented\n";
+  write_points(args.positional[1], points);
+  std::cout << "wrote " << args.positional[1] << " (" << points.size() << " points with normals)\n";
+  return ok;
+}
+
+// Vertex normals of a mesh as the plain mean of the incident face normals (the thesis's choice
+// for Tables B.1-B.4), in vertex order.
+std::vector<Vector> mesh_vertex_normals(const std::string& path, std::size_t expected)
+{
+  CGAL::Surface_mesh<Point> mesh;
+  if(!CGAL::IO::read_polygon_mesh(path, mesh) || mesh.number_of_faces() == 0)
+    throw Failure(input_error, "psx: invalid input " + path + ": --normals mesh needs a mesh with faces");
+  if(mesh.number_of_vertices() != expected)
+    throw Failure(input_error, "psx: invalid input " + path + ": mesh and point counts differ");
+  std::vector<Vector> normals;
+  for(auto v : mesh.vertices()) {
+    Vector sum(0, 0, 0);
+    for(auto f : CGAL::faces_around_target(mesh.halfedge(v), mesh))
+      if(f != mesh.null_face())
+        sum = sum + CGAL::Polygon_mesh_processing::compute_face_normal(f, mesh);
+    if(sum == CGAL::NULL_VECTOR)
+      throw Failure(input_error, "psx: invalid input " + path + ": isolated or degenerate vertex " +
+                                   std::to_string(normals.size()));
+    normals.push_back(sum);
+  }
+  return normals;
+}
+
+struct Sizes_summary
+{
+  psx::Shape_aware_neighborhood_sizes sizes;
+  std::string json;
+};
+
+// Runs the shape-aware size selection and stores k_dim, k_lambda, e_dim, e_lambda as properties.
+Sizes_summary add_shape_aware_sizes(Point_set& points, const Arguments& args)
+{
+  const double a = args.number("sigmoid-a", psx::internal::defaults::sigmoid_a);
+  const double b = args.number("sigmoid-b", psx::internal::defaults::sigmoid_b);
+  const unsigned k_min = args.count("k-min", unsigned(psx::internal::defaults::k_min));
+  const unsigned k_max = args.count("k-max", unsigned(psx::internal::defaults::k_max));
+  progress("choosing shape-aware neighborhood sizes (a = " + std::to_string(a) + ", b = " + std::to_string(b) + ")");
+  Sizes_summary summary;
+  try {
+    summary.sizes = psx::select_shape_aware_neighborhood_sizes<CGAL::Parallel_tag>(
+      points, psx::parameters::normal_map(points.normal_map())
+                .sigmoid_a(a)
+                .sigmoid_b(b)
+                .k_min(std::size_t(k_min))
+                .k_max(std::size_t(k_max))
+                .callback(progress_bar("sizes")));
+  } catch(const std::invalid_argument& e) {
+    const std::string what = e.what();
+    const bool about_data = what.find("`points`") != std::string::npos || what.find("`normal_map`") != std::string::npos;
+    throw Failure(about_data ? input_error : usage_error,
+                  std::string(about_data ? "psx: invalid input: " : "psx: ") + what);
+  }
+  const auto& s = summary.sizes;
+  auto k_dim = points.add_property_map<int>("k_dim", 0).first;
+  auto k_lambda = points.add_property_map<int>("k_lambda", 0).first;
+  auto e_dim = points.add_property_map<double>("e_dim", 0.).first;
+  auto e_lambda = points.add_property_map<double>("e_lambda", 0.).first;
+  std::size_t i = 0;
+  for(auto it = points.begin(); it != points.end(); ++it, ++i) {
+    k_dim[*it] = int(s.k_dim[i]);
+    k_lambda[*it] = int(s.k_lambda[i]);
+    e_dim[*it] = s.e_dim[i]; // NaN for failed points
+    e_lambda[*it] = s.e_lambda[i];
+  }
+  const auto d = s.e_dim_statistics(), l = s.e_lambda_statistics();
+  std::ostringstream json;
+  json << std::setprecision(6) << "{\"points\": " << points.size() << ", \"e_dim_avg\": " << d.mean
+       << ", \"e_lambda_avg\": " << l.mean << ", \"e_dim_std\": " << d.standard_deviation
+       << ", \"e_lambda_std\": " << l.standard_deviation << ", \"failed_points\": " << s.failed_points.size() << "}";
+  summary.json = json.str();
+  if(!s.failed_points.empty())
+    std::cerr << "psx: " << s.failed_points.size()
+              << " points have no non-degenerate neighborhood for any k (k_dim = 0, e_dim = nan)\n";
+  return summary;
+}
+
+int run_neighborhoods(int argc, char** argv)
+{
+  const Arguments args(argc, argv, 2, {"k-min", "k-max", "sigmoid-a", "sigmoid-b", "normals", "json"}, {"json"});
+  if(args.positional.size() != 2)
+    throw Failure(usage_error, "usage: psx neighborhoods IN OUT [--k-min 6] [--k-max 20] [--sigmoid-a A] "
+                               "[--sigmoid-b B|inf] [--normals mesh|pca|input] [--json]");
+  const std::string source = args.text("normals", "input");
+  if(source != "mesh" && source != "pca" && source != "input")
+    throw Failure(usage_error, "--normals must be mesh, pca or input");
+  Point_set points = read_points(args.positional[0]);
+  if(source == "mesh") {
+    const auto normals = mesh_vertex_normals(args.positional[0], points.size());
+    points.add_normal_map();
+    std::size_t i = 0;
+    for(auto it = points.begin(); it != points.end(); ++it)
+      points.normal(*it) = normals[i++];
+  } else if(source == "pca" || !points.has_normal_map()) {
+    if(source == "input")
+      std::cerr << "psx: the input has no normals: estimating them (PCA, k = 16, MST orientation)\n";
+    estimate_normals(points, "pca", 16, true);
+  }
+  const Sizes_summary summary = add_shape_aware_sizes(points, args);
+  write_points(args.positional[1], points);
+  if(args.has("json"))
+    std::cout << summary.json << "\n";
+  else
+    std::cout << "wrote " << args.positional[1] << ": " << summary.json << "\n";
+  return ok;
+}
+
+// The default model of the demo: a cube sampled on a 40 x 40 grid per face, with Gaussian noise
+// of 0.2 l_nn along the normals (the noisy cube of thesis §1.5.1).
+psx::Synthetic_point_set<Kernel> default_model()
+{
+  auto cube = psx::generate_cube(40, 1.);
+  psx::add_gaussian_noise(cube, 0.2, psx::Noise_direction::along_normal, 2019);
+  return cube;
+}
+
+int run_pipeline(int argc, char** argv)
+{
+  const Arguments args(argc, argv, 2, {"out", "k", "sigmoid-a", "sigmoid-b", "k-min", "k-max"}, {});
+  if(args.positional.size() > 1)
+    throw Failure(usage_error, "usage: psx pipeline [IN] [--out DIR]");
+  const auto start = std::chrono::steady_clock::now();
+  const std::filesystem::path out_dir = args.text("out", "out");
+  std::filesystem::create_directories(out_dir);
+
+  Point_set points;
+  std::vector<Vector> true_normals;
+  std::string input_name;
+  if(args.positional.empty()) {
+    const auto model = default_model();
+    input_name = "generated noisy cube (40 x 40 per face, sigma = 0.2 l_nn)";
+    auto label = points.add_property_map<int>("true_label", 0).first;
+    for(std::size_t i = 0; i < model.size(); ++i)
+      label[*points.insert(model.points[i])] = int(model.labels[i]);
+    true_normals = model.normals;
+  } else {
+    input_name = args.positional[0];
+    points = read_points(input_name);
+  }
+  const unsigned k = args.count("k", 16);
+  if(k < 2)
+    throw Failure(usage_error, "--k must be >= 2");
+
+  progress("stage 1/3: normals (PCA k = " + std::to_string(k) + " + MST orientation)");
+  if(points.has_normal_map())
+    points.remove_normal_map();
+  const std::size_t unoriented = estimate_normals(points, "pca", k, true);
+
+  std::ostringstream normal_report;
+  if(!true_normals.empty()) {
+    double sum = 0., worst = 0.;
+    std::size_t flipped = 0, i = 0;
+    for(auto it = points.begin(); it != points.end(); ++it, ++i) {
+      const Vector n = points.normal(*it);
+      const double c = n * true_normals[i] / std::sqrt(n.squared_length());
+      flipped += c < 0.;
+      const double deg = std::acos(std::min(1., std::abs(c))) * 180. / M_PI;
+      sum += deg;
+      worst = std::max(worst, deg);
+    }
+    normal_report << "normal error vs ground truth: mean " << std::setprecision(3) << sum / double(points.size())
+                  << " deg, max " << worst << " deg; " << flipped << " normals oriented inward\n";
+  }
+
+  progress("stage 2/3: shape-aware neighborhood sizes");
+  const Sizes_summary summary = add_shape_aware_sizes(points, args);
+
+  progress("stage 3/3: writing results");
+  const std::string ply = (out_dir / "pipeline.ply").string();
+  write_points(ply, points);
+  std::ofstream(out_dir / "summary.json") << summary.json << "\n";
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+
+  std::cout << "psx pipeline (Point_set_processing_ext " << CGAL_POINT_SET_PROCESSING_EXT_VERSION_MAJOR << "."
+            << CGAL_POINT_SET_PROCESSING_EXT_VERSION_MINOR << "." << CGAL_POINT_SET_PROCESSING_EXT_VERSION_PATCH << ")\n"
+            << "input: " << input_name << ", " << points.size() << " points\n"
+            << "normals: PCA k = " << k << ", MST orientation (" << unoriented << " not oriented)\n"
+            << normal_report.str()
+            << "shape-aware sizes: " << summary.json << "\n"
+            << "wrote " << ply << " (properties nx ny nz k_dim k_lambda e_dim e_lambda"
+            << (true_normals.empty() ? "" : " true_label") << ") and " << (out_dir / "summary.json").string()
+            << " in " << std::setprecision(2) << seconds << " s\n";
+  return ok;
+}
+
+void print_usage()
+{
+  std::cerr << "usage: psx <command> [options]\n"
+               "  normals IN OUT [--method pca|jet] [--k 16] [--orient mst|none]\n"
+               "  neighborhoods IN OUT [--k-min 6] [--k-max 20] [--sigmoid-a A] [--sigmoid-b B|inf]\n"
+               "                       [--normals mesh|pca|input] [--json]\n"
+               "  pipeline [IN] [--out DIR]\n";
+}
+
+} // namespace
+
+int main(int argc, char** argv)
+{
+  if(argc < 2) {
+    print_usage();
+    return usage_error;
+  }
+  const std::string command = argv[1];
+  try {
+    if(command == "normals")
+      return run_normals(argc, argv);
+    if(command == "neighborhoods")
+      return run_neighborhoods(argc, argv);
+    if(command == "pipeline")
+      return run_pipeline(argc, argv);
+    if(command == "--help" || command == "help") {
+      print_usage();
+      return ok;
+    }
+    std::cerr << "psx: unknown command '" << command << "'\n";
+    print_usage();
+    return usage_error;
+  } catch(const Failure& f) {
+    std::cerr << f.what() << "\n";
+    return f.code;
+  } catch(const std::invalid_argument& e) {
+    std::cerr << "psx: " << e.what() << "\n";
+    return usage_error;
+  } catch(const std::exception& e) {
+    std::cerr << "psx: computation failed: " << e.what() << "\n";
+    return computation_error;
+  }
+}

@@ -1,0 +1,24 @@
+# One short program per public header; each runs on generated data and is a CTest test.
+set(psx_examples
+  Kd_tree_search_example
+  neighborhoods_example
+  named_parameters_example
+  shape_aware_neighborhoods_example
+  synthetic_point_sets_example
+  estimate_pca_normals_example)
+foreach(example IN LISTS psx_examples)
+  psx_add_executable(${example} ${example}.cpp)
+  if(PSX_BUILD_TESTS)
+    add_test(NAME example_${example} COMMAND ${example})
+  endif()
+endforeach()
+
+find_package(PNG)
+if(PNG_FOUND)
+  psx_add_executable(kd_tree_mondrian_example kd_tree_mondrian_example.cpp)
+  target_link_libraries(kd_tree_mondrian_example PRIVATE PNG::PNG)
+  if(PSX_BUILD_TESTS)
+    add_test(NAME example_kd_tree_mondrian_example
+             COMMAND kd_tree_mondrian_example ${CMAKE_CURRENT_BINARY_DIR}/mondrian.png)
+  endif()
+endif()

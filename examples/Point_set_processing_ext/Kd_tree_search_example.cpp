@@ -1,0 +1,37 @@
+// Builds the exact neighbor search once and queries it: k nearest, radius, arbitrary points.
+#include <CGAL/Point_set_processing_ext/Kd_tree_search.h>
+#include <CGAL/Point_set_processing_ext/synthetic_point_sets.h>
+
+#include <CGAL/IO/read_points.h>
+
+#include <iostream>
+
+namespace psx = CGAL::Point_set_processing_ext;
+using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
+
+int main(int argc, char** argv)
+{
+  std::vector<Kernel::Point_3> points;
+  if(argc > 1) {
+    if(!CGAL::IO::read_points(argv[1], std::back_inserter(points)) || points.empty()) {
+      std::cerr << "cannot read " << argv[1] << "\n";
+      return 1;
+    }
+  } else {
+    points = psx::generate_sphere(10000, 1., 42).points;
+  }
+  // Built in parallel: Hilbert sort + CGAL Kd_tree. Leaves of 10 points (the default) are a
+  // good compromise; smaller leaves examine fewer points but walk a deeper tree.
+  const psx::Kd_tree_search<Kernel> search(points, 10, CGAL::Parallel_tag());
+
+  std::vector<psx::Neighbor> neighbors;
+  search.k_nearest(0, 8, neighbors); // the query point itself is not among its neighbors
+  std::cout << "8 nearest of point 0:";
+  for(const auto& n : neighbors)
+    std::cout << " " << n.index << " (d=" << std::sqrt(n.squared_distance) << ")";
+  std::cout << "\n";
+
+  search.within_radius(Kernel::Point_3(0, 0, 1), 0.05, neighbors); // any query point
+  std::cout << neighbors.size() << " points within 0.05 of the north pole\n";
+  return neighbors.empty() && argc == 1 ? 1 : 0;
+}

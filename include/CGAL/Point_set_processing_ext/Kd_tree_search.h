@@ -1,0 +1,234 @@
+// Copyright (c) 2026 Point_set_processing_ext contributors.
+// SPDX-License-Identifier: LGPL-3.0-or-later
+
+#ifndef CGAL_POINT_SET_PROCESSING_EXT_KD_TREE_SEARCH_H
+#define CGAL_POINT_SET_PROCESSING_EXT_KD_TREE_SEARCH_H
+
+/// \file Kd_tree_search.h
+/// The exact neighbor search back end: CGAL's `Kd_tree` over the points in Hilbert order (ch. 2).
+
+#include <CGAL/Point_set_processing_ext/internal/named_parameters.h>
+#include <CGAL/Point_set_processing_ext/neighborhoods.h>
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Fuzzy_sphere.h>
+#include <CGAL/Kd_tree.h>
+#include <CGAL/Orthogonal_k_neighbor_search.h>
+#include <CGAL/Search_traits_3.h>
+#include <CGAL/Search_traits_adapter.h>
+#include <CGAL/Spatial_sort_traits_adapter_3.h>
+#include <CGAL/Hilbert_sort_3.h>
+#include <CGAL/Hilbert_policy_tags.h>
+#include <CGAL/property_map.h>
+#include <CGAL/Point_set_processing_3/internal/Neighbor_query.h>
+#include <CGAL/boost/graph/named_params_helper.h>
+
+#include <cstdint>
+#include <iterator>
+#include <limits>
+#include <memory>
+#include <numeric>
+#include <utility>
+#include <vector>
+
+namespace CGAL {
+namespace Point_set_processing_ext {
+
+/// \cond SKIP_IN_MANUAL
+namespace internal {
+namespace defaults {
+/// Points per k-d tree leaf. CGAL's default; the ch. 2 study (benchmark/kd_tree_query_cost)
+/// measures 4..10 as the fastest range for k = 8..16 on surface samples.
+constexpr unsigned int bucket_size = 10;
+} // namespace defaults
+} // namespace internal
+/// \endcond
+
+/// \ingroup PkgPointSetProcessingExtNeighborhoods
+/// Exact k-nearest and radius queries over a fixed point set: the package's default back end of
+/// the neighborhood layer, used by every algorithm through `find_neighbors()` and
+/// `compute_neighborhoods()`.
+///
+/// Build once, query many times. At construction the points are copied into Hilbert order
+/// (`CGAL::hilbert_sort`) and CGAL's `Kd_tree` (sliding-midpoint splitter, points cached in the
+/// leaves) is built over their positions in that order, through `Search_traits_adapter`.
+/// Memory order matters more than the tree: neighbors of neighbors sit in the same cache lines,
+/// and `spatial_order()` lets batch queries visit points the same way.
+///
+/// All queries identify points by their index in the input range and return neighbors sorted by
+/// `closer()` (distance, then index), so that results do not depend on the tree's tie breaking.
+///
+/// \tparam GeomTraits a CGAL kernel with `Point_3`; coordinates are converted to `double`.
+template <typename GeomTraits = CGAL::Exact_predicates_inexact_constructions_kernel>
+class Kd_tree_search
+{
+public:
+  using Geom_traits = GeomTraits;
+  using Point_3 = typename GeomTraits::Point_3;
+
+  /// \cond SKIP_IN_MANUAL
+  using Point_map = typename CGAL::Pointer_property_map<Point_3>::const_type;
+  using Base_traits = CGAL::Search_traits_3<GeomTraits>;
+  using Traits = CGAL::Search_traits_adapter<std::uint32_t, Point_map, Base_traits>;
+  using Splitter = CGAL::Sliding_midpoint<Traits>;
+  using Tree = CGAL::Kd_tree<Traits, Splitter, CGAL::Tag_true, CGAL::Tag_true>;
+  using Distance = CGAL::Distance_adapter<std::uint32_t, Point_map, CGAL::Euclidean_distance<Base_traits>>;
+  using K_search = CGAL::Orthogonal_k_neighbor_search<Traits, Distance, Splitter, Tree>;
+  using Sphere = CGAL::Fuzzy_sphere<Traits>;
+  /// \endcond
+
+  /// Builds the search over `points` (copied). Throws `std::invalid_argument` if `points` is
+  /// empty, holds more than 2^32 - 1 points or a non-finite coordinate, or `bucket_size == 0`.
+  /// With `CGAL::Parallel_tag` the sort and the tree are built on TBB threads.
+  template <typename ConcurrencyTag = CGAL::Sequential_tag>
+  explicit Kd_tree_search(std::vector<Point_3> points,
+                          unsigned int bucket_size = internal::defaults::bucket_size,
+                          ConcurrencyTag = ConcurrencyTag())
+  {
+    internal::require(!points.empty(), "points", "non-empty", "an empty range");
+    internal::require(points.size() < std::numeric_limits<std::uint32_t>::max(), "points",
+                      "fewer than 2^32 - 1 points", points.size());
+    internal::require(bucket_size >= 1, "bucket_size", ">= 1", bucket_size);
+    for(std::size_t i = 0; i < points.size(); ++i)
+      internal::require_finite_point(points[i], i);
+
+    const std::size_t n = points.size();
+    m_order.resize(n);
+    std::iota(m_order.begin(), m_order.end(), std::uint32_t(0));
+    using Sort_traits = CGAL::Spatial_sort_traits_adapter_3<GeomTraits, Point_map>;
+    // Hilbert_sort_3 directly: CGAL::hilbert_sort() would first shuffle the input.
+    CGAL::Hilbert_sort_3<Sort_traits, CGAL::Hilbert_sort_median_policy, ConcurrencyTag>(
+      Sort_traits(CGAL::make_property_map(std::as_const(points))))(m_order.begin(), m_order.end());
+    m_sorted_points.resize(n);
+    m_position.resize(n);
+    for(std::size_t s = 0; s < n; ++s) {
+      m_sorted_points[s] = points[m_order[s]];
+      m_position[m_order[s]] = std::uint32_t(s);
+    }
+
+    std::vector<std::uint32_t> keys(n);
+    std::iota(keys.begin(), keys.end(), std::uint32_t(0));
+    m_tree = std::make_unique<Tree>(keys.begin(), keys.end(), Splitter(bucket_size),
+                                    Traits(CGAL::make_property_map(std::as_const(m_sorted_points))));
+    m_tree->template build<ConcurrencyTag>();
+  }
+
+  Kd_tree_search(Kd_tree_search&&) = default;            ///< movable (the tree stays valid)
+  Kd_tree_search& operator=(Kd_tree_search&&) = default; ///< movable
+  Kd_tree_search(const Kd_tree_search&) = delete;        ///< the tree points into this object
+
+  std::size_t size() const { return m_sorted_points.size(); } ///< number of points
+
+  /// Point `i` (index in the input range).
+  const Point_3& point(std::size_t i) const { return m_sorted_points[m_position[i]]; }
+
+  /// Input indices in Hilbert order: batch queries in this order are cache friendly.
+  const std::vector<std::uint32_t>& spatial_order() const { return m_order; }
+
+  /// The `k` nearest other points of point `i` (1.1), sorted by `closer()`; min(k, n-1) of them.
+  /// Among points tied at the k-th distance the smallest indices are taken.
+  void k_nearest(std::size_t i, std::size_t k, std::vector<Neighbor>& out) const
+  {
+    k_nearest_impl(m_sorted_points[m_position[i]], m_position[i], k, out);
+  }
+
+  /// The `k` nearest points of an arbitrary query point (none excluded), sorted by `closer()`.
+  void k_nearest(const Point_3& query, std::size_t k, std::vector<Neighbor>& out) const
+  {
+    k_nearest_impl(query, no_exclusion, k, out);
+  }
+
+  /// All other points at distance <= `radius` of point `i` (1.4), sorted by `closer()`.
+  void within_radius(std::size_t i, double radius, std::vector<Neighbor>& out) const
+  {
+    within_radius_impl(m_sorted_points[m_position[i]], m_position[i], radius * radius, out);
+  }
+
+  /// All points at distance <= `radius` of an arbitrary query point, sorted by `closer()`.
+  void within_radius(const Point_3& query, double radius, std::vector<Neighbor>& out) const
+  {
+    within_radius_impl(query, no_exclusion, radius * radius, out);
+  }
+
+  /// The underlying CGAL tree (keys are positions in Hilbert order), for studies.
+  const Tree& tree() const { return *m_tree; }
+
+private:
+  static constexpr std::uint32_t no_exclusion = std::numeric_limits<std::uint32_t>::max();
+
+  double squared_distance(const Point_3& q, std::uint32_t position) const
+  {
+    const Point_3& p = m_sorted_points[position];
+    const double dx = CGAL::to_double(p.x()) - CGAL::to_double(q.x());
+    const double dy = CGAL::to_double(p.y()) - CGAL::to_double(q.y());
+    const double dz = CGAL::to_double(p.z()) - CGAL::to_double(q.z());
+    return dx * dx + dy * dy + dz * dz;
+  }
+
+  // Both queries map tree keys (Hilbert positions) to input indices before sorting, so that
+  // ties are broken by input index.
+  void k_nearest_impl(const Point_3& query, std::uint32_t excluded, std::size_t k,
+                      std::vector<Neighbor>& out) const
+  {
+    out.clear();
+    const std::size_t n = size();
+    k = (std::min)(k, n - (excluded == no_exclusion ? 0 : 1));
+    if(k == 0)
+      return;
+    // One more than needed (plus the excluded point): if the (k+1)-th is strictly farther than
+    // the k-th, the k nearest are unique; otherwise ties at the k-th distance are settled below.
+    const std::size_t asked = (std::min)(n, k + 1 + (excluded == no_exclusion ? 0 : 1));
+    K_search search(*m_tree, query, unsigned(asked), 0., true,
+                    Distance(m_tree->traits().point_property_map()));
+    for(auto it = search.begin(); it != search.end(); ++it)
+      if(it->first != excluded)
+        out.push_back(Neighbor{m_order[it->first], squared_distance(query, it->first)});
+    std::sort(out.begin(), out.end(), closer);
+    if(out.size() > k && out[k].squared_distance == out[k - 1].squared_distance) {
+      // Exact tie at the boundary: the tree chose arbitrarily among the tied points; collect
+      // all of them, and the sort keeps the smallest indices.
+      within_radius_impl(query, excluded, out[k - 1].squared_distance, out);
+    }
+    out.resize((std::min)(out.size(), k));
+  }
+
+  // Takes the squared radius: going through a square root would round tied points out.
+  void within_radius_impl(const Point_3& query, std::uint32_t excluded, double squared_radius,
+                          std::vector<Neighbor>& out) const
+  {
+    out.clear();
+    // The tree tests a slightly larger ball; the exact closed-ball test on squared distances is
+    // done here, so that every query agrees on points at distance exactly the radius.
+    // (CGAL tests leaf points with a strict `<` when points are cached, so a radius of 0 would find
+    // nothing: 1e-150 keeps the squared radius a positive normal number.)
+    const double search_radius = std::sqrt(squared_radius) * (1. + 1e-12) + 1e-150;
+    std::vector<std::uint32_t>& found = scratch();
+    found.clear();
+    m_tree->search(std::back_inserter(found), Sphere(query, search_radius, 0., m_tree->traits()));
+    for(std::uint32_t position : found) {
+      if(position == excluded)
+        continue;
+      const double d2 = squared_distance(query, position);
+      if(d2 <= squared_radius)
+        out.push_back(Neighbor{m_order[position], d2});
+    }
+    std::sort(out.begin(), out.end(), closer);
+  }
+
+  // Per-thread buffer of the radius query: no allocation per query once warm.
+  static std::vector<std::uint32_t>& scratch()
+  {
+    thread_local std::vector<std::uint32_t> buffer;
+    return buffer;
+  }
+
+  std::vector<Point_3> m_sorted_points;   // points in Hilbert order
+  std::vector<std::uint32_t> m_order;     // Hilbert position -> input index
+  std::vector<std::uint32_t> m_position;  // input index -> Hilbert position
+  std::unique_ptr<Tree> m_tree;
+};
+
+} // namespace Point_set_processing_ext
+} // namespace CGAL
+
+#endif // CGAL_POINT_SET_PROCESSING_EXT_KD_TREE_SEARCH_H

@@ -1,0 +1,141 @@
+// Copyright (c) 2026 Point_set_processing_ext contributors.
+// SPDX-License-Identifier: LGPL-3.0-or-later
+
+#ifndef CGAL_POINT_SET_PROCESSING_EXT_ESTIMATE_PCA_NORMALS_H
+#define CGAL_POINT_SET_PROCESSING_EXT_ESTIMATE_PCA_NORMALS_H
+
+/// \file estimate_pca_normals.h
+/// PCA normals (the eigenvector of the smallest eigenvalue of the covariance (1.9)) through the
+/// package's neighborhood layer: a drop-in for `CGAL::pca_estimate_normals()`.
+
+#include <CGAL/Point_set_processing_ext/Kd_tree_search.h>
+#include <CGAL/Point_set_processing_ext/internal/named_parameters.h>
+
+#include <CGAL/boost/graph/named_params_helper.h>
+
+#include <Eigen/Eigenvalues>
+
+#include <array>
+#include <cmath>
+#include <functional>
+#include <vector>
+
+namespace CGAL {
+namespace Point_set_processing_ext {
+
+/// \cond SKIP_IN_MANUAL
+namespace internal {
+
+// Unit eigenvector of the smallest eigenvalue of the covariance of `count` points given
+// relative to a local origin. Returns the zero vector when the points do not span a plane's worth
+// of directions (fewer than 3 points, or all coincident); collinear points get an arbitrary
+// normal of the line's orthogonal plane, as an eigen-solver gives.
+template <typename PointAt>
+std::array<double, 3> pca_normal(std::size_t count, PointAt point_at)
+{
+  if(count < 3)
+    return {0., 0., 0.};
+  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+  for(std::size_t j = 0; j < count; ++j) {
+    const std::array<double, 3> p = point_at(j);
+    mean += Eigen::Vector3d(p[0], p[1], p[2]);
+  }
+  mean /= double(count);
+  Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
+  for(std::size_t j = 0; j < count; ++j) {
+    const std::array<double, 3> p = point_at(j);
+    const Eigen::Vector3d d = Eigen::Vector3d(p[0], p[1], p[2]) - mean;
+    covariance.noalias() += d * d.transpose(); // (1.9)
+  }
+  if(!(covariance.trace() > 0.))
+    return {0., 0., 0.};
+  // The closed-form 3x3 solver is several times faster than the iterative one and accurate when
+  // the smallest eigenvalue is well separated, the usual case on a surface patch. When the two
+  // smallest are close (relative gap below 1e-3, an edge or a noisy blob) its eigenvector loses
+  // digits: redo those with the iterative solver, which CGAL's estimator uses too.
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver;
+  solver.computeDirect(covariance);
+  const Eigen::Vector3d lambda = solver.eigenvalues();
+  if(lambda(1) - lambda(0) < 1e-3 * lambda(2))
+    solver.compute(covariance);
+  const Eigen::Vector3d n = solver.eigenvectors().col(0).normalized();
+  return {n.x(), n.y(), n.z()};
+}
+
+} // namespace internal
+/// \endcond
+
+/// \ingroup PkgPointSetProcessingExtNormals
+/// Estimates unoriented normals by PCA on the k-d tree layer: for each point, the eigenvector
+/// of the smallest eigenvalue of the covariance (1.9) of the point and its k nearest neighbors
+/// (k + 1 points), exactly the neighborhood `CGAL::pca_estimate_normals()` uses with the same `k`
+/// (the results agree to 1e-6 rad; a test checks it).
+///
+/// \tparam ConcurrencyTag `CGAL::Sequential_tag` or `CGAL::Parallel_tag`
+/// \param points the input; only the normals are written
+/// \param k number of neighbors; the covariance has k + 1 points, the point itself included (>= 2)
+/// \param np `point_map`, `normal_map` (required), `geom_traits`, `callback` (progress in
+///        [0, 1]; returning false cancels, and then no normal is written).
+///
+/// Degenerate neighborhoods (all k points at one spot) get the zero vector. Normals come out
+/// with arbitrary signs: orient them, e.g. with `CGAL::mst_orient_normals()`.
+/// \returns false if cancelled (the normals are then unchanged).
+/// \throws std::invalid_argument if `k < 2`, the range is empty or a coordinate is not finite.
+///
+/// Complexity: O(n log n) for the Hilbert sort and the tree, O(k log n) expected per point.
+template <typename ConcurrencyTag, typename PointRange,
+          typename NamedParameters = parameters::Default_named_parameters>
+bool estimate_pca_normals(PointRange& points, unsigned int k,
+                          const NamedParameters& np = parameters::default_values())
+{
+  using NP_helper = CGAL::Point_set_processing_3_np_helper<PointRange, NamedParameters>;
+  static_assert(NP_helper::has_normal_map(), "estimate_pca_normals requires a normal_map");
+  using Kernel = typename NP_helper::Geom_traits;
+  internal::require(k >= 2, "k", ">= 2", k);
+  const auto point_map = NP_helper::get_const_point_map(points, np);
+  auto normal_map = NP_helper::get_normal_map(points, np);
+  const std::function<bool(double)> callback =
+    internal::parameter_or(np, CGAL::internal_np::callback, std::function<bool(double)>());
+
+  std::vector<typename Kernel::Point_3> positions;
+  positions.reserve(points.size());
+  for(const auto& item : points)
+    positions.push_back(get(point_map, item));
+  const Kd_tree_search<Kernel> search(std::move(positions), internal::defaults::bucket_size,
+                                      ConcurrencyTag());
+
+  const std::size_t n = search.size();
+  std::vector<std::array<double, 3>> normals(n);
+  const auto& order = search.spatial_order();
+  const bool complete = internal::for_each_chunk<ConcurrencyTag>(
+    n,
+    [&](std::size_t begin, std::size_t end) {
+      std::vector<Neighbor> neighbors;
+      for(std::size_t s = begin; s < end; ++s) {
+        const std::size_t i = order[s];
+        search.k_nearest(i, k, neighbors);
+        const auto& pi = search.point(i);
+        normals[i] = internal::pca_normal(neighbors.size() + 1, [&](std::size_t j) -> std::array<double, 3> {
+          if(j == 0)
+            return {0., 0., 0.};
+          const auto& pj = search.point(neighbors[j - 1].index);
+          return {CGAL::to_double(pj.x() - pi.x()), CGAL::to_double(pj.y() - pi.y()),
+                  CGAL::to_double(pj.z() - pi.z())};
+        });
+      }
+    },
+    callback);
+  if(!complete)
+    return false;
+  std::size_t i = 0;
+  for(auto& item : points) {
+    put(normal_map, item, typename Kernel::Vector_3(normals[i][0], normals[i][1], normals[i][2]));
+    ++i;
+  }
+  return true;
+}
+
+} // namespace Point_set_processing_ext
+} // namespace CGAL
+
+#endif // CGAL_POINT_SET_PROCESSING_EXT_ESTIMATE_PCA_NORMALS_H

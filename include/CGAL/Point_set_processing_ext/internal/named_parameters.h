@@ -1,0 +1,119 @@
+// Copyright (c) 2026 Point_set_processing_ext contributors.
+// SPDX-License-Identifier: LGPL-3.0-or-later
+
+#ifndef CGAL_POINT_SET_PROCESSING_EXT_INTERNAL_NAMED_PARAMETERS_H
+#define CGAL_POINT_SET_PROCESSING_EXT_INTERNAL_NAMED_PARAMETERS_H
+
+#include <CGAL/Named_function_parameters.h>
+
+namespace CGAL {
+namespace Point_set_processing_ext {
+
+/// \cond SKIP_IN_MANUAL
+namespace internal_np {
+// One tag type per parameter of the package, next to CGAL's own in CGAL::internal_np.
+#define PSX_add_named_parameter(X, Y, Z) enum X { Y };
+#include <CGAL/Point_set_processing_ext/internal/parameters_interface.h>
+#undef PSX_add_named_parameter
+} // namespace internal_np
+/// \endcond
+
+/// \ingroup PkgPointSetProcessingExtRef
+/// A list of named parameters that accepts both CGAL's parameters and the package's own.
+///
+/// CGAL's list of named parameters is closed: `CGAL::Named_function_parameters` only has member
+/// functions for the tags CGAL declares. This class derives from it (so every CGAL function and
+/// `CGAL::parameters::get_parameter()` accept it unchanged) and regenerates all chaining member
+/// functions, CGAL's and the package's, so that they return this class again. A chain that starts
+/// in `CGAL::Point_set_processing_ext::parameters` can therefore mix both kinds in any order:
+/// \code
+/// namespace psx = CGAL::Point_set_processing_ext;
+/// auto np = psx::parameters::point_map(pm).sigmoid_a(0.75).normal_map(nm).k_max(20);
+/// \endcode
+/// A chain started in `CGAL::parameters` holds CGAL's parameters only.
+template <typename T, typename Tag, typename Base = CGAL::internal_np::No_property>
+struct Named_parameters : CGAL::Named_function_parameters<T, Tag, Base>
+{
+  /// \cond SKIP_IN_MANUAL
+  using Cgal_list = CGAL::Named_function_parameters<T, Tag, Base>;
+  using self = Named_parameters<T, Tag, Base>;
+
+  Named_parameters() = default;
+  explicit Named_parameters(const T& v) : Cgal_list(v) {}
+  Named_parameters(const T& v, const Base& b) : Cgal_list(v, b) {}
+
+#define CGAL_add_named_parameter(X, Y, Z)                                                          \
+  template <typename K>                                                                            \
+  Named_parameters<K, CGAL::internal_np::X, self> Z(const K& k) const                              \
+  {                                                                                                \
+    return Named_parameters<K, CGAL::internal_np::X, self>(k, *this);                              \
+  }
+#include <CGAL/STL_Extension/internal/parameters_interface.h>
+#undef CGAL_add_named_parameter
+
+#define PSX_add_named_parameter(X, Y, Z)                                                           \
+  template <typename K>                                                                            \
+  Named_parameters<K, internal_np::X, self> Z(const K& k) const                                    \
+  {                                                                                                \
+    return Named_parameters<K, internal_np::X, self>(k, *this);                                    \
+  }
+#include <CGAL/Point_set_processing_ext/internal/parameters_interface.h>
+#undef PSX_add_named_parameter
+  /// \endcond
+};
+
+/// Free functions that start a parameter list; see `Named_parameters`.
+namespace parameters {
+
+/// The empty parameter list, the default of every function of the package.
+using Default_named_parameters = CGAL::parameters::Default_named_parameters;
+
+/// Returns the empty parameter list.
+inline Default_named_parameters default_values() { return Default_named_parameters(); }
+
+/// \cond SKIP_IN_MANUAL
+#define CGAL_add_named_parameter(X, Y, Z)                                                          \
+  template <typename K>                                                                            \
+  Named_parameters<K, CGAL::internal_np::X> Z(const K& k)                                          \
+  {                                                                                                \
+    return Named_parameters<K, CGAL::internal_np::X>(k);                                           \
+  }
+#include <CGAL/STL_Extension/internal/parameters_interface.h>
+#undef CGAL_add_named_parameter
+
+#define PSX_add_named_parameter(X, Y, Z)                                                           \
+  template <typename K>                                                                            \
+  Named_parameters<K, internal_np::X> Z(const K& k)                                                \
+  {                                                                                                \
+    return Named_parameters<K, internal_np::X>(k);                                                 \
+  }
+#include <CGAL/Point_set_processing_ext/internal/parameters_interface.h>
+#undef PSX_add_named_parameter
+/// \endcond
+
+} // namespace parameters
+
+/// \cond SKIP_IN_MANUAL
+namespace internal {
+
+/// The value of a named parameter, or `fallback` when the list does not hold it.
+template <typename NamedParameters, typename Tag, typename Default>
+auto parameter_or(const NamedParameters& np, Tag tag, const Default& fallback)
+{
+  return CGAL::parameters::choose_parameter(CGAL::parameters::get_parameter(np, tag), fallback);
+}
+
+/// Whether the list holds a parameter of this tag.
+template <typename NamedParameters, typename Tag>
+constexpr bool has_parameter(const NamedParameters&, Tag)
+{
+  return !CGAL::parameters::is_default_parameter<NamedParameters, Tag>::value;
+}
+
+} // namespace internal
+/// \endcond
+
+} // namespace Point_set_processing_ext
+} // namespace CGAL
+
+#endif // CGAL_POINT_SET_PROCESSING_EXT_INTERNAL_NAMED_PARAMETERS_H

@@ -1,0 +1,13 @@
+// Copyright (c) 2026 Point_set_processing_ext contributors.
+// SPDX-License-Identifier: LGPL-3.0-or-later
+//
+// The package's own named parameters, one line each: (tag type, tag value, function name).
+// Included several times by named_parameters.h with different definitions of the macro;
+// deliberately without include guard. Add a parameter here and it is available everywhere.
+
+PSX_add_named_parameter(neighborhood_t, neighborhood, neighborhood)
+PSX_add_named_parameter(sigmoid_a_t, sigmoid_a, sigmoid_a)
+PSX_add_named_parameter(sigmoid_b_t, sigmoid_b, sigmoid_b)
+PSX_add_named_parameter(k_min_t, k_min, k_min)
+PSX_add_named_parameter(k_max_t, k_max, k_max)
+PSX_add_named_parameter(seed_t, seed, seed)

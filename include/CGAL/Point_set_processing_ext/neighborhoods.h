@@ -1,0 +1,396 @@
+// Copyright (c) 2026 Point_set_processing_ext contributors.
+// SPDX-License-Identifier: LGPL-3.0-or-later
+
+#ifndef CGAL_POINT_SET_PROCESSING_EXT_NEIGHBORHOODS_H
+#define CGAL_POINT_SET_PROCESSING_EXT_NEIGHBORHOODS_H
+
+/// \file neighborhoods.h
+/// The neighborhood definitions of thesis §1.1 and the back-end independent queries over them.
+
+#include <CGAL/Point_set_processing_ext/internal/parallel_chunks.h>
+#include <CGAL/Point_set_processing_ext/internal/validation.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <functional>
+#include <limits>
+#include <vector>
+
+namespace CGAL {
+namespace Point_set_processing_ext {
+
+/// \cond SKIP_IN_MANUAL
+namespace internal {
+namespace defaults {
+/// ε_m of (1.7), (1.8), (6.1): neighbors closer than this are dropped (they make directions and
+/// distance quotients numerically meaningless). The thesis says "machine accuracy".
+constexpr double machine_epsilon = std::numeric_limits<double>::epsilon();
+/// ε_r of (1.7), (1.8): (6.1) relaxes by ε_m as well, so the default is the same value.
+constexpr double relaxation_epsilon = machine_epsilon;
+} // namespace defaults
+} // namespace internal
+/// \endcond
+
+/// \ingroup PkgPointSetProcessingExtNeighborhoods
+/// One neighbor of a query point: its index in the input range and its squared distance.
+struct Neighbor
+{
+  std::uint32_t index;     ///< index of the neighbor in the input range
+  double squared_distance; ///< squared Euclidean distance to the query point
+};
+
+/// \ingroup PkgPointSetProcessingExtNeighborhoods
+/// The deterministic order of every neighbor list of the package: by distance, ties by index.
+inline bool closer(const Neighbor& a, const Neighbor& b)
+{
+  return a.squared_distance < b.squared_distance ||
+         (a.squared_distance == b.squared_distance && a.index < b.index);
+}
+
+/// \ingroup PkgPointSetProcessingExtNeighborhoods
+/// Which neighbors a point gets: one of the five definitions of thesis §1.1.
+///
+/// Conventions shared by all of them: the query point itself is never its own neighbor (a
+/// duplicate of it, at distance 0, is); neighbors come sorted by `closer()`; distances are
+/// Euclidean and balls are closed (a point at distance exactly r is inside).
+///
+/// The relaxed definitions read (1.7)/(1.8) as (6.1) does: first the k nearest (or all within r)
+/// among the points at distance at least ε_m, then every point whose distance lies within ε_r of
+/// the farthest of these. A point closer than ε_m is never returned, so the relaxed k nearest has
+/// at least k members when the set has k points at distance >= ε_m, and possibly more (ties and
+/// near-ties at the boundary). An empty radius neighborhood stays empty after relaxation (the
+/// maximum in (1.8) is over an empty set).
+class Neighborhood
+{
+public:
+  /// The five definitions.
+  enum class Kind
+  {
+    k_nearest,           ///< (1.1)
+    radius,              ///< (1.4)
+    k_nearest_in_radius, ///< (1.6)
+    relaxed_k_nearest,   ///< (1.7), read as (6.1)
+    relaxed_radius       ///< (1.8)
+  };
+
+  /// The k nearest neighbors (1.1). Throws `std::invalid_argument` if `k == 0`.
+  static Neighborhood k_nearest(std::size_t k)
+  {
+    check_k(k);
+    return Neighborhood(Kind::k_nearest, k, 0., 0., 0.);
+  }
+  /// All points in the closed ball of radius `radius` (1.4). Throws if `radius` is not > 0.
+  static Neighborhood radius(double radius)
+  {
+    check_radius(radius);
+    return Neighborhood(Kind::radius, 0, radius, 0., 0.);
+  }
+  /// The k nearest neighbors that lie within `radius` (1.6): between 0 and k points.
+  static Neighborhood k_nearest_in_radius(std::size_t k, double radius)
+  {
+    check_k(k);
+    check_radius(radius);
+    return Neighborhood(Kind::k_nearest_in_radius, k, radius, 0., 0.);
+  }
+  /// The relaxed k nearest neighbors (1.7)/(6.1), with relaxation range `epsilon_r` and
+  /// exclusion distance `epsilon_m` (both >= 0, lengths in the units of the points).
+  static Neighborhood relaxed_k_nearest(std::size_t k,
+                                        double epsilon_r = internal::defaults::relaxation_epsilon,
+                                        double epsilon_m = internal::defaults::machine_epsilon)
+  {
+    check_k(k);
+    check_epsilons(epsilon_r, epsilon_m);
+    return Neighborhood(Kind::relaxed_k_nearest, k, 0., epsilon_r, epsilon_m);
+  }
+  /// The relaxed radius neighborhood (1.8).
+  static Neighborhood relaxed_radius(double radius,
+                                     double epsilon_r = internal::defaults::relaxation_epsilon,
+                                     double epsilon_m = internal::defaults::machine_epsilon)
+  {
+    check_radius(radius);
+    check_epsilons(epsilon_r, epsilon_m);
+    return Neighborhood(Kind::relaxed_radius, 0, radius, epsilon_r, epsilon_m);
+  }
+
+  Kind kind() const { return m_kind; }          ///< which definition
+  std::size_t k() const { return m_k; }         ///< k (0 for the radius kinds)
+  double radius() const { return m_radius; }    ///< radius (0 for the k-only kinds)
+  double epsilon_r() const { return m_epsilon_r; } ///< ε_r (0 for the non-relaxed kinds)
+  double epsilon_m() const { return m_epsilon_m; } ///< ε_m (0 for the non-relaxed kinds)
+  /// Whether every point gets exactly min(k, n-1) neighbors (only `k_nearest`).
+  bool has_fixed_size() const { return m_kind == Kind::k_nearest; }
+
+private:
+  Neighborhood(Kind kind, std::size_t k, double radius, double epsilon_r, double epsilon_m)
+    : m_kind(kind), m_k(k), m_radius(radius), m_epsilon_r(epsilon_r), m_epsilon_m(epsilon_m)
+  {}
+  static void check_k(std::size_t k) { internal::require(k >= 1, "k", ">= 1", k); }
+  static void check_radius(double r)
+  {
+    internal::require(std::isfinite(r) && r > 0., "radius", "finite and > 0", r);
+  }
+  static void check_epsilons(double epsilon_r, double epsilon_m)
+  {
+    internal::require(std::isfinite(epsilon_r) && epsilon_r >= 0., "epsilon_r", "finite and >= 0",
+                      epsilon_r);
+    internal::require(std::isfinite(epsilon_m) && epsilon_m >= 0., "epsilon_m", "finite and >= 0",
+                      epsilon_m);
+  }
+
+  Kind m_kind;
+  std::size_t m_k;
+  double m_radius;
+  double m_epsilon_r;
+  double m_epsilon_m;
+};
+
+/// \cond SKIP_IN_MANUAL
+namespace internal {
+
+// Removes the neighbors closer than epsilon_m (compared squared, as stored).
+inline void drop_closer_than(double epsilon_m, std::vector<Neighbor>& neighbors)
+{
+  const double squared_epsilon_m = epsilon_m * epsilon_m;
+  neighbors.erase(std::remove_if(neighbors.begin(), neighbors.end(),
+                                 [&](const Neighbor& n) { return n.squared_distance < squared_epsilon_m; }),
+                  neighbors.end());
+}
+
+// All points within `max_distance + epsilon_r` of point i, at distance >= epsilon_m: the
+// second set of (1.7)/(1.8) united with the first.
+template <typename NeighborSearch>
+void relax(const NeighborSearch& search, std::size_t i, double max_distance, double epsilon_r,
+           double epsilon_m, std::vector<Neighbor>& out)
+{
+  const double reach = max_distance + epsilon_r;
+  // Query a hair wider: squaring `reach` may round a point at distance exactly `reach` out.
+  search.within_radius(i, reach * (1. + 1e-12), out);
+  drop_closer_than(epsilon_m, out);
+  // within_radius compares squared distances; (1.7) compares distances: |d - d_max| <= eps_r.
+  out.erase(std::remove_if(out.begin(), out.end(),
+                           [&](const Neighbor& n) { return std::sqrt(n.squared_distance) > reach; }),
+            out.end());
+}
+
+} // namespace internal
+/// \endcond
+
+/// \ingroup PkgPointSetProcessingExtNeighborhoods
+/// Writes the neighbors of point `i` under `definition` into `out` (cleared first), sorted by
+/// `closer()`.
+///
+/// \tparam NeighborSearch a neighbor search back end: `Kd_tree_search` (exact) or any class with
+///         `size()`, `k_nearest(i, k, out)` and `within_radius(i, r, out)` with the conventions of
+///         `Neighborhood`.
+///
+/// Complexity: one or two back-end queries (the relaxed kinds add a radius query, and the relaxed
+/// k nearest re-queries while points closer than ε_m hide among the k nearest).
+template <typename NeighborSearch>
+void find_neighbors(const NeighborSearch& search, std::size_t i, const Neighborhood& definition,
+                    std::vector<Neighbor>& out)
+{
+  using Kind = Neighborhood::Kind;
+  switch(definition.kind()) {
+  case Kind::k_nearest:
+    search.k_nearest(i, definition.k(), out);
+    return;
+  case Kind::radius:
+    search.within_radius(i, definition.radius(), out);
+    return;
+  case Kind::k_nearest_in_radius: {
+    search.k_nearest(i, definition.k(), out);
+    const double squared_radius = definition.radius() * definition.radius();
+    while(!out.empty() && out.back().squared_distance > squared_radius)
+      out.pop_back();
+    return;
+  }
+  case Kind::relaxed_k_nearest: {
+    // Ask for more while points closer than ε_m take places among the k nearest.
+    const std::size_t nb_others = search.size() - 1;
+    std::size_t asked = definition.k();
+    for(;;) {
+      search.k_nearest(i, asked, out);
+      const std::size_t nb_too_close =
+        std::size_t(std::count_if(out.begin(), out.end(), [&](const Neighbor& n) {
+          return n.squared_distance < definition.epsilon_m() * definition.epsilon_m();
+        }));
+      const std::size_t wanted = (std::min)(nb_others, definition.k() + nb_too_close);
+      if(out.size() - nb_too_close >= definition.k() || wanted <= asked)
+        break;
+      asked = wanted;
+    }
+    internal::drop_closer_than(definition.epsilon_m(), out);
+    if(out.empty())
+      return;
+    const double farthest = std::sqrt(out[(std::min)(out.size(), definition.k()) - 1].squared_distance);
+    internal::relax(search, i, farthest, definition.epsilon_r(), definition.epsilon_m(), out);
+    return;
+  }
+  case Kind::relaxed_radius: {
+    search.within_radius(i, definition.radius(), out);
+    if(out.empty())
+      return;
+    const double farthest = std::sqrt(out.back().squared_distance);
+    internal::relax(search, i, farthest, definition.epsilon_r(), definition.epsilon_m(), out);
+    return;
+  }
+  }
+}
+
+/// \ingroup PkgPointSetProcessingExtNeighborhoods
+/// The neighborhoods of all points, stored flat (compressed rows): for algorithms that reuse them
+/// across iterations. `neighbors(i)` is the list of point `i`, sorted by `closer()`.
+class Neighborhoods
+{
+public:
+  /// A contiguous list of neighbors.
+  struct Range
+  {
+    const std::uint32_t* index_begin;
+    const double* squared_distance_begin;
+    std::size_t count;
+    std::size_t size() const { return count; }       ///< number of neighbors
+    bool empty() const { return count == 0; }        ///< whether there is none
+    std::uint32_t index(std::size_t j) const { return index_begin[j]; } ///< j-th neighbor's index
+    double squared_distance(std::size_t j) const { return squared_distance_begin[j]; } ///< its squared distance
+    const std::uint32_t* begin() const { return index_begin; }           ///< indices, iterable
+    const std::uint32_t* end() const { return index_begin + count; }     ///< end of the indices
+  };
+
+  Neighborhoods() = default;
+
+  std::size_t size() const { return m_offsets.empty() ? 0 : m_offsets.size() - 1; } ///< number of points
+  bool empty() const { return size() == 0; } ///< true for a default-built or cancelled result
+  std::size_t total_size() const { return m_indices.size(); } ///< sum of all list sizes
+
+  /// The neighbors of point `i`.
+  Range neighbors(std::size_t i) const
+  {
+    const std::size_t b = m_offsets[i];
+    return Range{m_indices.data() + b, m_squared_distances.data() + b, m_offsets[i + 1] - b};
+  }
+
+  /// \cond SKIP_IN_MANUAL
+  std::vector<std::size_t> m_offsets;
+  std::vector<std::uint32_t> m_indices;
+  std::vector<double> m_squared_distances;
+  /// \endcond
+};
+
+/// \ingroup PkgPointSetProcessingExtNeighborhoods
+/// Computes the neighborhoods of all points of a back end under `definition`.
+///
+/// Points are processed in the back end's `spatial_order()`, so that consecutive queries touch
+/// the same part of the tree. `callback(fraction)` is called after each block of points; if it
+/// returns false the computation stops and an empty `Neighborhoods` is returned. With
+/// `CGAL::Parallel_tag` the blocks run on TBB threads and the callback is called from them, one
+/// call at a time.
+///
+/// Complexity: n queries; O(n k log n) expected for the k-nearest kinds on a k-d tree.
+template <typename ConcurrencyTag, typename NeighborSearch>
+Neighborhoods compute_neighborhoods(const NeighborSearch& search, const Neighborhood& definition,
+                                    const std::function<bool(double)>& callback = {})
+{
+  const std::size_t n = search.size();
+  const auto& order = search.spatial_order();
+  Neighborhoods result;
+  result.m_offsets.assign(n + 1, 0);
+
+  if(definition.has_fixed_size()) {
+    // Every list has min(k, n - 1) entries: write in place, no second pass.
+    const std::size_t k = (std::min)(definition.k(), n - 1);
+    for(std::size_t i = 0; i <= n; ++i)
+      result.m_offsets[i] = i * k;
+    result.m_indices.resize(n * k);
+    result.m_squared_distances.resize(n * k);
+    const bool complete = internal::for_each_chunk<ConcurrencyTag>(
+      n,
+      [&](std::size_t begin, std::size_t end) {
+        std::vector<Neighbor> neighbors;
+        for(std::size_t s = begin; s < end; ++s) {
+          const std::size_t i = order[s];
+          find_neighbors(search, i, definition, neighbors);
+          for(std::size_t j = 0; j < k; ++j) {
+            result.m_indices[i * k + j] = neighbors[j].index;
+            result.m_squared_distances[i * k + j] = neighbors[j].squared_distance;
+          }
+        }
+      },
+      callback);
+    return complete ? result : Neighborhoods();
+  }
+
+  // Variable sizes: each block keeps its lists, then one prefix sum places them.
+  const std::size_t chunk = internal::default_chunk_size;
+  std::vector<std::vector<Neighbor>> block_lists((n + chunk - 1) / chunk);
+  const bool complete = internal::for_each_chunk<ConcurrencyTag>(
+    n,
+    [&](std::size_t begin, std::size_t end) {
+      std::vector<Neighbor> neighbors;
+      std::vector<Neighbor>& block = block_lists[begin / chunk];
+      for(std::size_t s = begin; s < end; ++s) {
+        find_neighbors(search, order[s], definition, neighbors);
+        result.m_offsets[order[s] + 1] = neighbors.size();
+        block.insert(block.end(), neighbors.begin(), neighbors.end());
+      }
+    },
+    callback, chunk);
+  if(!complete)
+    return Neighborhoods();
+  for(std::size_t i = 0; i < n; ++i)
+    result.m_offsets[i + 1] += result.m_offsets[i];
+  result.m_indices.resize(result.m_offsets[n]);
+  result.m_squared_distances.resize(result.m_offsets[n]);
+  internal::for_each_chunk<ConcurrencyTag>(
+    n,
+    [&](std::size_t begin, std::size_t end) {
+      const std::vector<Neighbor>& block = block_lists[begin / chunk];
+      std::size_t read = 0;
+      for(std::size_t s = begin; s < end; ++s) {
+        const std::size_t i = order[s];
+        for(std::size_t w = result.m_offsets[i]; w < result.m_offsets[i + 1]; ++w, ++read) {
+          result.m_indices[w] = block[read].index;
+          result.m_squared_distances[w] = block[read].squared_distance;
+        }
+      }
+    },
+    {}, chunk);
+  return result;
+}
+
+/// \ingroup PkgPointSetProcessingExtNeighborhoods
+/// The mean spacing ℓ: the distance from each point to its `k` nearest neighbors, averaged over
+/// the neighbors and then over all points. `k = 1` gives ℓ_nn, the mean 1-nearest-neighbor
+/// distance the thesis measures noise in (§1.5.1); ch. 8 uses `k = 6` for ℓ_a.
+///
+/// Duplicates count with distance 0. Returns 0 for a single point. Throws
+/// `std::invalid_argument` if `k == 0`.
+template <typename ConcurrencyTag, typename NeighborSearch>
+double compute_mean_spacing(const NeighborSearch& search, std::size_t k = 1)
+{
+  internal::require(k >= 1, "k", ">= 1", k);
+  const std::size_t n = search.size();
+  if(n < 2)
+    return 0.;
+  std::vector<double> per_point(n, 0.);
+  internal::for_each_chunk<ConcurrencyTag>(n, [&](std::size_t begin, std::size_t end) {
+    std::vector<Neighbor> neighbors;
+    for(std::size_t i = begin; i < end; ++i) {
+      search.k_nearest(i, k, neighbors);
+      double sum = 0.;
+      for(const Neighbor& nb : neighbors)
+        sum += std::sqrt(nb.squared_distance);
+      per_point[i] = sum / double(neighbors.size());
+    }
+  });
+  double total = 0.;
+  for(double d : per_point)
+    total += d;
+  return total / double(n);
+}
+
+} // namespace Point_set_processing_ext
+} // namespace CGAL
+
+#endif // CGAL_POINT_SET_PROCESSING_EXT_NEIGHBORHOODS_H

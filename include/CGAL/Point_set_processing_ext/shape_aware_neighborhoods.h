@@ -1,0 +1,491 @@
+// Copyright (c) 2026 Point_set_processing_ext contributors.
+// SPDX-License-Identifier: LGPL-3.0-or-later
+
+#ifndef CGAL_POINT_SET_PROCESSING_EXT_SHAPE_AWARE_NEIGHBORHOODS_H
+#define CGAL_POINT_SET_PROCESSING_EXT_SHAPE_AWARE_NEIGHBORHOODS_H
+
+/// \file shape_aware_neighborhoods.h
+/// Shape-aware neighborhoods (thesis §1.3): the cosine sigmoid, the weights (1.13), the weighted
+/// covariance (1.14), the eigen-entropy measures (1.10)-(1.12) and the per-point choice of k.
+
+#include <CGAL/Point_set_processing_ext/Kd_tree_search.h>
+#include <CGAL/Point_set_processing_ext/internal/named_parameters.h>
+#include <CGAL/Point_set_processing_ext/internal/symmetric_eigenvalues.h>
+#include <CGAL/Point_set_processing_ext/internal/validation.h>
+
+#include <CGAL/boost/graph/named_params_helper.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <functional>
+#include <limits>
+#include <vector>
+
+namespace CGAL {
+namespace Point_set_processing_ext {
+
+/// \cond SKIP_IN_MANUAL
+namespace internal {
+namespace defaults {
+/// Sigmoid shift a of Definition 1. 0.75 with b = 1 gave the lowest or near-lowest averages on
+/// all four models of Tables B.1-B.4 without empty neighborhoods (0.9 fails on two of them).
+constexpr double sigmoid_a = 0.75;
+/// Sigmoid steepness b of Definition 1 (see sigmoid_a).
+constexpr double sigmoid_b = 1.;
+/// The range of k scanned per point, {6, ..., 20} as in §1.4 (after [Pau+03]).
+constexpr std::size_t k_min = 6;
+constexpr std::size_t k_max = 20;
+} // namespace defaults
+
+inline void check_sigmoid(double a, double b)
+{
+  require(a >= 0. && a < 1., "sigmoid_a", "in [0, 1)", a);
+  require(b >= 1., "sigmoid_b", ">= 1 (or infinity)", b); // NaN fails both comparisons
+}
+
+// Definition 1 without parameter checks, for inner loops.
+inline double cosine_sigmoid_unchecked(double x, double a, double b)
+{
+  if(x < a)
+    return 0.;
+  if(std::isinf(b))
+    return 1.; // a' = a: the sharp cut-off
+  const double a_prime = (1. - a) / b + a;
+  if(x >= a_prime)
+    return 1.;
+  constexpr double pi = 3.14159265358979323846;
+  const double c = b * pi / (1. - a);
+  return 0.5 - 0.5 * std::cos(c * (x - a));
+}
+
+} // namespace internal
+/// \endcond
+
+/// \ingroup PkgPointSetProcessingExtShapeAware
+/// The cosine sigmoid sig^cos_{a,b}(x) of Definition 1: 0 below `a`, a half cosine wave rising
+/// to 1 on [a, a') with a' = (1 - a)/b + a, and 1 from a' on. `b = +infinity` is the sharp
+/// cut-off at `a` (0 below, 1 from `a` on).
+///
+/// Throws `std::invalid_argument` if `a` is not in [0, 1), `b` is not >= 1, or `x` is not in
+/// [0, 1] (all NaN included).
+inline double cosine_sigmoid(double x, double a, double b)
+{
+  internal::check_sigmoid(a, b);
+  internal::require(x >= 0. && x <= 1., "x", "in [0, 1]", x);
+  return internal::cosine_sigmoid_unchecked(x, a, b);
+}
+
+/// \ingroup PkgPointSetProcessingExtShapeAware
+/// The shape-aware weight w_ij^sig(a, b) of (1.13) between two unit normals:
+/// sig^cos_{a,b}((<n_i, n_j> + 1) / 2). Equal normals weigh 1, opposite normals 0.
+///
+/// The dot product is clamped to [-1, 1] against rounding. Throws as `cosine_sigmoid()`.
+template <typename Vector_3>
+double shape_aware_weight(const Vector_3& n_i, const Vector_3& n_j, double a, double b)
+{
+  internal::check_sigmoid(a, b);
+  const double dot = std::clamp(CGAL::to_double(n_i * n_j), -1., 1.);
+  return internal::cosine_sigmoid_unchecked((dot + 1.) / 2., a, b); // (1.13)
+}
+
+/// \ingroup PkgPointSetProcessingExtShapeAware
+/// The eigenvalue features of one neighborhood: (1.10), (1.11) and (1.12).
+struct Eigen_entropy
+{
+  std::array<double, 3> eigenvalues{}; ///< λ1 >= λ2 >= λ3 >= 0 (negative rounding clamped to 0)
+  double linearity = 0.;  ///< L = (λ1 - λ2)/λ1 (1.10)
+  double planarity = 0.;  ///< P = (λ2 - λ3)/λ1 (1.10)
+  double scattering = 0.; ///< S = λ3/λ1 (1.10)
+  double e_dim = 0.;      ///< dimensionality entropy (1.11)
+  double e_lambda = 0.;   ///< eigen-entropy (1.12)
+  bool degenerate = true; ///< λ1 == 0: no spread at all, the measures are undefined
+};
+
+/// \cond SKIP_IN_MANUAL
+namespace internal {
+// -x ln x with the thesis's convention that a vanishing term is dropped (§1.3): 0 ln 0 = 0.
+inline double entropy_term(double x) { return x > 0. ? -x * std::log(x) : 0.; }
+} // namespace internal
+/// \endcond
+
+/// \ingroup PkgPointSetProcessingExtShapeAware
+/// Computes linearity, planarity, scattering (1.10), E^dim (1.11) and E^λ (1.12) from the
+/// eigenvalues of a covariance matrix (any order; they are sorted).
+///
+/// Equal or zero eigenvalues are handled as in §1.3: a term whose factor is 0 (λ1 = λ2 gives
+/// L = 0, λ2 = λ3 gives P = 0, λ3 = 0 gives S = 0) contributes 0, which is also the limit of
+/// -x ln x. If λ1 = 0 (all weights 0, or all neighbors on one point) the result is `degenerate`
+/// and all measures are 0. Scale invariant: multiplying the eigenvalues by c > 0 changes nothing.
+inline Eigen_entropy eigen_entropy_measures(std::array<double, 3> eigenvalues)
+{
+  std::sort(eigenvalues.begin(), eigenvalues.end(), [](double a, double b) { return a > b; });
+  Eigen_entropy e;
+  for(int l = 0; l < 3; ++l)
+    e.eigenvalues[l] = (std::max)(0., eigenvalues[l]);
+  const double l1 = e.eigenvalues[0], l2 = e.eigenvalues[1], l3 = e.eigenvalues[2];
+  if(!(l1 > 0.))
+    return e;
+  e.degenerate = false;
+  e.linearity = (l1 - l2) / l1;  // (1.10)
+  e.planarity = (l2 - l3) / l1;  // (1.10)
+  e.scattering = l3 / l1;        // (1.10)
+  e.e_dim = internal::entropy_term(e.linearity) + internal::entropy_term(e.planarity) +
+            internal::entropy_term(e.scattering); // (1.11)
+  const double sum = l1 + l2 + l3;
+  e.e_lambda = internal::entropy_term(l1 / sum) + internal::entropy_term(l2 / sum) +
+               internal::entropy_term(l3 / sum); // (1.12)
+  return e;
+}
+
+/// \cond SKIP_IN_MANUAL
+namespace internal {
+
+// Running sums of one neighborhood, coordinates relative to the query point (so that the
+// covariance does not lose digits to large coordinates).
+struct Covariance_sums
+{
+  double count = 0.;            // k
+  std::array<double, 3> sum{};  // Σ p_j
+  double weight = 0.;           // Σ w_j
+  std::array<double, 3> wsum{}; // Σ w_j p_j
+  Symmetric_3x3 wsq;            // Σ w_j p_j p_j^T
+
+  void add(const std::array<double, 3>& p, double w)
+  {
+    count += 1.;
+    weight += w;
+    for(int c = 0; c < 3; ++c) {
+      sum[c] += p[c];
+      wsum[c] += w * p[c];
+    }
+    wsq.xx += w * p[0] * p[0];
+    wsq.xy += w * p[0] * p[1];
+    wsq.xz += w * p[0] * p[2];
+    wsq.yy += w * p[1] * p[1];
+    wsq.yz += w * p[1] * p[2];
+    wsq.zz += w * p[2] * p[2];
+  }
+
+  // C^sig of (1.14): Σ w_j (p_j - m)(p_j - m)^T with m the plain barycenter 1/k Σ p_j, expanded
+  // as Σ w p p^T - s m^T - m s^T + W m m^T with s = Σ w p and W = Σ w.
+  Symmetric_3x3 covariance() const
+  {
+    std::array<double, 3> m{sum[0] / count, sum[1] / count, sum[2] / count};
+    auto entry = [&](double wpp, int r, int c) {
+      return wpp - wsum[r] * m[c] - m[r] * wsum[c] + weight * m[r] * m[c];
+    };
+    Symmetric_3x3 cov;
+    cov.xx = entry(wsq.xx, 0, 0);
+    cov.xy = entry(wsq.xy, 0, 1);
+    cov.xz = entry(wsq.xz, 0, 2);
+    cov.yy = entry(wsq.yy, 1, 1);
+    cov.yz = entry(wsq.yz, 1, 2);
+    cov.zz = entry(wsq.zz, 2, 2);
+    return cov;
+  }
+};
+
+} // namespace internal
+/// \endcond
+
+/// \ingroup PkgPointSetProcessingExtShapeAware
+/// The shape-aware covariance C_i^sig(a, b) of (1.14) of one neighborhood:
+/// Σ_j w_j (p_j - p̄)(p_j - p̄)^T, where p̄ is the plain (unweighted) barycenter of the neighbors,
+/// as printed in (1.14). With all weights 1 it is the covariance (1.9).
+///
+/// Returns the 3x3 matrix row-major. Throws `std::invalid_argument` if the sizes differ, a weight
+/// is negative or not finite, or `neighbors` is empty.
+template <typename Point_3>
+std::array<double, 9> shape_aware_covariance(const std::vector<Point_3>& neighbors,
+                                             const std::vector<double>& weights)
+{
+  internal::require(!neighbors.empty(), "neighbors", "non-empty", "an empty range");
+  internal::require(weights.size() == neighbors.size(), "weights", "as many as the neighbors",
+                    weights.size());
+  const Point_3& origin = neighbors.front();
+  internal::Covariance_sums sums;
+  for(std::size_t j = 0; j < neighbors.size(); ++j) {
+    internal::require(std::isfinite(weights[j]) && weights[j] >= 0., "weights", "finite and >= 0",
+                      weights[j]);
+    sums.add({CGAL::to_double(neighbors[j].x() - origin.x()),
+              CGAL::to_double(neighbors[j].y() - origin.y()),
+              CGAL::to_double(neighbors[j].z() - origin.z())},
+             weights[j]);
+  }
+  const internal::Symmetric_3x3 c = sums.covariance();
+  return {c.xx, c.xy, c.xz, c.xy, c.yy, c.yz, c.xz, c.yz, c.zz};
+}
+
+/// \ingroup PkgPointSetProcessingExtShapeAware
+/// Per-point result of `select_shape_aware_neighborhood_sizes()`, in the input range's order.
+///
+/// A point is *failed* when its weighted covariance degenerates for every k of the scanned range
+/// (all weights 0, e.g. no neighbor with a similar enough normal, or all neighbors on one spot):
+/// the "n.a." cells of Tables B.1-B.4. Failed points have k = 0 and measures NaN, and are listed
+/// in `failed_points`; the statistics skip them.
+struct Shape_aware_neighborhood_sizes
+{
+  std::vector<std::uint32_t> k_dim;    ///< k_i^dim: the k minimizing E_i^dim (smallest on ties)
+  std::vector<std::uint32_t> k_lambda; ///< k_i^λ: the k minimizing E_i^λ (smallest on ties)
+  std::vector<double> e_dim;           ///< min over k of E_i^dim (1.11)
+  std::vector<double> e_lambda;        ///< min over k of E_i^λ (1.12)
+  std::vector<std::size_t> failed_points; ///< indices of failed points, increasing
+
+  /// Minimum, maximum, mean (this is (1.15)/(1.16)) and population standard deviation.
+  struct Statistics
+  {
+    double min = 0., max = 0., mean = 0., standard_deviation = 0.;
+    std::size_t count = 0; ///< number of points that entered (the non-failed ones)
+  };
+  Statistics e_dim_statistics() const { return statistics(e_dim); }       ///< of E^dim, (1.15)
+  Statistics e_lambda_statistics() const { return statistics(e_lambda); } ///< of E^λ, (1.16)
+
+  /// \cond SKIP_IN_MANUAL
+  static Statistics statistics(const std::vector<double>& values)
+  {
+    Statistics s;
+    s.min = std::numeric_limits<double>::infinity();
+    s.max = -s.min;
+    double sum = 0., sum_sq = 0.;
+    for(double v : values) {
+      if(std::isnan(v))
+        continue;
+      ++s.count;
+      s.min = (std::min)(s.min, v);
+      s.max = (std::max)(s.max, v);
+      sum += v;
+    }
+    if(s.count == 0)
+      return Statistics();
+    s.mean = sum / double(s.count);
+    for(double v : values)
+      if(!std::isnan(v))
+        sum_sq += (v - s.mean) * (v - s.mean);
+    s.standard_deviation = std::sqrt(sum_sq / double(s.count));
+    return s;
+  }
+  /// \endcond
+};
+
+/// \cond SKIP_IN_MANUAL
+namespace internal {
+
+struct Shape_aware_params
+{
+  double a = defaults::sigmoid_a;
+  double b = defaults::sigmoid_b;
+  std::size_t k_min = defaults::k_min;
+  std::size_t k_max = defaults::k_max;
+  std::function<bool(double)> callback;
+};
+
+template <typename NamedParameters>
+Shape_aware_params shape_aware_params(const NamedParameters& np)
+{
+  Shape_aware_params p;
+  p.a = parameter_or(np, internal_np::sigmoid_a, defaults::sigmoid_a);
+  p.b = parameter_or(np, internal_np::sigmoid_b, defaults::sigmoid_b);
+  p.k_min = parameter_or(np, internal_np::k_min, defaults::k_min);
+  p.k_max = parameter_or(np, internal_np::k_max, defaults::k_max);
+  p.callback = parameter_or(np, CGAL::internal_np::callback, std::function<bool(double)>());
+  check_sigmoid(p.a, p.b);
+  require(p.k_min >= 2, "k_min", ">= 2 (a covariance needs two points)", p.k_min);
+  require(p.k_max >= p.k_min, "k_max", ">= k_min", p.k_max);
+  return p;
+}
+
+// The per-point kernel: scans k = k_min..k_max over the sorted k_max neighbors with running
+// sums (one query, O(k_max) updates, one closed-form 3x3 eigenvalue solve per k).
+struct Size_choice
+{
+  std::uint32_t k_dim = 0, k_lambda = 0;
+  double e_dim = std::numeric_limits<double>::quiet_NaN();
+  double e_lambda = std::numeric_limits<double>::quiet_NaN();
+};
+
+template <typename PointAt, typename WeightAt>
+Size_choice choose_neighborhood_size(std::size_t nb_neighbors, PointAt point_at, WeightAt weight_at,
+                                     std::size_t k_min, std::size_t k_max)
+{
+  Size_choice choice;
+  Covariance_sums sums;
+  const std::size_t last = (std::min)(k_max, nb_neighbors);
+  for(std::size_t j = 0; j < last; ++j) {
+    sums.add(point_at(j), weight_at(j));
+    const std::size_t k = j + 1;
+    if(k < k_min || !(sums.weight > 0.))
+      continue;
+    const Eigen_entropy e = eigen_entropy_measures(symmetric_eigenvalues(sums.covariance()));
+    if(e.degenerate)
+      continue;
+    if(!(e.e_dim >= choice.e_dim)) { // also true while choice.e_dim is NaN
+      choice.e_dim = e.e_dim;
+      choice.k_dim = std::uint32_t(k);
+    }
+    if(!(e.e_lambda >= choice.e_lambda)) {
+      choice.e_lambda = e.e_lambda;
+      choice.k_lambda = std::uint32_t(k);
+    }
+  }
+  return choice;
+}
+
+template <typename Vector_3>
+std::array<double, 3> unit_normal(const Vector_3& v, std::size_t index)
+{
+  const double x = CGAL::to_double(v.x()), y = CGAL::to_double(v.y()), z = CGAL::to_double(v.z());
+  const double length = std::sqrt(x * x + y * y + z * z);
+  if(!(length > 0.) || !std::isfinite(length)) {
+    std::ostringstream message;
+    message << "`normal_map` must give non-zero finite normals, got (" << x << ", " << y << ", "
+            << z << ") at index " << index;
+    throw std::invalid_argument(message.str());
+  }
+  return {x / length, y / length, z / length};
+}
+
+} // namespace internal
+/// \endcond
+
+/// \ingroup PkgPointSetProcessingExtShapeAware
+/// Chooses, for every point, the neighborhood sizes k_i^dim and k_i^λ in [k_min, k_max] that
+/// minimize E^dim (1.11) and E^λ (1.12) of the shape-aware covariance (1.14) of its k nearest
+/// neighbors (§1.4), on a search built beforehand (reuse it across calls).
+///
+/// \param search the neighbor search over the points (`Kd_tree_search` or another back end)
+/// \param normals one normal per point, in the search's index order (normalized internally)
+/// \param np named parameters: `sigmoid_a`, `sigmoid_b`, `k_min`, `k_max`, `callback`, as in the
+///        range overload.
+///
+/// Complexity: one k_max-nearest query per point, then O(k_max) work: O(n k_max log n) expected.
+template <typename ConcurrencyTag, typename NeighborSearch, typename Vector_3,
+          typename NamedParameters = parameters::Default_named_parameters>
+Shape_aware_neighborhood_sizes
+select_shape_aware_neighborhood_sizes(const NeighborSearch& search,
+                                      const std::vector<Vector_3>& normals,
+                                      const NamedParameters& np = parameters::default_values())
+{
+  const internal::Shape_aware_params params = internal::shape_aware_params(np);
+  const std::size_t n = search.size();
+  internal::require(normals.size() == n, "normals", "one per point", normals.size());
+  std::vector<std::array<double, 3>> unit_normals(n);
+  for(std::size_t i = 0; i < n; ++i)
+    unit_normals[i] = internal::unit_normal(normals[i], i);
+
+  Shape_aware_neighborhood_sizes result;
+  result.k_dim.assign(n, 0);
+  result.k_lambda.assign(n, 0);
+  result.e_dim.assign(n, std::numeric_limits<double>::quiet_NaN());
+  result.e_lambda.assign(n, std::numeric_limits<double>::quiet_NaN());
+  const auto& order = search.spatial_order();
+
+  const bool complete = internal::for_each_chunk<ConcurrencyTag>(
+    n,
+    [&](std::size_t begin, std::size_t end) {
+      std::vector<Neighbor> neighbors;
+      for(std::size_t s = begin; s < end; ++s) {
+        const std::size_t i = order[s];
+        search.k_nearest(i, params.k_max, neighbors);
+        const auto& pi = search.point(i);
+        const auto& ni = unit_normals[i];
+        const internal::Size_choice choice = internal::choose_neighborhood_size(
+          neighbors.size(),
+          [&](std::size_t j) -> std::array<double, 3> {
+            const auto& pj = search.point(neighbors[j].index);
+            return {CGAL::to_double(pj.x() - pi.x()), CGAL::to_double(pj.y() - pi.y()),
+                    CGAL::to_double(pj.z() - pi.z())};
+          },
+          [&](std::size_t j) {
+            const auto& nj = unit_normals[neighbors[j].index];
+            const double dot = std::clamp(ni[0] * nj[0] + ni[1] * nj[1] + ni[2] * nj[2], -1., 1.);
+            return internal::cosine_sigmoid_unchecked((dot + 1.) / 2., params.a, params.b); // (1.13)
+          },
+          params.k_min, params.k_max);
+        result.k_dim[i] = choice.k_dim;
+        result.k_lambda[i] = choice.k_lambda;
+        result.e_dim[i] = choice.e_dim;
+        result.e_lambda[i] = choice.e_lambda;
+      }
+    },
+    params.callback);
+  if(!complete)
+    return Shape_aware_neighborhood_sizes();
+  for(std::size_t i = 0; i < n; ++i)
+    if(result.k_dim[i] == 0)
+      result.failed_points.push_back(i);
+  return result;
+}
+
+/// \ingroup PkgPointSetProcessingExtShapeAware
+/// Chooses, for every point of `points`, the neighborhood sizes k_i^dim and k_i^λ in
+/// [k_min, k_max] minimizing E^dim (1.11) and E^λ (1.12) of the shape-aware covariance (1.14) of
+/// its k nearest neighbors (1.1), weighted by (1.13) (§1.3-1.4). The averages (1.15)/(1.16) are
+/// `e_dim_statistics().mean` and `e_lambda_statistics().mean` of the result.
+///
+/// \tparam ConcurrencyTag `CGAL::Sequential_tag` or `CGAL::Parallel_tag`
+/// \tparam PointRange a range of points with normals, e.g. `CGAL::Point_set_3`
+/// \param points the input; not modified
+/// \param np named parameters from `CGAL::Point_set_processing_ext::parameters`:
+/// \cgalNamedParamsBegin
+///   \cgalParamNBegin{point_map} \cgalParamDescription{the points}
+///     \cgalParamDefault{`points.point_map()` for `Point_set_3`, else identity} \cgalParamNEnd
+///   \cgalParamNBegin{normal_map} \cgalParamDescription{the normals n_i, required; oriented
+///     consistently (outward), normalized internally} \cgalParamNEnd
+///   \cgalParamNBegin{sigmoid_a} \cgalParamDescription{shift a of Definition 1}
+///     \cgalParamType{double in [0, 1)} \cgalParamDefault{0.75} \cgalParamNEnd
+///   \cgalParamNBegin{sigmoid_b} \cgalParamDescription{steepness b of Definition 1;
+///     `std::numeric_limits<double>::infinity()` is the sharp cut-off}
+///     \cgalParamType{double >= 1} \cgalParamDefault{1} \cgalParamNEnd
+///   \cgalParamNBegin{k_min} \cgalParamDescription{smallest k scanned}
+///     \cgalParamType{std::size_t >= 2} \cgalParamDefault{6} \cgalParamNEnd
+///   \cgalParamNBegin{k_max} \cgalParamDescription{largest k scanned}
+///     \cgalParamType{std::size_t >= k_min} \cgalParamDefault{20} \cgalParamNEnd
+///   \cgalParamNBegin{callback} \cgalParamDescription{progress in [0, 1]; return false to cancel,
+///     then an empty result is returned} \cgalParamType{std::function<bool(double)>}
+///     \cgalParamDefault{none} \cgalParamNEnd
+/// \cgalNamedParamsEnd
+///
+/// Conventions: the query point is not among its own k neighbors (§1.1.1); with a = 0 and
+/// b = infinity all weights are 1, which is the unweighted selection of [WJM14]; the mean p̄ of
+/// (1.14) is the plain barycenter of the k neighbors, as printed (zero-weight neighbors move it).
+/// Sets with fewer than k_min + 1 points fail at every point.
+///
+/// \throws std::invalid_argument for a ∉ [0, 1), b < 1, k_min < 2, k_max < k_min, an empty
+///         range, non-finite coordinates or zero normals; `points` is never modified.
+///
+/// Complexity: one k-d tree build, O(n log n), then one k_max-nearest query and O(k_max) work per
+/// point.
+template <typename ConcurrencyTag, typename PointRange,
+          typename NamedParameters = parameters::Default_named_parameters>
+Shape_aware_neighborhood_sizes
+select_shape_aware_neighborhood_sizes(const PointRange& points,
+                                      const NamedParameters& np = parameters::default_values())
+{
+  using NP_helper = CGAL::Point_set_processing_3_np_helper<PointRange, NamedParameters>;
+  static_assert(NP_helper::has_normal_map(),
+                "select_shape_aware_neighborhood_sizes requires a normal_map");
+  using Kernel = typename NP_helper::Geom_traits;
+  using Vector_3 = typename Kernel::Vector_3;
+  internal::shape_aware_params(np); // reject bad parameters before the tree is built
+  const auto point_map = NP_helper::get_const_point_map(points, np);
+  const auto normal_map = NP_helper::get_normal_map(points, np);
+
+  std::vector<typename Kernel::Point_3> positions;
+  std::vector<Vector_3> normals;
+  positions.reserve(points.size());
+  normals.reserve(points.size());
+  for(const auto& item : points) {
+    positions.push_back(get(point_map, item));
+    normals.push_back(get(normal_map, item));
+  }
+  const Kd_tree_search<Kernel> search(std::move(positions), internal::defaults::bucket_size,
+                                      ConcurrencyTag());
+  return select_shape_aware_neighborhood_sizes<ConcurrencyTag>(search, normals, np);
+}
+
+} // namespace Point_set_processing_ext
+} // namespace CGAL
+
+#endif // CGAL_POINT_SET_PROCESSING_EXT_SHAPE_AWARE_NEIGHBORHOODS_H

@@ -1,0 +1,20 @@
+find_package(Catch2 2 REQUIRED)
+include(Catch)
+
+# One executable for all unit tests: CGAL headers compile slowly, so fewer executables is faster.
+psx_add_executable(psx_tests
+  test_main.cpp
+  test_named_parameters.cpp
+  test_neighborhoods.cpp
+  test_shape_aware_neighborhoods.cpp
+  test_synthetic_point_sets.cpp
+  test_estimate_pca_normals.cpp)
+target_link_libraries(psx_tests PRIVATE Catch2::Catch2)
+catch_discover_tests(psx_tests)
+
+# An outside project builds against the installed package (install + find_package + link).
+add_test(NAME install_and_consume
+  COMMAND ${CMAKE_COMMAND}
+    -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DBINARY_DIR=${PROJECT_BINARY_DIR}
+    -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install_test
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/install_and_consume.cmake)

@@ -1,0 +1,70 @@
+// PCA normals through the layer equal CGAL's pca_estimate_normals on the same neighborhoods.
+#include <CGAL/Point_set_processing_ext/estimate_pca_normals.h>
+#include <CGAL/Point_set_processing_ext/synthetic_point_sets.h>
+
+#include <CGAL/Point_set_3.h>
+#include <CGAL/pca_estimate_normals.h>
+
+#include <catch2/catch.hpp>
+
+namespace psx = CGAL::Point_set_processing_ext;
+using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
+using Point = Kernel::Point_3;
+using Vector = Kernel::Vector_3;
+using Point_set = CGAL::Point_set_3<Point>;
+
+namespace {
+Point_set to_point_set(const psx::Synthetic_point_set<Kernel>& set)
+{
+  Point_set points;
+  points.add_normal_map();
+  for(std::size_t i = 0; i < set.size(); ++i)
+    points.insert(set.points[i], Vector(0, 0, 0));
+  return points;
+}
+double angle(const Vector& a, const Vector& b)
+{
+  const double c = std::abs(a * b) / std::sqrt(a.squared_length() * b.squared_length());
+  return std::acos(std::min(1., c));
+}
+} // namespace
+
+TEST_CASE("PCA normals equal CGAL's pca_estimate_normals (< 1e-6 rad)", "[pca_normals]")
+{
+  auto sphere = psx::generate_sphere(3000, 1., 8);
+  psx::add_gaussian_noise(sphere, 0.3, psx::Noise_direction::random, 8);
+  for(unsigned k : {6u, 16u}) {
+    Point_set ours = to_point_set(sphere), theirs = to_point_set(sphere);
+    REQUIRE(psx::estimate_pca_normals<CGAL::Parallel_tag>(ours, k, psx::parameters::normal_map(ours.normal_map())));
+    CGAL::pca_estimate_normals<CGAL::Sequential_tag>(theirs, k, CGAL::parameters::normal_map(theirs.normal_map()));
+    double worst = 0.;
+    auto t = theirs.begin();
+    for(auto o = ours.begin(); o != ours.end(); ++o, ++t)
+      worst = std::max(worst, angle(ours.normal(*o), theirs.normal(*t)));
+    INFO("k " << k);
+    REQUIRE(worst < 1e-6);
+  }
+}
+
+TEST_CASE("PCA normals of a clean sphere match the true normals", "[pca_normals]")
+{
+  const auto sphere = psx::generate_sphere(5000, 1., 2);
+  Point_set points = to_point_set(sphere);
+  psx::estimate_pca_normals<CGAL::Sequential_tag>(points, 10, psx::parameters::normal_map(points.normal_map()));
+  std::size_t i = 0;
+  for(auto it = points.begin(); it != points.end(); ++it, ++i)
+    REQUIRE(angle(points.normal(*it), sphere.normals[i]) < 0.1); // one-sided 10-point patches (radius ~0.09) tilt by up to ~r/R
+}
+
+TEST_CASE("PCA normals: bad k throws, cancellation leaves normals untouched", "[pca_normals][errors]")
+{
+  const auto cube = psx::generate_cube(30);
+  Point_set points = to_point_set(cube);
+  REQUIRE_THROWS_WITH(psx::estimate_pca_normals<CGAL::Sequential_tag>(points, 1, psx::parameters::normal_map(points.normal_map())),
+                      Catch::Matchers::Contains("`k`"));
+  const bool done = psx::estimate_pca_normals<CGAL::Sequential_tag>(
+    points, 8, psx::parameters::normal_map(points.normal_map()).callback(std::function<bool(double)>([](double) { return false; })));
+  REQUIRE_FALSE(done);
+  for(auto it = points.begin(); it != points.end(); ++it)
+    REQUIRE(points.normal(*it) == Vector(0, 0, 0));
+}

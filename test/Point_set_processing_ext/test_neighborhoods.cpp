@@ -1,0 +1,287 @@
+// Tests of the neighborhood layer (thesis §1.1): every query against a brute-force oracle.
+#include <CGAL/Point_set_processing_ext/Kd_tree_search.h>
+#include <CGAL/Point_set_processing_ext/neighborhoods.h>
+
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <limits>
+#include <random>
+
+namespace psx = CGAL::Point_set_processing_ext;
+using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
+using Point = Kernel::Point_3;
+
+namespace {
+
+// Points on a coarse integer lattice: many exact distance ties and duplicates.
+std::vector<Point> lattice_points(std::size_t n, unsigned seed, int extent = 4)
+{
+  std::mt19937 rng(seed);
+  std::uniform_int_distribution<int> coordinate(0, extent);
+  std::vector<Point> points;
+  for(std::size_t i = 0; i < n; ++i)
+    points.emplace_back(coordinate(rng), coordinate(rng), coordinate(rng));
+  return points;
+}
+
+std::vector<Point> random_points(std::size_t n, unsigned seed)
+{
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(-1., 1.);
+  std::vector<Point> points;
+  for(std::size_t i = 0; i < n; ++i)
+    points.emplace_back(u(rng), u(rng), u(rng));
+  return points;
+}
+
+// All other points sorted by (distance, index): the oracle of every query.
+std::vector<psx::Neighbor> brute_force_sorted(const std::vector<Point>& points, std::size_t i)
+{
+  std::vector<psx::Neighbor> all;
+  for(std::size_t j = 0; j < points.size(); ++j)
+    if(j != i)
+      all.push_back({std::uint32_t(j), CGAL::squared_distance(points[i], points[j])});
+  std::sort(all.begin(), all.end(), psx::closer);
+  return all;
+}
+
+std::vector<std::uint32_t> indices_of(const std::vector<psx::Neighbor>& neighbors)
+{
+  std::vector<std::uint32_t> indices;
+  for(const auto& n : neighbors)
+    indices.push_back(n.index);
+  return indices;
+}
+
+// The documented reading of (1.7)/(6.1): k nearest among points at distance >= eps_m, then all
+// points (at distance >= eps_m) within eps_r of the farthest of them.
+std::vector<std::uint32_t> brute_force_relaxed_k(const std::vector<Point>& points, std::size_t i,
+                                                 std::size_t k, double eps_r, double eps_m)
+{
+  std::vector<psx::Neighbor> valid;
+  for(const auto& n : brute_force_sorted(points, i))
+    if(std::sqrt(n.squared_distance) >= eps_m)
+      valid.push_back(n);
+  if(valid.empty())
+    return {};
+  const double farthest = std::sqrt(valid[std::min(k, valid.size()) - 1].squared_distance);
+  std::vector<std::uint32_t> result;
+  for(const auto& n : valid)
+    if(std::sqrt(n.squared_distance) <= farthest + eps_r)
+      result.push_back(n.index);
+  return result;
+}
+
+} // namespace
+
+TEST_CASE("k nearest equal brute force, with ties, duplicates and k >= n", "[neighborhoods]")
+{
+  for(unsigned seed : {1u, 2u, 3u}) {
+    INFO("seed " << seed);
+    const auto points = lattice_points(300, seed);
+    const psx::Kd_tree_search<Kernel> search(points);
+    std::vector<psx::Neighbor> found;
+    for(std::size_t k : {1u, 6u, 16u, 299u, 500u})
+      for(std::size_t i = 0; i < points.size(); i += 7) {
+        auto expected = brute_force_sorted(points, i);
+        expected.resize(std::min(k, expected.size()));
+        search.k_nearest(i, k, found);
+        INFO("k " << k << " point " << i);
+        REQUIRE(indices_of(found) == indices_of(expected));
+        for(std::size_t j = 0; j < found.size(); ++j)
+          REQUIRE(found[j].squared_distance == expected[j].squared_distance);
+      }
+  }
+}
+
+TEST_CASE("the query point is excluded, its duplicates are not", "[neighborhoods]")
+{
+  const std::vector<Point> points{{0, 0, 0}, {0, 0, 0}, {0, 0, 0}, {1, 0, 0}};
+  const psx::Kd_tree_search<Kernel> search(points);
+  std::vector<psx::Neighbor> found;
+  search.k_nearest(1, 2, found);
+  REQUIRE(indices_of(found) == std::vector<std::uint32_t>{0, 2});
+  search.within_radius(3, 1., found);
+  REQUIRE(indices_of(found) == std::vector<std::uint32_t>{0, 1, 2});
+}
+
+TEST_CASE("radius queries are closed balls and equal brute force", "[neighborhoods]")
+{
+  const auto points = lattice_points(250, 7);
+  const psx::Kd_tree_search<Kernel> search(points);
+  std::vector<psx::Neighbor> found;
+  for(double r : {0.5, 1., std::sqrt(2.), 2.}) // lattice distances hit 1 and sqrt(2) exactly
+    for(std::size_t i = 0; i < points.size(); i += 5) {
+      std::vector<std::uint32_t> expected;
+      for(const auto& n : brute_force_sorted(points, i))
+        if(n.squared_distance <= r * r)
+          expected.push_back(n.index);
+      search.within_radius(i, r, found);
+      INFO("r " << r << " point " << i);
+      REQUIRE(indices_of(found) == expected);
+    }
+}
+
+TEST_CASE("queries from arbitrary points exclude nothing", "[neighborhoods]")
+{
+  const auto points = random_points(200, 11);
+  const psx::Kd_tree_search<Kernel> search(points);
+  const Point query(0.1, -0.2, 0.3);
+  std::vector<psx::Neighbor> all;
+  for(std::size_t j = 0; j < points.size(); ++j)
+    all.push_back({std::uint32_t(j), CGAL::squared_distance(query, points[j])});
+  std::sort(all.begin(), all.end(), psx::closer);
+  std::vector<psx::Neighbor> found;
+  search.k_nearest(query, 10, found);
+  all.resize(10);
+  REQUIRE(indices_of(found) == indices_of(all));
+  search.within_radius(query, std::sqrt(all.back().squared_distance), found);
+  REQUIRE(indices_of(found) == indices_of(all));
+}
+
+TEST_CASE("combined and relaxed neighborhoods follow their definitions", "[neighborhoods]")
+{
+  const auto points = lattice_points(200, 5, 3);
+  const psx::Kd_tree_search<Kernel> search(points);
+  std::vector<psx::Neighbor> found;
+  for(std::size_t i = 0; i < points.size(); i += 3) {
+    INFO("point " << i);
+    const auto sorted = brute_force_sorted(points, i);
+
+    // (1.6): the k nearest, cut at the radius.
+    psx::find_neighbors(search, i, psx::Neighborhood::k_nearest_in_radius(8, 1.), found);
+    std::vector<std::uint32_t> expected;
+    for(std::size_t j = 0; j < 8 && j < sorted.size(); ++j)
+      if(sorted[j].squared_distance <= 1.)
+        expected.push_back(sorted[j].index);
+    REQUIRE(indices_of(found) == expected);
+
+    // (1.7): duplicates (distance 0 < eps_m) are dropped, ties at the k-th distance all kept.
+    for(double eps_r : {0., 0.3, 1.})
+      for(std::size_t k : {1u, 5u, 12u}) {
+        psx::find_neighbors(search, i, psx::Neighborhood::relaxed_k_nearest(k, eps_r, 1e-9), found);
+        REQUIRE(indices_of(found) == brute_force_relaxed_k(points, i, k, eps_r, 1e-9));
+        const auto nb_valid = std::count_if(sorted.begin(), sorted.end(),
+                                            [](const psx::Neighbor& n) { return n.squared_distance > 0.; });
+        REQUIRE(found.size() >= std::min<std::size_t>(k, std::size_t(nb_valid)));
+      }
+
+    // (1.8): the radius neighborhood without too-close points, relaxed past its farthest point.
+    psx::find_neighbors(search, i, psx::Neighborhood::relaxed_radius(1.2, 0.3, 1e-9), found);
+    double farthest = -1.;
+    for(const auto& n : sorted)
+      if(n.squared_distance <= 1.2 * 1.2)
+        farthest = std::max(farthest, std::sqrt(n.squared_distance));
+    expected.clear();
+    if(farthest >= 0.)
+      for(const auto& n : sorted)
+        if(std::sqrt(n.squared_distance) >= 1e-9 && std::sqrt(n.squared_distance) <= farthest + 0.3)
+          expected.push_back(n.index);
+    REQUIRE(indices_of(found) == expected);
+  }
+}
+
+TEST_CASE("relaxed k nearest keeps k neighbors when duplicates hide among the nearest", "[neighborhoods]")
+{
+  std::vector<Point> points(10, Point(0, 0, 0)); // ten copies of the origin
+  for(int x = 1; x <= 6; ++x)
+    points.emplace_back(x, 0, 0);
+  const psx::Kd_tree_search<Kernel> search(points);
+  std::vector<psx::Neighbor> found;
+  psx::find_neighbors(search, 0, psx::Neighborhood::relaxed_k_nearest(3, 0., 1e-9), found);
+  REQUIRE(indices_of(found) == std::vector<std::uint32_t>{10, 11, 12});
+  // The plain k nearest of a duplicate are its copies, at distance 0.
+  psx::find_neighbors(search, 0, psx::Neighborhood::k_nearest(3), found);
+  REQUIRE(found.back().squared_distance == 0.);
+}
+
+TEST_CASE("relaxation on a regular grid adds the whole ring of equidistant points", "[neighborhoods]")
+{
+  std::vector<Point> grid;
+  for(int x = -2; x <= 2; ++x)
+    for(int y = -2; y <= 2; ++y)
+      grid.emplace_back(0.1 * x, 0.1 * y, 0.);
+  const psx::Kd_tree_search<Kernel> search(grid);
+  std::vector<psx::Neighbor> found;
+  const std::size_t center = 12;
+  // k = 5 cuts the ring of the 4 diagonal neighbors; relaxing with a tiny eps_r takes all of it.
+  psx::find_neighbors(search, center, psx::Neighborhood::k_nearest(5), found);
+  REQUIRE(found.size() == 5);
+  psx::find_neighbors(search, center, psx::Neighborhood::relaxed_k_nearest(5, 1e-12), found);
+  REQUIRE(found.size() == 8);
+}
+
+TEST_CASE("batch neighborhoods equal single queries, sequential and parallel", "[neighborhoods]")
+{
+  const auto points = random_points(5000, 3);
+  const psx::Kd_tree_search<Kernel> search(points, 10, CGAL::Parallel_tag());
+  for(const auto& definition : {psx::Neighborhood::k_nearest(16), psx::Neighborhood::radius(0.15),
+                                psx::Neighborhood::relaxed_k_nearest(12)}) {
+    const auto sequential = psx::compute_neighborhoods<CGAL::Sequential_tag>(search, definition);
+    const auto parallel = psx::compute_neighborhoods<CGAL::Parallel_tag>(search, definition);
+    REQUIRE(sequential.size() == points.size());
+    REQUIRE(parallel.m_indices == sequential.m_indices);
+    REQUIRE(parallel.m_offsets == sequential.m_offsets);
+    std::vector<psx::Neighbor> single;
+    for(std::size_t i = 0; i < points.size(); i += 97) {
+      psx::find_neighbors(search, i, definition, single);
+      const auto range = sequential.neighbors(i);
+      REQUIRE(std::vector<std::uint32_t>(range.begin(), range.end()) == indices_of(single));
+    }
+  }
+}
+
+TEST_CASE("a callback returning false cancels the batch", "[neighborhoods]")
+{
+  const auto points = random_points(20000, 4);
+  const psx::Kd_tree_search<Kernel> search(points);
+  int calls = 0;
+  const auto result = psx::compute_neighborhoods<CGAL::Sequential_tag>(
+    search, psx::Neighborhood::k_nearest(8), [&](double) { return ++calls < 2; });
+  REQUIRE(result.empty());
+  REQUIRE(calls == 2);
+}
+
+TEST_CASE("mean spacing of a regular grid is its step", "[neighborhoods]")
+{
+  std::vector<Point> grid;
+  for(int x = 0; x < 10; ++x)
+    for(int y = 0; y < 10; ++y)
+      grid.emplace_back(0.25 * x, 0.25 * y, 0.);
+  const psx::Kd_tree_search<Kernel> search(grid);
+  REQUIRE(psx::compute_mean_spacing<CGAL::Sequential_tag>(search, 1) == Approx(0.25).epsilon(1e-12));
+  REQUIRE(psx::compute_mean_spacing<CGAL::Parallel_tag>(search, 1) == Approx(0.25).epsilon(1e-12));
+  REQUIRE(psx::compute_mean_spacing<CGAL::Sequential_tag>(psx::Kd_tree_search<Kernel>(std::vector<Point>{{1, 2, 3}})) == 0.);
+}
+
+TEST_CASE("bad input to the neighborhood layer throws, naming the parameter", "[neighborhoods][errors]")
+{
+  using Catch::Matchers::Contains;
+  REQUIRE_THROWS_WITH(psx::Kd_tree_search<Kernel>(std::vector<Point>{}), Contains("`points`"));
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  REQUIRE_THROWS_WITH(psx::Kd_tree_search<Kernel>(std::vector<Point>{{0, 0, 0}, {nan, 0, 0}}),
+                      Contains("`points`") && Contains("index 1"));
+  REQUIRE_THROWS_WITH(psx::Kd_tree_search<Kernel>(std::vector<Point>{{0, 0, 0}}, 0), Contains("`bucket_size`"));
+  REQUIRE_THROWS_WITH(psx::Neighborhood::k_nearest(0), Contains("`k`"));
+  REQUIRE_THROWS_WITH(psx::Neighborhood::radius(0.), Contains("`radius`"));
+  REQUIRE_THROWS_WITH(psx::Neighborhood::radius(-1.), Contains("`radius`"));
+  REQUIRE_THROWS_WITH(psx::Neighborhood::radius(nan), Contains("`radius`"));
+  REQUIRE_THROWS_WITH(psx::Neighborhood::relaxed_k_nearest(3, -1.), Contains("`epsilon_r`"));
+  REQUIRE_THROWS_WITH(psx::Neighborhood::relaxed_radius(1., 0., -1.), Contains("`epsilon_m`"));
+  const psx::Kd_tree_search<Kernel> one(std::vector<Point>{{0, 0, 0}});
+  REQUIRE_THROWS_WITH(psx::compute_mean_spacing<CGAL::Sequential_tag>(one, 0), Contains("`k`"));
+}
+
+TEST_CASE("a single point has empty neighborhoods", "[neighborhoods][degenerate]")
+{
+  const psx::Kd_tree_search<Kernel> search(std::vector<Point>{{1, 1, 1}});
+  std::vector<psx::Neighbor> found{{7, 1.}};
+  search.k_nearest(0, 5, found);
+  REQUIRE(found.empty());
+  psx::find_neighbors(search, 0, psx::Neighborhood::relaxed_k_nearest(5), found);
+  REQUIRE(found.empty());
+  const auto all = psx::compute_neighborhoods<CGAL::Sequential_tag>(search, psx::Neighborhood::k_nearest(4));
+  REQUIRE(all.size() == 1);
+  REQUIRE(all.neighbors(0).empty());
+}
