@@ -49,19 +49,23 @@ endif()
 # Where scripts/setup unpacked CGAL's sample data (data/meshes, data/points_3).
 set(PSX_DATA_DIR "${CMAKE_BINARY_DIR}/data" CACHE PATH "CGAL sample data folder")
 
-# Precompiled CGAL/Eigen headers, shared by every target of the project.
+# Precompiled CGAL/Eigen headers, built once by a host target and reused by every program of the
+# project (CGAL headers dominate the build time).
 add_library(psx_pch INTERFACE)
 target_link_libraries(psx_pch INTERFACE CGAL::Point_set_processing_ext)
 target_compile_definitions(psx_pch INTERFACE PSX_DATA_DIR="${PSX_DATA_DIR}")
-set(PSX_PCH_HEADERS
+add_executable(psx_pch_host cmake/pch_host.cpp)
+target_link_libraries(psx_pch_host PRIVATE psx_pch)
+target_precompile_headers(psx_pch_host PRIVATE
   <CGAL/Exact_predicates_inexact_constructions_kernel.h> <CGAL/Point_set_3.h>
-  <CGAL/Kd_tree.h> <CGAL/Orthogonal_k_neighbor_search.h> <CGAL/Search_traits_adapter.h>
-  <Eigen/Dense> <vector> <algorithm> <functional>)
+  <CGAL/Point_set_3/IO.h> <CGAL/Kd_tree.h> <CGAL/Orthogonal_k_neighbor_search.h>
+  <CGAL/Search_traits_adapter.h> <CGAL/Surface_mesh.h> <CGAL/pca_estimate_normals.h>
+  <CGAL/mst_orient_normals.h> <Eigen/Dense> <vector> <algorithm> <functional>)
 
 function(psx_add_executable name)
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE psx_pch)
-  target_precompile_headers(${name} PRIVATE ${PSX_PCH_HEADERS})
+  target_precompile_headers(${name} REUSE_FROM psx_pch_host)
 endfunction()
 
 if(PSX_BUILD_TESTS)

@@ -8,6 +8,7 @@
 // Formats by extension (PLY/OFF/XYZ); per-point results as named PLY properties; progress on
 // stderr; exit codes: 0 ok, 2 usage error, 3 unreadable or invalid input, 4 computation failed.
 #include <CGAL/Point_set_processing_ext/estimate_pca_normals.h>
+#include <CGAL/Point_set_processing_ext/mesh_vertex_normals.h>
 #include <CGAL/Point_set_processing_ext/shape_aware_neighborhoods.h>
 #include <CGAL/Point_set_processing_ext/synthetic_point_sets.h>
 #include <CGAL/Point_set_processing_ext/version.h>
@@ -15,7 +16,6 @@
 #include <CGAL/Point_set_3.h>
 #include <CGAL/Point_set_3/IO.h>
 #include <CGAL/Polygon_mesh_processing/IO/polygon_mesh_io.h>
-#include <CGAL/Polygon_mesh_processing/compute_normal.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/jet_estimate_normals.h>
 #include <CGAL/mst_orient_normals.h>
@@ -172,9 +172,18 @@ std::size_t estimate_normals(Point_set& points, const std::string& method, unsig
     throw Failure(usage_error, "--method must be pca or jet, got '" + method + "'");
   if(!orient)
     return 0;
+  // mst_orient_normals moves the points it cannot orient to the end of the range: remember the
+  // input order and restore it, so that every output keeps the input's order.
+  auto input_index = points.add_property_map<std::size_t>("psx_input_index", 0).first;
+  std::size_t i = 0;
+  for(auto it = points.begin(); it != points.end(); ++it)
+    input_index[*it] = i++;
   const auto unoriented = CGAL::mst_orient_normals(
     points, k, CGAL::parameters::point_map(points.point_map()).normal_map(points.normal_map()));
-  return std::size_t(std::distance(unoriented, points.end()));
+  const std::size_t nb_unoriented = std::size_t(std::distance(unoriented, points.end()));
+  std::sort(points.begin(), points.end(), [&](auto a, auto b) { return input_index[a] < input_index[b]; });
+  points.remove_property_map(input_index);
+  return nb_unoriented;
 }
 
 int run_normals(int argc, char** argv)
@@ -207,17 +216,10 @@ std::vector<Vector> mesh_vertex_normals(const std::string& path, std::size_t exp
     throw Failure(input_error, "psx: invalid input " + path + ": --normals mesh needs a mesh with faces");
   if(mesh.number_of_vertices() != expected)
     throw Failure(input_error, "psx: invalid input " + path + ": mesh and point counts differ");
-  std::vector<Vector> normals;
-  for(auto v : mesh.vertices()) {
-    Vector sum(0, 0, 0);
-    for(auto f : CGAL::faces_around_target(mesh.halfedge(v), mesh))
-      if(f != mesh.null_face())
-        sum = sum + CGAL::Polygon_mesh_processing::compute_face_normal(f, mesh);
-    if(sum == CGAL::NULL_VECTOR)
-      throw Failure(input_error, "psx: invalid input " + path + ": isolated or degenerate vertex " +
-                                   std::to_string(normals.size()));
-    normals.push_back(sum);
-  }
+  const std::vector<Vector> normals = psx::compute_mean_face_normals_at_vertices(mesh);
+  for(std::size_t i = 0; i < normals.size(); ++i)
+    if(normals[i] == CGAL::NULL_VECTOR)
+      throw Failure(input_error, "psx: invalid input " + path + ": isolated or degenerate vertex " + std::to_string(i));
   return normals;
 }
 

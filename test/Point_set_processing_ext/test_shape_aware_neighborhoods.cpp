@@ -1,10 +1,10 @@
 // Shape-aware neighborhoods (thesis §1.3-1.4): sigmoid, weights, covariance, measures, selection.
+#include <CGAL/Point_set_processing_ext/mesh_vertex_normals.h>
 #include <CGAL/Point_set_processing_ext/shape_aware_neighborhoods.h>
 #include <CGAL/Point_set_processing_ext/synthetic_point_sets.h>
 
 #include <CGAL/Point_set_3.h>
 #include <CGAL/Polygon_mesh_processing/IO/polygon_mesh_io.h>
-#include <CGAL/Polygon_mesh_processing/compute_normal.h>
 #include <CGAL/Surface_mesh.h>
 
 #include <Eigen/Dense>
@@ -246,16 +246,8 @@ TEST_CASE("fandisk reproduces thesis Table B.2 within 1 %", "[shape_aware][thesi
   CGAL::Surface_mesh<Point> mesh;
   REQUIRE(CGAL::IO::read_polygon_mesh(path, mesh));
   REQUIRE(mesh.number_of_vertices() == 6475);
-  std::vector<Point> points;
-  std::vector<Vector> normals;
-  for(auto v : mesh.vertices()) {
-    Vector sum(0, 0, 0);
-    for(auto f : CGAL::faces_around_target(mesh.halfedge(v), mesh))
-      if(f != mesh.null_face())
-        sum = sum + CGAL::Polygon_mesh_processing::compute_face_normal(f, mesh);
-    points.push_back(mesh.point(v));
-    normals.push_back(sum);
-  }
+  const std::vector<Vector> normals = psx::compute_mean_face_normals_at_vertices(mesh);
+  const std::vector<Point> points(mesh.points().begin(), mesh.points().end());
   const psx::Kd_tree_search<Kernel> search(points);
   struct Row { double a, b, e_dim_avg, e_dim_sd, e_lambda_avg, e_lambda_sd; };
   // Averages and standard deviations of Table B.2.

@@ -96,8 +96,10 @@ public:
     m_order.resize(n);
     std::iota(m_order.begin(), m_order.end(), std::uint32_t(0));
     using Sort_traits = CGAL::Spatial_sort_traits_adapter_3<GeomTraits, Point_map>;
-    // Hilbert_sort_3 directly: CGAL::hilbert_sort() would first shuffle the input.
-    CGAL::Hilbert_sort_3<Sort_traits, CGAL::Hilbert_sort_median_policy, ConcurrencyTag>(
+    // Hilbert_sort_3 directly: CGAL::hilbert_sort() would first shuffle the input. The middle
+    // policy (split cells at their center) is a third faster than the median one here, and
+    // locality, not balance, is what the order is for.
+    CGAL::Hilbert_sort_3<Sort_traits, CGAL::Hilbert_sort_middle_policy, ConcurrencyTag>(
       Sort_traits(CGAL::make_property_map(std::as_const(points))))(m_order.begin(), m_order.end());
     m_sorted_points.resize(n);
     m_position.resize(n);
@@ -180,10 +182,11 @@ private:
     const std::size_t asked = (std::min)(n, k + 1 + (excluded == no_exclusion ? 0 : 1));
     K_search search(*m_tree, query, unsigned(asked), 0., true,
                     Distance(m_tree->traits().point_property_map()));
+    // CGAL's transformed distance is the squared distance summed in the same order as ours.
     for(auto it = search.begin(); it != search.end(); ++it)
       if(it->first != excluded)
-        out.push_back(Neighbor{m_order[it->first], squared_distance(query, it->first)});
-    std::sort(out.begin(), out.end(), closer);
+        out.push_back(Neighbor{m_order[it->first], it->second});
+    sort_nearly_sorted(out); // already by distance: only ties move
     if(out.size() > k && out[k].squared_distance == out[k - 1].squared_distance) {
       // Exact tie at the boundary: the tree chose arbitrarily among the tied points; collect
       // all of them, and the sort keeps the smallest indices.
@@ -215,6 +218,18 @@ private:
     std::sort(out.begin(), out.end(), closer);
   }
 
+  // Insertion sort by closer(): linear on the distance-sorted lists the tree returns.
+  static void sort_nearly_sorted(std::vector<Neighbor>& list)
+  {
+    for(std::size_t j = 1; j < list.size(); ++j) {
+      const Neighbor moving = list[j];
+      std::size_t k = j;
+      for(; k > 0 && closer(moving, list[k - 1]); --k)
+        list[k] = list[k - 1];
+      list[k] = moving;
+    }
+  }
+
   // Per-thread buffer of the radius query: no allocation per query once warm.
   static std::vector<std::uint32_t>& scratch()
   {
@@ -227,6 +242,28 @@ private:
   std::vector<std::uint32_t> m_position;  // input index -> Hilbert position
   std::unique_ptr<Tree> m_tree;
 };
+
+/// \ingroup PkgPointSetProcessingExtNeighborhoods
+/// Builds a `Kd_tree_search` over the points of a range (copied through `point_map`), e.g. a
+/// `CGAL::Point_set_3`: indices of the search are positions in the range.
+///
+/// \param points the range; not modified
+/// \param np `point_map` (default: `points.point_map()` for `Point_set_3`, else identity),
+///        `geom_traits`. With `CGAL::Parallel_tag` the search is built on TBB threads.
+/// \throws std::invalid_argument as the constructor of `Kd_tree_search`.
+template <typename ConcurrencyTag, typename PointRange,
+          typename NamedParameters = parameters::Default_named_parameters>
+auto make_kd_tree_search(const PointRange& points, const NamedParameters& np = parameters::default_values())
+{
+  using NP_helper = CGAL::Point_set_processing_3_np_helper<PointRange, NamedParameters>;
+  using Kernel = typename NP_helper::Geom_traits;
+  const auto point_map = NP_helper::get_const_point_map(points, np);
+  std::vector<typename Kernel::Point_3> positions;
+  positions.reserve(points.size());
+  for(const auto& item : points)
+    positions.push_back(get(point_map, item));
+  return Kd_tree_search<Kernel>(std::move(positions), internal::defaults::bucket_size, ConcurrencyTag());
+}
 
 } // namespace Point_set_processing_ext
 } // namespace CGAL

@@ -92,37 +92,19 @@ bool estimate_pca_normals(PointRange& points, unsigned int k,
   static_assert(NP_helper::has_normal_map(), "estimate_pca_normals requires a normal_map");
   using Kernel = typename NP_helper::Geom_traits;
   internal::require(k >= 2, "k", ">= 2", k);
-  const auto point_map = NP_helper::get_const_point_map(points, np);
   auto normal_map = NP_helper::get_normal_map(points, np);
   const std::function<bool(double)> callback =
     internal::parameter_or(np, CGAL::internal_np::callback, std::function<bool(double)>());
 
-  std::vector<typename Kernel::Point_3> positions;
-  positions.reserve(points.size());
-  for(const auto& item : points)
-    positions.push_back(get(point_map, item));
-  const Kd_tree_search<Kernel> search(std::move(positions), internal::defaults::bucket_size,
-                                      ConcurrencyTag());
-
-  const std::size_t n = search.size();
-  std::vector<std::array<double, 3>> normals(n);
-  const auto& order = search.spatial_order();
-  const bool complete = internal::for_each_chunk<ConcurrencyTag>(
-    n,
-    [&](std::size_t begin, std::size_t end) {
-      std::vector<Neighbor> neighbors;
-      for(std::size_t s = begin; s < end; ++s) {
-        const std::size_t i = order[s];
-        search.k_nearest(i, k, neighbors);
-        const auto& pi = search.point(i);
-        normals[i] = internal::pca_normal(neighbors.size() + 1, [&](std::size_t j) -> std::array<double, 3> {
-          if(j == 0)
-            return {0., 0., 0.};
-          const auto& pj = search.point(neighbors[j - 1].index);
-          return {CGAL::to_double(pj.x() - pi.x()), CGAL::to_double(pj.y() - pi.y()),
-                  CGAL::to_double(pj.z() - pi.z())};
-        });
-      }
+  const auto search = make_kd_tree_search<ConcurrencyTag>(points, np);
+  std::vector<std::array<double, 3>> normals(search.size());
+  const bool complete = for_each_neighborhood<ConcurrencyTag>(
+    search, Neighborhood::k_nearest(k),
+    [&](std::size_t i, const std::vector<Neighbor>& neighbors) {
+      // The point itself (offset 0) and its k nearest neighbors, as CGAL's estimator.
+      normals[i] = internal::pca_normal(neighbors.size() + 1, [&](std::size_t j) -> std::array<double, 3> {
+        return j == 0 ? std::array<double, 3>{0., 0., 0.} : internal::offset(search, i, neighbors[j - 1].index);
+      });
     },
     callback);
   if(!complete)

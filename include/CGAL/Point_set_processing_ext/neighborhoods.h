@@ -11,11 +11,21 @@
 #include <CGAL/Point_set_processing_ext/internal/validation.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstdlib>
+#include <new>
 #include <cstdint>
 #include <functional>
 #include <limits>
+#include <memory>
+#include <type_traits>
+#include <utility>
 #include <vector>
+
+#ifdef __linux__
+#include <sys/mman.h>
+#endif
 
 namespace CGAL {
 namespace Point_set_processing_ext {
@@ -239,8 +249,111 @@ void find_neighbors(const NeighborSearch& search, std::size_t i, const Neighborh
 }
 
 /// \ingroup PkgPointSetProcessingExtNeighborhoods
+/// Calls `body(i, neighbors)` for every point `i` with its neighbors under `definition`, in the
+/// back end's `spatial_order()`: the loop every per-point algorithm of the package runs.
+///
+/// With `CGAL::Parallel_tag` blocks of points run on TBB threads, so `body` may only write to
+/// per-point outputs. `callback(fraction)` reports progress after each block; returning false
+/// stops the loop (blocks already running finish). Returns false if cancelled.
+template <typename ConcurrencyTag, typename NeighborSearch, typename Body>
+bool for_each_neighborhood(const NeighborSearch& search, const Neighborhood& definition, Body&& body,
+                           const std::function<bool(double)>& callback = {})
+{
+  const auto& order = search.spatial_order();
+  return internal::for_each_chunk<ConcurrencyTag>(
+    search.size(),
+    [&](std::size_t begin, std::size_t end) {
+      std::vector<Neighbor> neighbors;
+      for(std::size_t s = begin; s < end; ++s) {
+        find_neighbors(search, order[s], definition, neighbors);
+        body(std::size_t(order[s]), static_cast<const std::vector<Neighbor>&>(neighbors));
+      }
+    },
+    callback);
+}
+
+/// \cond SKIP_IN_MANUAL
+namespace internal {
+// p_j - p_i in double precision: the local coordinates every per-point kernel works in.
+template <typename NeighborSearch>
+std::array<double, 3> offset(const NeighborSearch& search, std::size_t i, std::size_t j)
+{
+  const auto& pi = search.point(i);
+  const auto& pj = search.point(j);
+  return {CGAL::to_double(pj.x()) - CGAL::to_double(pi.x()), CGAL::to_double(pj.y()) - CGAL::to_double(pi.y()),
+          CGAL::to_double(pj.z()) - CGAL::to_double(pi.z())};
+}
+} // namespace internal
+/// \endcond
+
+/// \cond SKIP_IN_MANUAL
+namespace internal {
+// The allocator of the flat neighbor arrays (hundreds of megabytes for 10^6 points):
+// - resize() leaves new elements uninitialized: they are written right after, and zero-filling
+//   first, in one thread, costs a quarter of an all-points query pass;
+// - on Linux, large blocks are 2 MiB aligned and marked MADV_HUGEPAGE: first-touch page faults
+//   of 4 KiB pages cost as much again as the queries on virtual machines (measured: 1.2 s for
+//   192 MB), huge pages cut their number 512-fold. Elsewhere plain new/delete.
+template <typename T>
+struct Uninitialized_allocator : std::allocator<T>
+{
+  using value_type = T;
+  template <typename U>
+  struct rebind
+  {
+    using other = Uninitialized_allocator<U>;
+  };
+  Uninitialized_allocator() = default;
+  template <typename U>
+  Uninitialized_allocator(const Uninitialized_allocator<U>&) noexcept
+  {}
+  static constexpr std::size_t huge_page = std::size_t(1) << 21;
+  T* allocate(std::size_t n)
+  {
+#if defined(__linux__) && defined(MADV_HUGEPAGE)
+    const std::size_t bytes = n * sizeof(T);
+    if(bytes >= 16 * huge_page) {
+      void* p = std::aligned_alloc(huge_page, (bytes + huge_page - 1) / huge_page * huge_page);
+      if(p == nullptr)
+        throw std::bad_alloc();
+      madvise(p, bytes, MADV_HUGEPAGE); // a hint: failure only costs speed
+      return static_cast<T*>(p);
+    }
+#endif
+    return std::allocator<T>::allocate(n);
+  }
+  void deallocate(T* p, std::size_t n) noexcept
+  {
+#if defined(__linux__) && defined(MADV_HUGEPAGE)
+    if(n * sizeof(T) >= 16 * huge_page) {
+      std::free(p);
+      return;
+    }
+#endif
+    std::allocator<T>::deallocate(p, n);
+  }
+  template <typename U>
+  void construct(U* p) noexcept(std::is_nothrow_default_constructible<U>::value)
+  {
+    ::new(static_cast<void*>(p)) U;
+  }
+  template <typename U, typename... Args>
+  void construct(U* p, Args&&... args)
+  {
+    ::new(static_cast<void*>(p)) U(std::forward<Args>(args)...);
+  }
+};
+template <typename T>
+using Uninitialized_vector = std::vector<T, Uninitialized_allocator<T>>;
+} // namespace internal
+/// \endcond
+
+/// \ingroup PkgPointSetProcessingExtNeighborhoods
 /// The neighborhoods of all points, stored flat (compressed rows): for algorithms that reuse them
-/// across iterations. `neighbors(i)` is the list of point `i`, sorted by `closer()`.
+/// across iterations. `neighbors(i)` is the list of point `i` (input index), sorted by `closer()`.
+///
+/// Rows are laid out in the back end's `spatial_order()`, the order they are computed in, so
+/// that writing them is sequential; loops that visit points in `order()` read them sequentially.
 class Neighborhoods
 {
 public:
@@ -260,21 +373,27 @@ public:
 
   Neighborhoods() = default;
 
-  std::size_t size() const { return m_offsets.empty() ? 0 : m_offsets.size() - 1; } ///< number of points
+  std::size_t size() const { return m_row_of.size(); } ///< number of points
   bool empty() const { return size() == 0; } ///< true for a default-built or cancelled result
   std::size_t total_size() const { return m_indices.size(); } ///< sum of all list sizes
 
-  /// The neighbors of point `i`.
+  /// The neighbors of point `i` (input index).
   Range neighbors(std::size_t i) const
   {
-    const std::size_t b = m_offsets[i];
-    return Range{m_indices.data() + b, m_squared_distances.data() + b, m_offsets[i + 1] - b};
+    const std::size_t row = m_row_of[i];
+    const std::size_t b = m_offsets[row];
+    return Range{m_indices.data() + b, m_squared_distances.data() + b, m_offsets[row + 1] - b};
   }
 
+  /// Input indices in row order: visiting points in this order reads the lists sequentially.
+  const std::vector<std::uint32_t>& order() const { return m_order; }
+
   /// \cond SKIP_IN_MANUAL
-  std::vector<std::size_t> m_offsets;
-  std::vector<std::uint32_t> m_indices;
-  std::vector<double> m_squared_distances;
+  std::vector<std::uint32_t> m_order;      // row -> input index
+  std::vector<std::uint32_t> m_row_of;     // input index -> row
+  std::vector<std::size_t> m_offsets;      // row -> first entry, size() + 1 entries
+  internal::Uninitialized_vector<std::uint32_t> m_indices;
+  internal::Uninitialized_vector<double> m_squared_distances;
   /// \endcond
 };
 
@@ -293,27 +412,30 @@ Neighborhoods compute_neighborhoods(const NeighborSearch& search, const Neighbor
                                     const std::function<bool(double)>& callback = {})
 {
   const std::size_t n = search.size();
-  const auto& order = search.spatial_order();
   Neighborhoods result;
+  result.m_order.assign(search.spatial_order().begin(), search.spatial_order().end());
+  result.m_row_of.resize(n);
+  for(std::size_t row = 0; row < n; ++row)
+    result.m_row_of[result.m_order[row]] = std::uint32_t(row);
+  const auto& order = result.m_order;
   result.m_offsets.assign(n + 1, 0);
 
   if(definition.has_fixed_size()) {
     // Every list has min(k, n - 1) entries: write in place, no second pass.
     const std::size_t k = (std::min)(definition.k(), n - 1);
-    for(std::size_t i = 0; i <= n; ++i)
-      result.m_offsets[i] = i * k;
+    for(std::size_t row = 0; row <= n; ++row)
+      result.m_offsets[row] = row * k;
     result.m_indices.resize(n * k);
     result.m_squared_distances.resize(n * k);
     const bool complete = internal::for_each_chunk<ConcurrencyTag>(
       n,
       [&](std::size_t begin, std::size_t end) {
         std::vector<Neighbor> neighbors;
-        for(std::size_t s = begin; s < end; ++s) {
-          const std::size_t i = order[s];
-          find_neighbors(search, i, definition, neighbors);
+        for(std::size_t row = begin; row < end; ++row) {
+          find_neighbors(search, order[row], definition, neighbors);
           for(std::size_t j = 0; j < k; ++j) {
-            result.m_indices[i * k + j] = neighbors[j].index;
-            result.m_squared_distances[i * k + j] = neighbors[j].squared_distance;
+            result.m_indices[row * k + j] = neighbors[j].index;
+            result.m_squared_distances[row * k + j] = neighbors[j].squared_distance;
           }
         }
       },
@@ -329,30 +451,28 @@ Neighborhoods compute_neighborhoods(const NeighborSearch& search, const Neighbor
     [&](std::size_t begin, std::size_t end) {
       std::vector<Neighbor> neighbors;
       std::vector<Neighbor>& block = block_lists[begin / chunk];
-      for(std::size_t s = begin; s < end; ++s) {
-        find_neighbors(search, order[s], definition, neighbors);
-        result.m_offsets[order[s] + 1] = neighbors.size();
+      for(std::size_t row = begin; row < end; ++row) {
+        find_neighbors(search, order[row], definition, neighbors);
+        result.m_offsets[row + 1] = neighbors.size();
         block.insert(block.end(), neighbors.begin(), neighbors.end());
       }
     },
     callback, chunk);
   if(!complete)
     return Neighborhoods();
-  for(std::size_t i = 0; i < n; ++i)
-    result.m_offsets[i + 1] += result.m_offsets[i];
+  for(std::size_t row = 0; row < n; ++row)
+    result.m_offsets[row + 1] += result.m_offsets[row];
   result.m_indices.resize(result.m_offsets[n]);
   result.m_squared_distances.resize(result.m_offsets[n]);
   internal::for_each_chunk<ConcurrencyTag>(
     n,
     [&](std::size_t begin, std::size_t end) {
       const std::vector<Neighbor>& block = block_lists[begin / chunk];
-      std::size_t read = 0;
-      for(std::size_t s = begin; s < end; ++s) {
-        const std::size_t i = order[s];
-        for(std::size_t w = result.m_offsets[i]; w < result.m_offsets[i + 1]; ++w, ++read) {
-          result.m_indices[w] = block[read].index;
-          result.m_squared_distances[w] = block[read].squared_distance;
-        }
+      std::size_t w = result.m_offsets[begin];
+      for(const Neighbor& nb : block) {
+        result.m_indices[w] = nb.index;
+        result.m_squared_distances[w] = nb.squared_distance;
+        ++w;
       }
     },
     {}, chunk);
@@ -374,16 +494,13 @@ double compute_mean_spacing(const NeighborSearch& search, std::size_t k = 1)
   if(n < 2)
     return 0.;
   std::vector<double> per_point(n, 0.);
-  internal::for_each_chunk<ConcurrencyTag>(n, [&](std::size_t begin, std::size_t end) {
-    std::vector<Neighbor> neighbors;
-    for(std::size_t i = begin; i < end; ++i) {
-      search.k_nearest(i, k, neighbors);
-      double sum = 0.;
-      for(const Neighbor& nb : neighbors)
-        sum += std::sqrt(nb.squared_distance);
-      per_point[i] = sum / double(neighbors.size());
-    }
-  });
+  for_each_neighborhood<ConcurrencyTag>(search, Neighborhood::k_nearest(k),
+                                        [&](std::size_t i, const std::vector<Neighbor>& neighbors) {
+                                          double sum = 0.;
+                                          for(const Neighbor& nb : neighbors)
+                                            sum += std::sqrt(nb.squared_distance);
+                                          per_point[i] = sum / double(neighbors.size());
+                                        });
   double total = 0.;
   for(double d : per_point)
     total += d;

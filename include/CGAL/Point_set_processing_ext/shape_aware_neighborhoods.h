@@ -379,35 +379,22 @@ select_shape_aware_neighborhood_sizes(const NeighborSearch& search,
   result.k_lambda.assign(n, 0);
   result.e_dim.assign(n, std::numeric_limits<double>::quiet_NaN());
   result.e_lambda.assign(n, std::numeric_limits<double>::quiet_NaN());
-  const auto& order = search.spatial_order();
-
-  const bool complete = internal::for_each_chunk<ConcurrencyTag>(
-    n,
-    [&](std::size_t begin, std::size_t end) {
-      std::vector<Neighbor> neighbors;
-      for(std::size_t s = begin; s < end; ++s) {
-        const std::size_t i = order[s];
-        search.k_nearest(i, params.k_max, neighbors);
-        const auto& pi = search.point(i);
-        const auto& ni = unit_normals[i];
-        const internal::Size_choice choice = internal::choose_neighborhood_size(
-          neighbors.size(),
-          [&](std::size_t j) -> std::array<double, 3> {
-            const auto& pj = search.point(neighbors[j].index);
-            return {CGAL::to_double(pj.x() - pi.x()), CGAL::to_double(pj.y() - pi.y()),
-                    CGAL::to_double(pj.z() - pi.z())};
-          },
-          [&](std::size_t j) {
-            const auto& nj = unit_normals[neighbors[j].index];
-            const double dot = std::clamp(ni[0] * nj[0] + ni[1] * nj[1] + ni[2] * nj[2], -1., 1.);
-            return internal::cosine_sigmoid_unchecked((dot + 1.) / 2., params.a, params.b); // (1.13)
-          },
-          params.k_min, params.k_max);
-        result.k_dim[i] = choice.k_dim;
-        result.k_lambda[i] = choice.k_lambda;
-        result.e_dim[i] = choice.e_dim;
-        result.e_lambda[i] = choice.e_lambda;
-      }
+  const bool complete = for_each_neighborhood<ConcurrencyTag>(
+    search, Neighborhood::k_nearest(params.k_max),
+    [&](std::size_t i, const std::vector<Neighbor>& neighbors) {
+      const auto& ni = unit_normals[i];
+      const internal::Size_choice choice = internal::choose_neighborhood_size(
+        neighbors.size(), [&](std::size_t j) { return internal::offset(search, i, neighbors[j].index); },
+        [&](std::size_t j) {
+          const auto& nj = unit_normals[neighbors[j].index];
+          const double dot = std::clamp(ni[0] * nj[0] + ni[1] * nj[1] + ni[2] * nj[2], -1., 1.);
+          return internal::cosine_sigmoid_unchecked((dot + 1.) / 2., params.a, params.b); // (1.13)
+        },
+        params.k_min, params.k_max);
+      result.k_dim[i] = choice.k_dim;
+      result.k_lambda[i] = choice.k_lambda;
+      result.e_dim[i] = choice.e_dim;
+      result.e_lambda[i] = choice.e_lambda;
     },
     params.callback);
   if(!complete)
@@ -469,19 +456,12 @@ select_shape_aware_neighborhood_sizes(const PointRange& points,
   using Kernel = typename NP_helper::Geom_traits;
   using Vector_3 = typename Kernel::Vector_3;
   internal::shape_aware_params(np); // reject bad parameters before the tree is built
-  const auto point_map = NP_helper::get_const_point_map(points, np);
   const auto normal_map = NP_helper::get_normal_map(points, np);
-
-  std::vector<typename Kernel::Point_3> positions;
   std::vector<Vector_3> normals;
-  positions.reserve(points.size());
   normals.reserve(points.size());
-  for(const auto& item : points) {
-    positions.push_back(get(point_map, item));
+  for(const auto& item : points)
     normals.push_back(get(normal_map, item));
-  }
-  const Kd_tree_search<Kernel> search(std::move(positions), internal::defaults::bucket_size,
-                                      ConcurrencyTag());
+  const auto search = make_kd_tree_search<ConcurrencyTag>(points, np);
   return select_shape_aware_neighborhood_sizes<ConcurrencyTag>(search, normals, np);
 }
 
