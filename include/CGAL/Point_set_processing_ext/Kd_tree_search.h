@@ -50,8 +50,10 @@ constexpr unsigned int bucket_size = 10;
 /// `compute_neighborhoods()`.
 ///
 /// Build once, query many times. At construction the points are copied into Hilbert order
-/// (`CGAL::hilbert_sort`) and CGAL's `Kd_tree` (sliding-midpoint splitter, points cached in the
-/// leaves) is built over their positions in that order, through `Search_traits_adapter`.
+/// (`CGAL::Hilbert_sort_3`) and CGAL's `Kd_tree` (sliding-midpoint splitter) is built over their
+/// positions in that order, through `Search_traits_adapter`. The tree does not cache coordinates
+/// in its leaves: with Hilbert-ordered points a leaf's points are already close in memory, and
+/// the cache doubled the build time without making queries measurably faster.
 /// Memory order matters more than the tree: neighbors of neighbors sit in the same cache lines,
 /// and `spatial_order()` lets batch queries visit points the same way.
 ///
@@ -71,7 +73,7 @@ public:
   using Base_traits = CGAL::Search_traits_3<GeomTraits>;
   using Traits = CGAL::Search_traits_adapter<std::uint32_t, Point_map, Base_traits>;
   using Splitter = CGAL::Sliding_midpoint<Traits>;
-  using Tree = CGAL::Kd_tree<Traits, Splitter, CGAL::Tag_true, CGAL::Tag_true>;
+  using Tree = CGAL::Kd_tree<Traits, Splitter, CGAL::Tag_true, CGAL::Tag_false>;
   using Distance = CGAL::Distance_adapter<std::uint32_t, Point_map, CGAL::Euclidean_distance<Base_traits>>;
   using K_search = CGAL::Orthogonal_k_neighbor_search<Traits, Distance, Splitter, Tree>;
   using Sphere = CGAL::Fuzzy_sphere<Traits>;
@@ -202,8 +204,8 @@ private:
     out.clear();
     // The tree tests a slightly larger ball; the exact closed-ball test on squared distances is
     // done here, so that every query agrees on points at distance exactly the radius.
-    // (CGAL tests leaf points with a strict `<` when points are cached, so a radius of 0 would find
-    // nothing: 1e-150 keeps the squared radius a positive normal number.)
+    // (With cached points CGAL tests leaf points with a strict `<`: the margin keeps either tree
+    // type right, and 1e-150 keeps the squared radius of a zero radius positive.)
     const double search_radius = std::sqrt(squared_radius) * (1. + 1e-12) + 1e-150;
     std::vector<std::uint32_t>& found = scratch();
     found.clear();
