@@ -5,6 +5,8 @@
 
 #include <cmath>
 #include <map>
+#include <set>
+#include <tuple>
 
 namespace psx = CGAL::Point_set_processing_ext;
 using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;

@@ -20,7 +20,6 @@
 #include <CGAL/Hilbert_sort_3.h>
 #include <CGAL/Hilbert_policy_tags.h>
 #include <CGAL/property_map.h>
-#include <CGAL/Point_set_processing_3/internal/Neighbor_query.h>
 #include <CGAL/boost/graph/named_params_helper.h>
 
 #include <cstdint>

@@ -18,10 +18,8 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
-#include <map>
 #include <random>
 #include <set>
-#include <tuple>
 #include <vector>
 
 namespace CGAL {
