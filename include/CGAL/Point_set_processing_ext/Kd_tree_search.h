@@ -190,8 +190,13 @@ private:
     sort_nearly_sorted(out); // already by distance: only ties move
     if(out.size() > k && out[k].squared_distance == out[k - 1].squared_distance) {
       // Exact tie at the boundary: the tree chose arbitrarily among the tied points; collect
-      // all of them, and the sort keeps the smallest indices.
-      within_radius_impl(query, excluded, out[k - 1].squared_distance, out);
+      // all of them, and the sort keeps the smallest indices. Both distances are summed the
+      // same way, so the ball holds at least k points; the check guards against a compiler
+      // that contracts one of the two sums differently.
+      thread_local std::vector<Neighbor> tied;
+      within_radius_impl(query, excluded, out[k - 1].squared_distance, tied);
+      if(tied.size() >= k)
+        out.swap(tied);
     }
     out.resize((std::min)(out.size(), k));
   }
