@@ -22,6 +22,8 @@
 #include <CGAL/property_map.h>
 #include <CGAL/boost/graph/named_params_helper.h>
 
+#include <boost/iterator/counting_iterator.hpp>
+
 #include <cstdint>
 #include <iterator>
 #include <limits>
@@ -82,7 +84,7 @@ public:
   /// empty, holds more than 2^32 - 1 points or a non-finite coordinate, or `bucket_size == 0`.
   /// With `CGAL::Parallel_tag` the sort and the tree are built on TBB threads.
   template <typename ConcurrencyTag = CGAL::Sequential_tag>
-  explicit Kd_tree_search(std::vector<Point_3> points,
+  explicit Kd_tree_search(const std::vector<Point_3>& points,
                           unsigned int bucket_size = internal::defaults::bucket_size,
                           ConcurrencyTag = ConcurrencyTag())
   {
@@ -109,9 +111,9 @@ public:
       m_position[m_order[s]] = std::uint32_t(s);
     }
 
-    std::vector<std::uint32_t> keys(n);
-    std::iota(keys.begin(), keys.end(), std::uint32_t(0));
-    m_tree = std::make_unique<Tree>(keys.begin(), keys.end(), Splitter(bucket_size),
+    // The tree's keys are the Hilbert positions 0..n-1.
+    m_tree = std::make_unique<Tree>(boost::counting_iterator<std::uint32_t>(0),
+                                    boost::counting_iterator<std::uint32_t>(std::uint32_t(n)), Splitter(bucket_size),
                                     Traits(CGAL::make_property_map(std::as_const(m_sorted_points))));
     m_tree->template build<ConcurrencyTag>();
   }

@@ -43,9 +43,13 @@ inline std::array<double, 3> symmetric_eigenvalues(const Symmetric_3x3& m)
                      m.xz * (m.xy * m.yz - b * m.xz);
   const double r = std::clamp(det / (2. * p * p * p), -1., 1.);
   const double phi = std::acos(r) / 3.;
-  constexpr double two_thirds_pi = 2.0943951023931954923; // 2π/3
-  const double l1 = q + 2. * p * std::cos(phi);
-  const double l3 = q + 2. * p * std::cos(phi + two_thirds_pi);
+  // cos(φ + 2π/3) = -cos φ / 2 - (√3/2) sin φ, with sin φ >= 0 since φ ∈ [0, π/3]: one cosine
+  // less per solve (the selection does 15 solves per point).
+  const double cos_phi = std::cos(phi);
+  const double sin_phi = std::sqrt((std::max)(0., 1. - cos_phi * cos_phi));
+  constexpr double half_sqrt3 = 0.86602540378443864676; // √3/2
+  const double l1 = q + 2. * p * cos_phi;
+  const double l3 = q + 2. * p * (-0.5 * cos_phi - half_sqrt3 * sin_phi);
   const double l2 = 3. * q - l1 - l3; // the trace is the sum of the eigenvalues
   std::array<double, 3> d{l1, l2, l3};
   std::sort(d.begin(), d.end(), [](double x, double y) { return x > y; });
