@@ -270,7 +270,7 @@ auto make_kd_tree_search(const PointRange& points, const NamedParameters& np = p
   positions.reserve(points.size());
   for(const auto& item : points)
     positions.push_back(get(point_map, item));
-  return Kd_tree_search<Kernel>(std::move(positions), internal::defaults::bucket_size, ConcurrencyTag());
+  return Kd_tree_search<Kernel>(positions, internal::defaults::bucket_size, ConcurrencyTag());
 }
 
 } // namespace Point_set_processing_ext

@@ -427,16 +427,13 @@ Neighborhoods compute_neighborhoods(const NeighborSearch& search, const Neighbor
       result.m_offsets[row] = row * k;
     result.m_indices.resize(n * k);
     result.m_squared_distances.resize(n * k);
-    const bool complete = internal::for_each_chunk<ConcurrencyTag>(
-      n,
-      [&](std::size_t begin, std::size_t end) {
-        std::vector<Neighbor> neighbors;
-        for(std::size_t row = begin; row < end; ++row) {
-          find_neighbors(search, order[row], definition, neighbors);
-          for(std::size_t j = 0; j < k; ++j) {
-            result.m_indices[row * k + j] = neighbors[j].index;
-            result.m_squared_distances[row * k + j] = neighbors[j].squared_distance;
-          }
+    const bool complete = for_each_neighborhood<ConcurrencyTag>(
+      search, definition,
+      [&](std::size_t i, const std::vector<Neighbor>& neighbors) {
+        const std::size_t row = result.m_row_of[i];
+        for(std::size_t j = 0; j < k; ++j) {
+          result.m_indices[row * k + j] = neighbors[j].index;
+          result.m_squared_distances[row * k + j] = neighbors[j].squared_distance;
         }
       },
       callback);

@@ -60,6 +60,12 @@ inline double cosine_sigmoid_unchecked(double x, double a, double b)
   return 0.5 - 0.5 * std::cos(c * (x - a));
 }
 
+// The weight (1.13) from the dot product of two unit normals, clamped against rounding.
+inline double shape_aware_weight_of_dot(double dot, double a, double b)
+{
+  return cosine_sigmoid_unchecked((std::clamp(dot, -1., 1.) + 1.) / 2., a, b); // (1.13)
+}
+
 } // namespace internal
 /// \endcond
 
@@ -86,8 +92,7 @@ template <typename Vector_3>
 double shape_aware_weight(const Vector_3& n_i, const Vector_3& n_j, double a, double b)
 {
   internal::check_sigmoid(a, b);
-  const double dot = std::clamp(CGAL::to_double(n_i * n_j), -1., 1.);
-  return internal::cosine_sigmoid_unchecked((dot + 1.) / 2., a, b); // (1.13)
+  return internal::shape_aware_weight_of_dot(CGAL::to_double(n_i * n_j), a, b);
 }
 
 /// \ingroup PkgPointSetProcessingExtShapeAware
@@ -387,8 +392,7 @@ select_shape_aware_neighborhood_sizes(const NeighborSearch& search,
         neighbors.size(), [&](std::size_t j) { return internal::offset(search, i, neighbors[j].index); },
         [&](std::size_t j) {
           const auto& nj = unit_normals[neighbors[j].index];
-          const double dot = std::clamp(ni[0] * nj[0] + ni[1] * nj[1] + ni[2] * nj[2], -1., 1.);
-          return internal::cosine_sigmoid_unchecked((dot + 1.) / 2., params.a, params.b); // (1.13)
+          return internal::shape_aware_weight_of_dot(ni[0] * nj[0] + ni[1] * nj[1] + ni[2] * nj[2], params.a, params.b);
         },
         params.k_min, params.k_max);
       result.k_dim[i] = choice.k_dim;
