@@ -4,7 +4,7 @@
 //
 // Input: N points (default 10^6) on a noisy unit sphere (Gaussian noise 0.3 l_nn in random
 // directions), stored in random order. Each timing is the best of `repeats` runs, one thread
-// unless said otherwise. "ours" always includes building the search (Hilbert sort + tree).
+// unless said otherwise. "ours" always includes building the search (spatial sort + tree).
 // Printed ratios are time(ours) / time(theirs); the two-thread figure is a speed-up.
 #include <CGAL/Point_set_processing_ext/Kd_tree_search.h>
 #include <CGAL/Point_set_processing_ext/estimate_pca_normals.h>
@@ -141,7 +141,10 @@ int main(int argc, char** argv)
       return 2;
     }
   }
-  const int repeats = n <= 200000 ? 3 : 1;
+  // Best of 3 for every contender: on this virtual machine the first run of anything touching
+  // fresh memory pays the host's page backing (up to 25 % more), whoever runs it, and single
+  // runs of the same program vary by 10-20 %.
+  const int repeats = 3;
   // TBB takes the minimum over all live controls: this one is reset before the 2-thread run.
   auto one_thread = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism, 1);
 

@@ -20,7 +20,7 @@ int main(int argc, char** argv)
   } else {
     points = psx::generate_sphere(10000, 1., 42).points;
   }
-  // Built in parallel: Hilbert sort + CGAL Kd_tree. Leaves of 10 points (the default) are a
+  // Built in parallel: Morton sort + CGAL Kd_tree. Leaves of 10 points (the default) are a
   // good compromise; smaller leaves examine fewer points but walk a deeper tree.
   const psx::Kd_tree_search<Kernel> search(points, 10, CGAL::Parallel_tag());
 

@@ -1,9 +1,12 @@
 // Tests of the neighborhood layer (thesis §1.1): every query against a brute-force oracle.
 #include <CGAL/Point_set_processing_ext/Kd_tree_search.h>
 #include <CGAL/Point_set_processing_ext/neighborhoods.h>
+#include <CGAL/Point_set_processing_ext/internal/spatial_order.h>
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <random>
@@ -284,4 +287,68 @@ TEST_CASE("a single point has empty neighborhoods", "[neighborhoods][degenerate]
   const auto all = psx::compute_neighborhoods<CGAL::Sequential_tag>(search, psx::Neighborhood::k_nearest(4));
   REQUIRE(all.size() == 1);
   REQUIRE(all.neighbors(0).empty());
+}
+
+TEST_CASE("Morton keys interleave the coordinates' bits, x the most significant", "[neighborhoods][spatial_order]")
+{
+  using psx::internal::morton_key;
+  CHECK(morton_key({0, 0, 0}) == 0u);
+  CHECK(morton_key({1, 0, 0}) == 4u);
+  CHECK(morton_key({0, 1, 0}) == 2u);
+  CHECK(morton_key({0, 0, 1}) == 1u);
+  CHECK(morton_key({3, 5, 6}) == 0b011'101'110u); // bits of x, y, z per level: 0 1 1 / 1 0 1 / 1 1 0
+  const std::uint32_t top = (1u << psx::internal::spatial_key_bits) - 1;
+  CHECK(morton_key({top, top, top}) == (std::uint64_t(1) << 63) - 1);
+  // On the cells of a 2^m cube, the keys are exactly 0 .. 8^m - 1.
+  std::vector<std::uint64_t> keys;
+  for(std::uint32_t x = 0; x < 4; ++x)
+    for(std::uint32_t y = 0; y < 4; ++y)
+      for(std::uint32_t z = 0; z < 4; ++z)
+        keys.push_back(morton_key({x, y, z}));
+  std::sort(keys.begin(), keys.end());
+  for(std::size_t i = 0; i < keys.size(); ++i)
+    REQUIRE(keys[i] == i);
+}
+
+TEST_CASE("the spatial order is a permutation sorted by key, ties by index, the same in parallel",
+          "[neighborhoods][spatial_order]")
+{
+  std::vector<Point> points = lattice_points(3000, 11, 40); // duplicates share a cell
+  points.push_back(points.front());
+  const auto order = psx::internal::spatial_order<CGAL::Sequential_tag>(points);
+  REQUIRE(order.size() == points.size());
+  std::vector<std::uint32_t> sorted_indices = order;
+  std::sort(sorted_indices.begin(), sorted_indices.end());
+  for(std::size_t i = 0; i < sorted_indices.size(); ++i)
+    REQUIRE(sorted_indices[i] == i);
+  // The lattice spans [0, 40] on every axis (checked below), so a point's cell is its
+  // coordinate scaled by 2^21 / 40: keys recomputed here must come out non-decreasing.
+  double low = 1e300, high = -1e300;
+  for(const Point& p : points)
+    for(int axis = 0; axis < 3; ++axis) {
+      low = (std::min)(low, p[axis]);
+      high = (std::max)(high, p[axis]);
+    }
+  REQUIRE(low == 0.);
+  REQUIRE(high == 40.);
+  auto key_of = [&](std::uint32_t i) {
+    std::array<std::uint32_t, 3> cell;
+    for(int axis = 0; axis < 3; ++axis)
+      cell[axis] = std::uint32_t(
+        (std::min)(points[i][axis] * double(1u << psx::internal::spatial_key_bits) / 40.,
+                   double((1u << psx::internal::spatial_key_bits) - 1)));
+    return psx::internal::morton_key(cell);
+  };
+  for(std::size_t s = 1; s < order.size(); ++s) {
+    const auto previous = key_of(order[s - 1]), current = key_of(order[s]);
+    REQUIRE(previous <= current);
+    if(previous == current)
+      REQUIRE(order[s - 1] < order[s]);
+  }
+  CHECK(psx::internal::spatial_order<CGAL::Parallel_tag>(points) == order);
+  // All points equal: one cell, the identity.
+  const std::vector<Point> same(50, Point(1, 2, 3));
+  const auto identity = psx::internal::spatial_order<CGAL::Sequential_tag>(same);
+  for(std::size_t i = 0; i < identity.size(); ++i)
+    REQUIRE(identity[i] == i);
 }

@@ -5,8 +5,9 @@
 #define CGAL_POINT_SET_PROCESSING_EXT_KD_TREE_SEARCH_H
 
 /// \file Kd_tree_search.h
-/// The exact neighbor search back end: CGAL's `Kd_tree` over the points in Hilbert order (ch. 2).
+/// The exact neighbor search back end: CGAL's `Kd_tree` over the points in Morton order (ch. 2).
 
+#include <CGAL/Point_set_processing_ext/internal/spatial_order.h>
 #include <CGAL/Point_set_processing_ext/internal/named_parameters.h>
 #include <CGAL/Point_set_processing_ext/neighborhoods.h>
 
@@ -16,9 +17,6 @@
 #include <CGAL/Orthogonal_k_neighbor_search.h>
 #include <CGAL/Search_traits_3.h>
 #include <CGAL/Search_traits_adapter.h>
-#include <CGAL/Spatial_sort_traits_adapter_3.h>
-#include <CGAL/Hilbert_sort_3.h>
-#include <CGAL/Hilbert_policy_tags.h>
 #include <CGAL/property_map.h>
 #include <CGAL/boost/graph/named_params_helper.h>
 
@@ -50,10 +48,10 @@ constexpr unsigned int bucket_size = 10;
 /// the neighborhood layer, used by every algorithm through `find_neighbors()` and
 /// `compute_neighborhoods()`.
 ///
-/// Build once, query many times. At construction the points are copied into Hilbert order
-/// (`CGAL::Hilbert_sort_3`) and CGAL's `Kd_tree` (sliding-midpoint splitter) is built over their
+/// Build once, query many times. At construction the points are copied into Morton (Z-curve)
+/// order and CGAL's `Kd_tree` (sliding-midpoint splitter) is built over their
 /// positions in that order, through `Search_traits_adapter`. The tree does not cache coordinates
-/// in its leaves: with Hilbert-ordered points a leaf's points are already close in memory, and
+/// in its leaves: with spatially ordered points a leaf's points are already close in memory, and
 /// the cache doubled the build time without making queries measurably faster.
 /// Memory order matters more than the tree: neighbors of neighbors sit in the same cache lines,
 /// and `spatial_order()` lets batch queries visit points the same way.
@@ -96,22 +94,17 @@ public:
       internal::require_finite_point(points[i], i);
 
     const std::size_t n = points.size();
-    m_order.resize(n);
-    std::iota(m_order.begin(), m_order.end(), std::uint32_t(0));
-    using Sort_traits = CGAL::Spatial_sort_traits_adapter_3<GeomTraits, Point_map>;
-    // Hilbert_sort_3 directly: CGAL::hilbert_sort() would first shuffle the input. The middle
-    // policy (split cells at their center) is a third faster than the median one here, and
-    // locality, not balance, is what the order is for.
-    CGAL::Hilbert_sort_3<Sort_traits, CGAL::Hilbert_sort_middle_policy, ConcurrencyTag>(
-      Sort_traits(CGAL::make_property_map(std::as_const(points))))(m_order.begin(), m_order.end());
+    m_order = internal::spatial_order<ConcurrencyTag>(points);
     m_sorted_points.resize(n);
     m_position.resize(n);
-    for(std::size_t s = 0; s < n; ++s) {
-      m_sorted_points[s] = points[m_order[s]];
-      m_position[m_order[s]] = std::uint32_t(s);
-    }
+    internal::for_each_chunk<ConcurrencyTag>(n, [&](std::size_t begin, std::size_t end) {
+      for(std::size_t s = begin; s < end; ++s) {
+        m_sorted_points[s] = points[m_order[s]];
+        m_position[m_order[s]] = std::uint32_t(s);
+      }
+    });
 
-    // The tree's keys are the Hilbert positions 0..n-1.
+    // The tree's keys are the positions 0..n-1 in spatial order.
     m_tree = std::make_unique<Tree>(boost::counting_iterator<std::uint32_t>(0),
                                     boost::counting_iterator<std::uint32_t>(std::uint32_t(n)), Splitter(bucket_size),
                                     Traits(CGAL::make_property_map(std::as_const(m_sorted_points))));
@@ -127,7 +120,7 @@ public:
   /// Point `i` (index in the input range).
   const Point_3& point(std::size_t i) const { return m_sorted_points[m_position[i]]; }
 
-  /// Input indices in Hilbert order: batch queries in this order are cache friendly.
+  /// Input indices in spatial (Morton) order: batch queries in this order are cache friendly.
   const std::vector<std::uint32_t>& spatial_order() const { return m_order; }
 
   /// The `k` nearest other points of point `i` (1.1), sorted by `closer()`; min(k, n-1) of them.
@@ -155,7 +148,7 @@ public:
     within_radius_impl(query, no_exclusion, radius * radius, out);
   }
 
-  /// The underlying CGAL tree (keys are positions in Hilbert order), for studies.
+  /// The underlying CGAL tree (keys are positions in spatial order), for studies.
   const Tree& tree() const { return *m_tree; }
 
 private:
@@ -170,7 +163,7 @@ private:
     return dx * dx + dy * dy + dz * dz;
   }
 
-  // Both queries map tree keys (Hilbert positions) to input indices before sorting, so that
+  // Both queries map tree keys (spatial positions) to input indices before sorting, so that
   // ties are broken by input index.
   void k_nearest_impl(const Point_3& query, std::uint32_t excluded, std::size_t k,
                       std::vector<Neighbor>& out) const
@@ -245,9 +238,9 @@ private:
     return buffer;
   }
 
-  std::vector<Point_3> m_sorted_points;   // points in Hilbert order
-  std::vector<std::uint32_t> m_order;     // Hilbert position -> input index
-  std::vector<std::uint32_t> m_position;  // input index -> Hilbert position
+  std::vector<Point_3> m_sorted_points;   // points in spatial order
+  std::vector<std::uint32_t> m_order;     // spatial position -> input index
+  std::vector<std::uint32_t> m_position;  // input index -> spatial position
   std::unique_ptr<Tree> m_tree;
 };
 

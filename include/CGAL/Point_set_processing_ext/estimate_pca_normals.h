@@ -82,7 +82,7 @@ std::array<double, 3> pca_normal(std::size_t count, PointAt point_at)
 /// \returns false if cancelled (the normals are then unchanged).
 /// \throws std::invalid_argument if `k < 2`, the range is empty or a coordinate is not finite.
 ///
-/// Complexity: O(n log n) for the Hilbert sort and the tree, O(k log n) expected per point.
+/// Complexity: O(n log n) for the spatial sort and the tree, O(k log n) expected per point.
 template <typename ConcurrencyTag, typename PointRange,
           typename NamedParameters = parameters::Default_named_parameters>
 bool estimate_pca_normals(PointRange& points, unsigned int k,

@@ -248,6 +248,29 @@ void find_neighbors(const NeighborSearch& search, std::size_t i, const Neighborh
   }
 }
 
+/// \cond SKIP_IN_MANUAL
+namespace internal {
+// The loop of for_each_neighborhood(), with the point's position `s` in spatial_order() passed
+// as well: outputs laid out in that order are then written without looking positions up.
+template <typename ConcurrencyTag, typename NeighborSearch, typename Body>
+bool for_each_neighborhood_in_spatial_order(const NeighborSearch& search, const Neighborhood& definition,
+                                            Body&& body, const std::function<bool(double)>& callback)
+{
+  const auto& order = search.spatial_order();
+  return for_each_chunk<ConcurrencyTag>(
+    search.size(),
+    [&](std::size_t begin, std::size_t end) {
+      std::vector<Neighbor> neighbors;
+      for(std::size_t s = begin; s < end; ++s) {
+        find_neighbors(search, order[s], definition, neighbors);
+        body(s, std::size_t(order[s]), static_cast<const std::vector<Neighbor>&>(neighbors));
+      }
+    },
+    callback);
+}
+} // namespace internal
+/// \endcond
+
 /// \ingroup PkgPointSetProcessingExtNeighborhoods
 /// Calls `body(i, neighbors)` for every point `i` with its neighbors under `definition`, in the
 /// back end's `spatial_order()`: the loop every per-point algorithm of the package runs.
@@ -259,17 +282,9 @@ template <typename ConcurrencyTag, typename NeighborSearch, typename Body>
 bool for_each_neighborhood(const NeighborSearch& search, const Neighborhood& definition, Body&& body,
                            const std::function<bool(double)>& callback = {})
 {
-  const auto& order = search.spatial_order();
-  return internal::for_each_chunk<ConcurrencyTag>(
-    search.size(),
-    [&](std::size_t begin, std::size_t end) {
-      std::vector<Neighbor> neighbors;
-      for(std::size_t s = begin; s < end; ++s) {
-        find_neighbors(search, order[s], definition, neighbors);
-        body(std::size_t(order[s]), static_cast<const std::vector<Neighbor>&>(neighbors));
-      }
-    },
-    callback);
+  return internal::for_each_neighborhood_in_spatial_order<ConcurrencyTag>(
+    search, definition,
+    [&](std::size_t, std::size_t i, const std::vector<Neighbor>& neighbors) { body(i, neighbors); }, callback);
 }
 
 /// \cond SKIP_IN_MANUAL
@@ -413,24 +428,32 @@ Neighborhoods compute_neighborhoods(const NeighborSearch& search, const Neighbor
 {
   const std::size_t n = search.size();
   Neighborhoods result;
-  result.m_order.assign(search.spatial_order().begin(), search.spatial_order().end());
+  result.m_order.resize(n);
   result.m_row_of.resize(n);
-  for(std::size_t row = 0; row < n; ++row)
-    result.m_row_of[result.m_order[row]] = std::uint32_t(row);
+  result.m_offsets.resize(n + 1);
+  const std::size_t fixed_size = definition.has_fixed_size() ? (std::min)(definition.k(), n - 1) : 0;
+  // The set-up runs on the workers too: it is a tenth of a 16-NN pass, a serial part Amdahl
+  // would charge to every parallel run.
+  internal::for_each_chunk<ConcurrencyTag>(n, [&](std::size_t begin, std::size_t end) {
+    for(std::size_t row = begin; row < end; ++row) {
+      const std::uint32_t i = search.spatial_order()[row];
+      result.m_order[row] = i;
+      result.m_row_of[i] = std::uint32_t(row);
+      result.m_offsets[row + 1] = (row + 1) * fixed_size;
+    }
+  });
+  result.m_offsets[0] = 0;
   const auto& order = result.m_order;
-  result.m_offsets.assign(n + 1, 0);
 
   if(definition.has_fixed_size()) {
     // Every list has min(k, n - 1) entries: write in place, no second pass.
-    const std::size_t k = (std::min)(definition.k(), n - 1);
-    for(std::size_t row = 0; row <= n; ++row)
-      result.m_offsets[row] = row * k;
+    const std::size_t k = fixed_size;
     result.m_indices.resize(n * k);
     result.m_squared_distances.resize(n * k);
-    const bool complete = for_each_neighborhood<ConcurrencyTag>(
+    // Rows are in spatial order: row = s, no lookup of m_row_of (a cache miss per point).
+    const bool complete = internal::for_each_neighborhood_in_spatial_order<ConcurrencyTag>(
       search, definition,
-      [&](std::size_t i, const std::vector<Neighbor>& neighbors) {
-        const std::size_t row = result.m_row_of[i];
+      [&](std::size_t row, std::size_t, const std::vector<Neighbor>& neighbors) {
         for(std::size_t j = 0; j < k; ++j) {
           result.m_indices[row * k + j] = neighbors[j].index;
           result.m_squared_distances[row * k + j] = neighbors[j].squared_distance;

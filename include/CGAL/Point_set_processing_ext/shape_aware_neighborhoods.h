@@ -375,9 +375,15 @@ select_shape_aware_neighborhood_sizes(const NeighborSearch& search,
   const internal::Shape_aware_params params = internal::shape_aware_params(np);
   const std::size_t n = search.size();
   internal::require(normals.size() == n, "normals", "one per point", normals.size());
-  std::vector<std::array<double, 3>> unit_normals(n);
-  for(std::size_t i = 0; i < n; ++i)
-    unit_normals[i] = internal::unit_normal(normals[i], i);
+  // Normals are read once per neighbor: stored in spatial order they share cache lines the way
+  // the neighbors' points do, and `position` (4 bytes a point) is the only scattered read.
+  const auto& order = search.spatial_order();
+  std::vector<std::uint32_t> position(n);
+  std::vector<std::array<double, 3>> unit_normals(n); // by position in spatial order
+  for(std::size_t s = 0; s < n; ++s) {
+    position[order[s]] = std::uint32_t(s);
+    unit_normals[s] = internal::unit_normal(normals[order[s]], order[s]);
+  }
 
   Shape_aware_neighborhood_sizes result;
   result.k_dim.assign(n, 0);
@@ -387,11 +393,11 @@ select_shape_aware_neighborhood_sizes(const NeighborSearch& search,
   const bool complete = for_each_neighborhood<ConcurrencyTag>(
     search, Neighborhood::k_nearest(params.k_max),
     [&](std::size_t i, const std::vector<Neighbor>& neighbors) {
-      const auto& ni = unit_normals[i];
+      const auto& ni = unit_normals[position[i]];
       const internal::Size_choice choice = internal::choose_neighborhood_size(
         neighbors.size(), [&](std::size_t j) { return internal::offset(search, i, neighbors[j].index); },
         [&](std::size_t j) {
-          const auto& nj = unit_normals[neighbors[j].index];
+          const auto& nj = unit_normals[position[neighbors[j].index]];
           return internal::shape_aware_weight_of_dot(ni[0] * nj[0] + ni[1] * nj[1] + ni[2] * nj[2], params.a, params.b);
         },
         params.k_min, params.k_max);
