@@ -10,10 +10,9 @@
 
 #include <CGAL/Point_set_processing_ext/Kd_tree_search.h>
 #include <CGAL/Point_set_processing_ext/internal/named_parameters.h>
+#include <CGAL/Point_set_processing_ext/internal/weighted_covariance.h>
 
 #include <CGAL/boost/graph/named_params_helper.h>
-
-#include <Eigen/Eigenvalues>
 
 #include <array>
 #include <cmath>
@@ -26,7 +25,7 @@ namespace Point_set_processing_ext {
 /// \cond SKIP_IN_MANUAL
 namespace internal {
 
-// Unit eigenvector of the smallest eigenvalue of the covariance of `count` points given
+// Unit eigenvector of the smallest eigenvalue of the covariance (1.9) of `count` points given
 // relative to a local origin. Returns the zero vector when the points do not span a plane's worth
 // of directions (fewer than 3 points, or all coincident); collinear points get an arbitrary
 // normal of the line's orthogonal plane, as an eigen-solver gives.
@@ -35,31 +34,8 @@ std::array<double, 3> pca_normal(std::size_t count, PointAt point_at)
 {
   if(count < 3)
     return {0., 0., 0.};
-  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
-  for(std::size_t j = 0; j < count; ++j) {
-    const std::array<double, 3> p = point_at(j);
-    mean += Eigen::Vector3d(p[0], p[1], p[2]);
-  }
-  mean /= double(count);
-  Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
-  for(std::size_t j = 0; j < count; ++j) {
-    const std::array<double, 3> p = point_at(j);
-    const Eigen::Vector3d d = Eigen::Vector3d(p[0], p[1], p[2]) - mean;
-    covariance.noalias() += d * d.transpose(); // (1.9)
-  }
-  if(!(covariance.trace() > 0.))
-    return {0., 0., 0.};
-  // The closed-form 3x3 solver is several times faster than the iterative one and accurate when
-  // the smallest eigenvalue is well separated, the usual case on a surface patch. When the two
-  // smallest are close (relative gap below 1e-3, an edge or a noisy blob) its eigenvector loses
-  // digits: redo those with the iterative solver, which CGAL's estimator uses too.
-  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver;
-  solver.computeDirect(covariance);
-  const Eigen::Vector3d lambda = solver.eigenvalues();
-  if(lambda(1) - lambda(0) < 1e-3 * lambda(2))
-    solver.compute(covariance);
-  const Eigen::Vector3d n = solver.eigenvectors().col(0).normalized();
-  return {n.x(), n.y(), n.z()};
+  const Covariance_eigen eigen = weighted_covariance_eigen(count, point_at, [](std::size_t) { return 1.; });
+  return eigen.valid ? eigen.eigenvectors[0] : std::array<double, 3>{0., 0., 0.};
 }
 
 } // namespace internal

@@ -289,6 +289,15 @@ bool for_each_neighborhood(const NeighborSearch& search, const Neighborhood& def
 
 /// \cond SKIP_IN_MANUAL
 namespace internal {
+// Whether T is a neighbor search back end (has spatial_order()), to tell a search from a point
+// range in overloads that take either.
+template <typename T, typename = void>
+struct is_neighbor_search : std::false_type
+{};
+template <typename T>
+struct is_neighbor_search<T, std::void_t<decltype(std::declval<const T&>().spatial_order())>> : std::true_type
+{};
+
 // p_j - p_i in double precision: the local coordinates every per-point kernel works in.
 template <typename NeighborSearch>
 std::array<double, 3> offset(const NeighborSearch& search, std::size_t i, std::size_t j)

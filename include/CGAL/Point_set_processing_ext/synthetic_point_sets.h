@@ -9,6 +9,7 @@
 /// thesis's experiments use, and Bridson's Poisson-disk sampling: the fixtures of tests, studies
 /// and comparisons.
 
+#include <CGAL/Point_set_processing_ext/internal/vector3.h>
 #include <CGAL/Point_set_processing_ext/Kd_tree_search.h>
 #include <CGAL/Point_set_processing_ext/internal/validation.h>
 
@@ -285,14 +286,6 @@ enum class Regular_polyhedron
 /// \cond SKIP_IN_MANUAL
 namespace internal {
 
-using Vec3 = std::array<double, 3>;
-inline double dot3(const Vec3& a, const Vec3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
-inline Vec3 normalized3(const Vec3& a)
-{
-  const double l = std::sqrt(dot3(a, a));
-  return {a[0] / l, a[1] / l, a[2] / l};
-}
-
 // Vertices (any scale) of a regular polyhedron centered at the origin.
 inline std::vector<Vec3> polyhedron_vertices(Regular_polyhedron shape)
 {
@@ -333,7 +326,7 @@ inline std::vector<Vec3> convex_face_normals(const std::vector<Vec3>& vertices)
       for(std::size_t c = b + 1; c < n; ++c) {
         const Vec3 &p = vertices[a], &q = vertices[b], &r = vertices[c];
         const Vec3 e1{q[0] - p[0], q[1] - p[1], q[2] - p[2]}, e2{r[0] - p[0], r[1] - p[1], r[2] - p[2]};
-        Vec3 nrm{e1[1] * e2[2] - e1[2] * e2[1], e1[2] * e2[0] - e1[0] * e2[2], e1[0] * e2[1] - e1[1] * e2[0]};
+        Vec3 nrm = cross3(e1, e2);
         if(dot3(nrm, nrm) < 1e-18)
           continue;
         nrm = normalized3(nrm);

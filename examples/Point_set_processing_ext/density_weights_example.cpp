@@ -1,0 +1,37 @@
+// Directional density weights on a cube whose two opposite sides are sampled at a quarter of the
+// density (thesis Fig. 6.7), and the maximal principal curvature with and without them.
+#include <CGAL/Point_set_processing_ext/density_weighted_operators.h>
+#include <CGAL/Point_set_processing_ext/directional_density_weights.h>
+#include <CGAL/Point_set_processing_ext/synthetic_point_sets.h>
+
+#include <algorithm>
+#include <iostream>
+
+namespace psx = CGAL::Point_set_processing_ext;
+using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
+
+int main()
+{
+  const auto cube = psx::generate_cube(21, 1., /* low_density_sides */ true);
+  const psx::Kd_tree_search<Kernel> search(cube.points);
+  std::vector<std::array<double, 3>> normals;
+  for(const auto& n : cube.normals)
+    normals.push_back({n.x(), n.y(), n.z()});
+
+  for(psx::Density_weight kind : {psx::Density_weight::uniform, psx::Density_weight::rbf}) {
+    // Relaxed 12 nearest neighborhoods (6.1), the default.
+    const auto weights = psx::compute_directional_density_weights<CGAL::Parallel_tag>(
+      search, psx::parameters::density_weight(kind));
+    const auto curvatures = psx::estimate_principal_curvatures<CGAL::Parallel_tag>(search, weights, normals);
+    double largest = 0., deviation = 0.;
+    for(const auto& c : curvatures)
+      largest = std::max(largest, c.k1);
+    for(double w : weights.weights)
+      deviation += std::abs(w - 1.) / double(weights.weights.size());
+    std::cout << (kind == psx::Density_weight::uniform ? "uniform (Taubin)" : "RBF") << ": "
+              << cube.size() << " points, largest kappa1 " << largest << ", mean |sigma - 1| " << deviation << "\n";
+    if(!(largest > 0.))
+      return 1;
+  }
+  return 0;
+}
