@@ -26,7 +26,6 @@
 #include <iterator>
 #include <limits>
 #include <memory>
-#include <numeric>
 #include <utility>
 #include <vector>
 

@@ -109,6 +109,20 @@ Principal_curvatures shape_operator_curvatures(const std::array<double, 3>& norm
   return result;
 }
 
+// The loop of the three operators: body(i, neighbors, sigma) for every point, in the rows'
+// order, so that the neighbor lists and their weights are read sequentially.
+template <typename ConcurrencyTag, typename Body>
+void for_each_weighted_neighborhood(const Directional_density_weights& weights, Body&& body)
+{
+  const auto& order = weights.neighborhoods.order();
+  for_each_chunk<ConcurrencyTag>(order.size(), [&](std::size_t begin, std::size_t end) {
+    for(std::size_t row = begin; row < end; ++row) {
+      const std::size_t i = order[row];
+      body(i, weights.neighborhoods.neighbors(i), weights.weights_of(i));
+    }
+  });
+}
+
 } // namespace internal
 /// \endcond
 
@@ -133,15 +147,13 @@ estimate_principal_curvatures(const NeighborSearch& search, const Directional_de
   const std::size_t n = search.size();
   internal::require(normals.empty() || normals.size() == n, "normals", "empty or one per point", normals.size());
   std::vector<Principal_curvatures> result(n);
-  internal::for_each_chunk<ConcurrencyTag>(n, [&](std::size_t begin, std::size_t end) {
-    for(std::size_t i = begin; i < end; ++i) {
-      const Neighborhoods::Range neighbors = weights.neighborhoods.neighbors(i);
+  internal::for_each_weighted_neighborhood<ConcurrencyTag>(
+    weights, [&](std::size_t i, const Neighborhoods::Range& neighbors, const double* sigma) {
       const std::array<double, 3> normal = internal::normalized3(normals.empty() ? weights.frames[i].normal : normals[i]);
       result[i] = internal::shape_operator_curvatures(
-        normal, neighbors.size(), [&](std::size_t j) { return internal::offset(search, i, neighbors.index(j)); },
-        weights.weights_of(i), normalization);
-    }
-  });
+        normal, neighbors.size(), [&](std::size_t j) { return internal::offset(search, i, neighbors.index(j)); }, sigma,
+        normalization);
+    });
   return result;
 }
 
@@ -160,26 +172,21 @@ std::vector<std::array<double, 3>> estimate_weighted_pca_normals(const NeighborS
 {
   const std::size_t n = search.size();
   std::vector<std::array<double, 3>> result(n, {0., 0., 0.});
-  internal::for_each_chunk<ConcurrencyTag>(n, [&](std::size_t begin, std::size_t end) {
-    for(std::size_t i = begin; i < end; ++i) {
-      const Neighborhoods::Range neighbors = weights.neighborhoods.neighbors(i);
+  internal::for_each_weighted_neighborhood<ConcurrencyTag>(
+    weights, [&](std::size_t i, const Neighborhoods::Range& neighbors, const double* sigma) {
       if(neighbors.size() < 2)
-        continue;
-      const double* sigma = weights.weights_of(i);
+        return;
       double own_weight = 0.;
       for(std::size_t j = 0; j < neighbors.size(); ++j)
         own_weight += sigma[j];
       own_weight /= double(neighbors.size());
       const internal::Covariance_eigen eigen = internal::weighted_covariance_eigen(
         neighbors.size() + 1,
-        [&](std::size_t j) {
-          return j == 0 ? std::array<double, 3>{0., 0., 0.} : internal::offset(search, i, neighbors.index(j - 1));
-        },
+        internal::with_origin_first([&](std::size_t j) { return internal::offset(search, i, neighbors.index(j)); }),
         [&](std::size_t j) { return j == 0 ? own_weight : sigma[j - 1]; });
       if(eigen.valid)
         result[i] = eigen.eigenvectors[0];
-    }
-  });
+    });
   return result;
 }
 
@@ -193,17 +200,14 @@ std::vector<std::array<double, 3>> compute_weighted_laplacian(const NeighborSear
 {
   const std::size_t n = search.size();
   std::vector<std::array<double, 3>> result(n, {0., 0., 0.});
-  internal::for_each_chunk<ConcurrencyTag>(n, [&](std::size_t begin, std::size_t end) {
-    for(std::size_t i = begin; i < end; ++i) {
-      const Neighborhoods::Range neighbors = weights.neighborhoods.neighbors(i);
-      const double* sigma = weights.weights_of(i);
+  internal::for_each_weighted_neighborhood<ConcurrencyTag>(
+    weights, [&](std::size_t i, const Neighborhoods::Range& neighbors, const double* sigma) {
       for(std::size_t j = 0; j < neighbors.size(); ++j) {
         const std::array<double, 3> e = internal::offset(search, i, neighbors.index(j));
         for(int c = 0; c < 3; ++c)
           result[i][c] += sigma[j] * e[c];
       }
-    }
-  });
+    });
   return result;
 }
 

@@ -94,10 +94,8 @@ template <typename OffsetAt>
 Tangent_frame tangent_frame(std::size_t nb_neighbors, OffsetAt offset_at)
 {
   Tangent_frame frame;
-  const Covariance_eigen eigen = weighted_covariance_eigen(
-    nb_neighbors + 1,
-    [&](std::size_t j) { return j == 0 ? std::array<double, 3>{0., 0., 0.} : offset_at(j - 1); },
-    [](std::size_t) { return 1.; }, /* accurate_largest */ true);
+  const Covariance_eigen eigen = weighted_covariance_eigen(nb_neighbors + 1, with_origin_first(offset_at),
+                                                           [](std::size_t) { return 1.; }, /* accurate_largest */ true);
   frame.barycenter = eigen.mean;
   if(!eigen.valid)
     return frame;
@@ -238,28 +236,19 @@ void rbf_weights(const std::vector<double>& angles, IndexAt index_at, Weight_nor
   for(std::size_t l = 0; l < count; ++l) {
     const std::size_t j = order[l];
     double density = bump(0., r); // ψ_j(φ_j)
-    // Walk both ways around the circle while the arc stays below r (each neighbor at most once).
-    // Walk both ways around the circle while the arc stays below r; `visited` keeps a neighbor
-    // from being counted from both sides (all directions within r of each other, |N| small).
+    // Walk counter-clockwise, then clockwise, while the arc stays below r; `visited` keeps a
+    // neighbor from being counted from both sides (all directions within r of each other).
     std::size_t visited = 0;
-    for(std::size_t step = 1; visited + 1 < count; ++step, ++visited) {
-      const std::size_t m = order[(l + step) % count];
-      double d = angles[m] - angles[j];
-      if(d < 0.)
-        d += two_pi;
-      if(!(d < r))
-        break;
-      density += bump(d, r);
-    }
-    for(std::size_t step = 1; visited + 1 < count; ++step, ++visited) {
-      const std::size_t m = order[(l + count - step) % count];
-      double d = angles[j] - angles[m];
-      if(d < 0.)
-        d += two_pi;
-      if(!(d < r))
-        break;
-      density += bump(d, r);
-    }
+    for(bool counter_clockwise : {true, false})
+      for(std::size_t step = 1; visited + 1 < count; ++step, ++visited) {
+        const std::size_t m = order[counter_clockwise ? (l + step) % count : (l + count - step) % count];
+        double d = counter_clockwise ? angles[m] - angles[j] : angles[j] - angles[m];
+        if(d < 0.)
+          d += two_pi;
+        if(!(d < r))
+          break;
+        density += bump(d, r);
+      }
     density /= double(count); // (6.13)
     sigma[j] = orientation == Rbf_orientation::as_printed ? density : 1. / density;
   }

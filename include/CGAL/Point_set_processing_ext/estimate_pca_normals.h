@@ -78,9 +78,9 @@ bool estimate_pca_normals(PointRange& points, unsigned int k,
     search, Neighborhood::k_nearest(k),
     [&](std::size_t i, const std::vector<Neighbor>& neighbors) {
       // The point itself (offset 0) and its k nearest neighbors, as CGAL's estimator.
-      normals[i] = internal::pca_normal(neighbors.size() + 1, [&](std::size_t j) -> std::array<double, 3> {
-        return j == 0 ? std::array<double, 3>{0., 0., 0.} : internal::offset(search, i, neighbors[j - 1].index);
-      });
+      normals[i] = internal::pca_normal(neighbors.size() + 1, internal::with_origin_first([&](std::size_t j) {
+                                          return internal::offset(search, i, neighbors[j].index);
+                                        }));
     },
     callback);
   if(!complete)

@@ -441,8 +441,8 @@ Neighborhoods compute_neighborhoods(const NeighborSearch& search, const Neighbor
   result.m_row_of.resize(n);
   result.m_offsets.resize(n + 1);
   const std::size_t fixed_size = definition.has_fixed_size() ? (std::min)(definition.k(), n - 1) : 0;
-  // The set-up runs on the workers too: it is a tenth of a 16-NN pass, a serial part Amdahl
-  // would charge to every parallel run.
+  // The set-up runs on the workers too: done on one thread it would be a serial part that
+  // Amdahl charges to every parallel run.
   internal::for_each_chunk<ConcurrencyTag>(n, [&](std::size_t begin, std::size_t end) {
     for(std::size_t row = begin; row < end; ++row) {
       const std::uint32_t i = search.spatial_order()[row];

@@ -13,6 +13,15 @@ namespace CGAL {
 namespace Point_set_processing_ext {
 namespace internal {
 
+/// The points of a neighborhood with the query point first: the origin of the offsets
+/// `offset_at(j)` of its neighbors, then the neighbors (index j + 1). The covariances of (1.9)
+/// and §6.2 include the point itself.
+template <typename OffsetAt>
+auto with_origin_first(OffsetAt offset_at)
+{
+  return [offset_at](std::size_t j) { return j == 0 ? std::array<double, 3>{0., 0., 0.} : offset_at(j - 1); };
+}
+
 /// Mean, eigenvalues and eigenvectors of a weighted covariance.
 struct Covariance_eigen
 {
