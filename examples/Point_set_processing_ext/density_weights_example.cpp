@@ -5,6 +5,7 @@
 #include <CGAL/Point_set_processing_ext/synthetic_point_sets.h>
 
 #include <algorithm>
+#include <cmath>
 #include <iostream>
 
 namespace psx = CGAL::Point_set_processing_ext;
@@ -30,6 +31,20 @@ int main()
       deviation += std::abs(w - 1.) / double(weights.weights.size());
     std::cout << (kind == psx::Density_weight::uniform ? "uniform (Taubin)" : "RBF") << ": "
               << cube.size() << " points, largest kappa1 " << largest << ", mean |sigma - 1| " << deviation << "\n";
+    // The same weights serve the other two operators.
+    const auto pca_normals = psx::estimate_weighted_pca_normals<CGAL::Parallel_tag>(search, weights);
+    const auto laplacian = psx::compute_weighted_laplacian<CGAL::Parallel_tag>(search, weights);
+    double worst_normal = 0., mean_laplacian = 0.;
+    for(std::size_t i = 0; i < cube.size(); ++i) {
+      const double d = std::abs(pca_normals[i][0] * normals[i][0] + pca_normals[i][1] * normals[i][1] +
+                                pca_normals[i][2] * normals[i][2]);
+      if(cube.labels[i] == psx::Feature_label::face)
+        worst_normal = std::max(worst_normal, std::acos(std::min(1., d)));
+      mean_laplacian += std::sqrt(laplacian[i][0] * laplacian[i][0] + laplacian[i][1] * laplacian[i][1] +
+                                  laplacian[i][2] * laplacian[i][2]) / double(cube.size());
+    }
+    std::cout << "  worst PCA normal error on face points " << worst_normal << " rad, mean |Laplacian| "
+              << mean_laplacian << "\n";
     if(!(largest > 0.))
       return 1;
   }
