@@ -38,14 +38,18 @@ using Vector = Kernel::Vector_3;
 
 namespace {
 
-double seconds_of(const std::function<void()>& run, int repeats)
+// Best time of each contender over `repeats` rounds, the contenders taking turns within a round:
+// on this virtual machine speed drifts by 10-20 % over tens of seconds, and taking turns lets
+// every contender meet the same fast and slow phases instead of one getting all the slow ones.
+std::vector<double> best_seconds_taking_turns(const std::vector<std::function<void()>>& contenders, int repeats)
 {
-  double best = 1e300;
-  for(int r = 0; r < repeats; ++r) {
-    const auto start = std::chrono::steady_clock::now();
-    run();
-    best = std::min(best, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
-  }
+  std::vector<double> best(contenders.size(), 1e300);
+  for(int r = 0; r < repeats; ++r)
+    for(std::size_t c = 0; c < contenders.size(); ++c) {
+      const auto start = std::chrono::steady_clock::now();
+      contenders[c]();
+      best[c] = std::min(best[c], std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+    }
   return best;
 }
 
@@ -141,12 +145,10 @@ int main(int argc, char** argv)
       return 2;
     }
   }
-  // Best of 3 for every contender: on this virtual machine the first run of anything touching
-  // fresh memory pays the host's page backing (up to 25 % more), whoever runs it, and single
-  // runs of the same program vary by 10-20 %.
+  // Best of 3 for every contender, taking turns: on this virtual machine the first run of
+  // anything touching fresh memory pays the host's page backing (up to 25 % more), whoever runs
+  // it, and the speed of the same program drifts by 10-20 % over a run.
   const int repeats = 3;
-  // TBB takes the minimum over all live controls: this one is reset before the 2-thread run.
-  auto one_thread = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism, 1);
 
   auto sphere = psx::generate_sphere(n, 1., 2024);
   psx::add_gaussian_noise(sphere, 0.3, psx::Noise_direction::random, 2024);
@@ -157,45 +159,56 @@ int main(int argc, char** argv)
   std::map<std::string, double> t;
   for(unsigned k : {6u, 16u}) {
     const std::string K = std::to_string(k);
-    t["ours_knn" + K] = seconds_of([&] { our_all_knn<CGAL::Sequential_tag>(random_order, k); }, repeats);
-    t["cgal_knn" + K + "_random"] = seconds_of([&] { cgal_all_knn(random_order, k); }, repeats);
-    t["cgal_knn" + K + "_sorted"] = seconds_of([&] { cgal_all_knn(sorted, k); }, repeats);
-    t["nanoflann_knn" + K + "_random"] = seconds_of([&] { nanoflann_all_knn(random_order, k); }, repeats);
-    t["nanoflann_knn" + K + "_sorted"] = seconds_of([&] { nanoflann_all_knn(sorted, k); }, repeats);
+    std::vector<std::function<void()>> contenders{[&] { our_all_knn<CGAL::Sequential_tag>(random_order, k); },
+                                                  [&] { cgal_all_knn(random_order, k); },
+                                                  [&] { cgal_all_knn(sorted, k); },
+                                                  [&] { nanoflann_all_knn(random_order, k); },
+                                                  [&] { nanoflann_all_knn(sorted, k); }};
+    const std::vector<double> best = best_seconds_taking_turns(contenders, repeats);
+    t["ours_knn" + K] = best[0];
+    t["cgal_knn" + K + "_random"] = best[1];
+    t["cgal_knn" + K + "_sorted"] = best[2];
+    t["nanoflann_knn" + K + "_random"] = best[3];
+    t["nanoflann_knn" + K + "_sorted"] = best[4];
   }
-  one_thread.reset();
-  {
-    tbb::global_control two_threads(tbb::global_control::max_allowed_parallelism, 2);
-    t["ours_knn16_parallel"] = seconds_of([&] { our_all_knn<CGAL::Parallel_tag>(random_order, 16); }, repeats);
-  }
-  one_thread = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism, 1);
+  // The speed-up from its own pair of back-to-back runs, so that both meet the same phase.
+  const std::vector<double> threads = best_seconds_taking_turns(
+    {[&] { our_all_knn<CGAL::Sequential_tag>(random_order, 16); },
+     [&] {
+       // TBB takes the minimum over all live controls: this one lives in the run only.
+       tbb::global_control two_threads(tbb::global_control::max_allowed_parallelism, 2);
+       our_all_knn<CGAL::Parallel_tag>(random_order, 16);
+     }},
+    repeats);
+  t["ours_knn16_sequential_pair"] = threads[0];
+  t["ours_knn16_parallel"] = threads[1];
 
   // PCA normals, k = 16, both on a Point_set_3 in random order.
   CGAL::Point_set_3<Point> point_set;
   point_set.add_normal_map();
   for(const Point& p : random_order)
     point_set.insert(p);
-  t["ours_pca16"] = seconds_of([&] {
-    psx::estimate_pca_normals<CGAL::Sequential_tag>(point_set, 16, psx::parameters::normal_map(point_set.normal_map()));
-  }, repeats);
-  t["cgal_pca16"] = seconds_of([&] {
-    CGAL::pca_estimate_normals<CGAL::Sequential_tag>(point_set, 16, CGAL::parameters::normal_map(point_set.normal_map()));
-  }, repeats);
+  const std::vector<double> pca = best_seconds_taking_turns(
+    {[&] { psx::estimate_pca_normals<CGAL::Sequential_tag>(point_set, 16, psx::parameters::normal_map(point_set.normal_map())); },
+     [&] { CGAL::pca_estimate_normals<CGAL::Sequential_tag>(point_set, 16, CGAL::parameters::normal_map(point_set.normal_map())); }},
+    repeats);
+  t["ours_pca16"] = pca[0];
+  t["cgal_pca16"] = pca[1];
 
   // Size selection over k = 6..20 against one plain 20-NN pass on the same (prebuilt) search.
   const psx::Kd_tree_search<Kernel> search(random_order);
-  t["ours_size_selection"] = seconds_of([&] {
-    psx::select_shape_aware_neighborhood_sizes<CGAL::Sequential_tag>(search, sphere.normals);
-  }, repeats);
-  t["ours_knn20_pass"] = seconds_of([&] {
-    psx::compute_neighborhoods<CGAL::Sequential_tag>(search, psx::Neighborhood::k_nearest(20));
-  }, repeats);
+  const std::vector<double> selection = best_seconds_taking_turns(
+    {[&] { psx::select_shape_aware_neighborhood_sizes<CGAL::Sequential_tag>(search, sphere.normals); },
+     [&] { psx::compute_neighborhoods<CGAL::Sequential_tag>(search, psx::Neighborhood::k_nearest(20)); }},
+    repeats);
+  t["ours_size_selection"] = selection[0];
+  t["ours_knn20_pass"] = selection[1];
 
   const double knn16_vs_cgal_random = t["ours_knn16"] / t["cgal_knn16_random"];
   const double knn16_vs_nanoflann_sorted = t["ours_knn16"] / t["nanoflann_knn16_sorted"];
   const double pca_vs_cgal = t["ours_pca16"] / t["cgal_pca16"];
   const double size_selection_vs_knn20 = t["ours_size_selection"] / t["ours_knn20_pass"];
-  const double two_thread_speedup = t["ours_knn16"] / t["ours_knn16_parallel"];
+  const double two_thread_speedup = t["ours_knn16_sequential_pair"] / t["ours_knn16_parallel"];
 
   if(json) {
     std::cout << std::setprecision(4) << "{\"points\": " << n << ", \"knn16_vs_cgal_random\": " << knn16_vs_cgal_random

@@ -44,7 +44,7 @@ std::vector<psx::Neighbor> brute_force_sorted(const std::vector<Point>& points, 
   std::vector<psx::Neighbor> all;
   for(std::size_t j = 0; j < points.size(); ++j)
     if(j != i)
-      all.push_back({std::uint32_t(j), CGAL::squared_distance(points[i], points[j])});
+      all.push_back({std::uint32_t(j), 0, CGAL::squared_distance(points[i], points[j])}); // position unused
   std::sort(all.begin(), all.end(), psx::closer);
   return all;
 }
@@ -92,8 +92,12 @@ TEST_CASE("k nearest equal brute force, with ties, duplicates and k >= n", "[nei
         search.k_nearest(i, k, found);
         INFO("k " << k << " point " << i);
         REQUIRE(indices_of(found) == indices_of(expected));
-        for(std::size_t j = 0; j < found.size(); ++j)
+        for(std::size_t j = 0; j < found.size(); ++j) {
           REQUIRE(found[j].squared_distance == expected[j].squared_distance);
+          // Where the back end stores the neighbor: the position of its index in spatial order.
+          REQUIRE(search.spatial_order()[found[j].position] == found[j].index);
+          REQUIRE(&search.point_in_spatial_order(found[j].position) == &search.point(found[j].index));
+        }
       }
   }
 }
@@ -123,6 +127,8 @@ TEST_CASE("radius queries are closed balls and equal brute force", "[neighborhoo
       search.within_radius(i, r, found);
       INFO("r " << r << " point " << i);
       REQUIRE(indices_of(found) == expected);
+      for(const psx::Neighbor& n : found)
+        REQUIRE(search.spatial_order()[n.position] == n.index);
     }
 }
 
@@ -133,7 +139,7 @@ TEST_CASE("queries from arbitrary points exclude nothing", "[neighborhoods]")
   const Point query(0.1, -0.2, 0.3);
   std::vector<psx::Neighbor> all;
   for(std::size_t j = 0; j < points.size(); ++j)
-    all.push_back({std::uint32_t(j), CGAL::squared_distance(query, points[j])});
+    all.push_back({std::uint32_t(j), 0, CGAL::squared_distance(query, points[j])}); // position unused
   std::sort(all.begin(), all.end(), psx::closer);
   std::vector<psx::Neighbor> found;
   search.k_nearest(query, 10, found);
@@ -279,7 +285,7 @@ TEST_CASE("bad input to the neighborhood layer throws, naming the parameter", "[
 TEST_CASE("a single point has empty neighborhoods", "[neighborhoods][degenerate]")
 {
   const psx::Kd_tree_search<Kernel> search(std::vector<Point>{{1, 1, 1}});
-  std::vector<psx::Neighbor> found{{7, 1.}};
+  std::vector<psx::Neighbor> found{{7, 7, 1.}};
   search.k_nearest(0, 5, found);
   REQUIRE(found.empty());
   psx::find_neighbors(search, 0, psx::Neighborhood::relaxed_k_nearest(5), found);

@@ -106,7 +106,7 @@ public:
     // The tree's keys are the positions 0..n-1 in spatial order.
     m_tree = std::make_unique<Tree>(boost::counting_iterator<std::uint32_t>(0),
                                     boost::counting_iterator<std::uint32_t>(std::uint32_t(n)), Splitter(bucket_size),
-                                    Traits(CGAL::make_property_map(std::as_const(m_sorted_points))));
+                                    Traits(Point_map(std::as_const(m_sorted_points).data())));
     m_tree->template build<ConcurrencyTag>();
   }
 
@@ -121,6 +121,10 @@ public:
 
   /// Input indices in spatial (Morton) order: batch queries in this order are cache friendly.
   const std::vector<std::uint32_t>& spatial_order() const { return m_order; }
+
+  /// The point at position `s` of `spatial_order()`: `point(spatial_order()[s])`, read without
+  /// the lookup (neighbors carry their position, `Neighbor::position`).
+  const Point_3& point_in_spatial_order(std::size_t s) const { return m_sorted_points[s]; }
 
   /// The `k` nearest other points of point `i` (1.1), sorted by `closer()`; min(k, n-1) of them.
   /// Among points tied at the k-th distance the smallest indices are taken.
@@ -180,7 +184,7 @@ private:
     // CGAL's transformed distance is the squared distance summed in the same order as ours.
     for(auto it = search.begin(); it != search.end(); ++it)
       if(it->first != excluded)
-        out.push_back(Neighbor{m_order[it->first], it->second});
+        out.push_back(Neighbor{m_order[it->first], it->first, it->second});
     sort_nearly_sorted(out); // already by distance: only ties move
     if(out.size() > k && out[k].squared_distance == out[k - 1].squared_distance) {
       // Exact tie at the boundary: the tree chose arbitrarily among the tied points; collect
@@ -213,7 +217,7 @@ private:
         continue;
       const double d2 = squared_distance(query, position);
       if(d2 <= squared_radius)
-        out.push_back(Neighbor{m_order[position], d2});
+        out.push_back(Neighbor{m_order[position], position, d2});
     }
     std::sort(out.begin(), out.end(), closer);
   }
@@ -237,9 +241,11 @@ private:
     return buffer;
   }
 
-  std::vector<Point_3> m_sorted_points;   // points in spatial order
-  std::vector<std::uint32_t> m_order;     // spatial position -> input index
-  std::vector<std::uint32_t> m_position;  // input index -> spatial position
+  // Filled by the workers right after allocation: uninitialized, so that with Parallel_tag no
+  // thread zero-fills them first (a serial part of every parallel build).
+  internal::Uninitialized_vector<Point_3> m_sorted_points; // points in spatial order
+  std::vector<std::uint32_t> m_order;                      // spatial position -> input index
+  internal::Uninitialized_vector<std::uint32_t> m_position; // input index -> spatial position
   std::unique_ptr<Tree> m_tree;
 };
 

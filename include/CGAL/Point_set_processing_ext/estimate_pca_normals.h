@@ -74,12 +74,12 @@ bool estimate_pca_normals(PointRange& points, unsigned int k,
 
   const auto search = make_kd_tree_search<ConcurrencyTag>(points, np);
   std::vector<std::array<double, 3>> normals(search.size());
-  const bool complete = for_each_neighborhood<ConcurrencyTag>(
+  const bool complete = internal::for_each_neighborhood_in_spatial_order<ConcurrencyTag>(
     search, Neighborhood::k_nearest(k),
-    [&](std::size_t i, const std::vector<Neighbor>& neighbors) {
+    [&](std::size_t s, std::size_t i, const std::vector<Neighbor>& neighbors) {
       // The point itself (offset 0) and its k nearest neighbors, as CGAL's estimator.
       normals[i] = internal::pca_normal(neighbors.size() + 1, internal::with_origin_first([&](std::size_t j) {
-                                          return internal::offset(search, i, neighbors[j].index);
+                                          return internal::offset_in_spatial_order(search, s, neighbors[j].position);
                                         }));
     },
     callback);

@@ -43,10 +43,17 @@ constexpr double relaxation_epsilon = machine_epsilon;
 /// \endcond
 
 /// \ingroup PkgPointSetProcessingExtNeighborhoods
-/// One neighbor of a query point: its index in the input range and its squared distance.
+/// One neighbor of a query point: its index in the input range, where the back end stores it,
+/// and its squared distance.
+///
+/// `position` is the neighbor's place in the back end's `spatial_order()`
+/// (`search.spatial_order()[position] == index`). Per-point data laid out in that order is read
+/// through it without the scattered index-to-position lookup, which on 10^6 points in random
+/// order is a cache miss per neighbor. It fills what would otherwise be padding.
 struct Neighbor
 {
   std::uint32_t index;     ///< index of the neighbor in the input range
+  std::uint32_t position;  ///< position of the neighbor in the back end's `spatial_order()`
   double squared_distance; ///< squared Euclidean distance to the query point
 };
 
@@ -191,8 +198,9 @@ void relax(const NeighborSearch& search, std::size_t i, double max_distance, dou
 /// `closer()`.
 ///
 /// \tparam NeighborSearch a neighbor search back end: `Kd_tree_search` (exact) or any class with
-///         `size()`, `k_nearest(i, k, out)` and `within_radius(i, r, out)` with the conventions of
-///         `Neighborhood`.
+///         `size()`, `point(i)`, `spatial_order()`, `point_in_spatial_order(s)`,
+///         `k_nearest(i, k, out)` and `within_radius(i, r, out)` with the conventions of
+///         `Neighborhood` and `Neighbor`.
 ///
 /// Complexity: one or two back-end queries (the relaxed kinds add a radius query, and the relaxed
 /// k nearest re-queries while points closer than ε_m hide among the k nearest).
@@ -298,14 +306,26 @@ template <typename T>
 struct is_neighbor_search<T, std::void_t<decltype(std::declval<const T&>().spatial_order())>> : std::true_type
 {};
 
+template <typename Point_3>
+std::array<double, 3> offset_of(const Point_3& pi, const Point_3& pj)
+{
+  return {CGAL::to_double(pj.x()) - CGAL::to_double(pi.x()), CGAL::to_double(pj.y()) - CGAL::to_double(pi.y()),
+          CGAL::to_double(pj.z()) - CGAL::to_double(pi.z())};
+}
+
 // p_j - p_i in double precision: the local coordinates every per-point kernel works in.
 template <typename NeighborSearch>
 std::array<double, 3> offset(const NeighborSearch& search, std::size_t i, std::size_t j)
 {
-  const auto& pi = search.point(i);
-  const auto& pj = search.point(j);
-  return {CGAL::to_double(pj.x()) - CGAL::to_double(pi.x()), CGAL::to_double(pj.y()) - CGAL::to_double(pi.y()),
-          CGAL::to_double(pj.z()) - CGAL::to_double(pi.z())};
+  return offset_of(search.point(i), search.point(j));
+}
+
+// The same for points given by their positions in spatial_order() (as `Neighbor::position`):
+// reads stay in spatial order, with no index-to-position lookup.
+template <typename NeighborSearch>
+std::array<double, 3> offset_in_spatial_order(const NeighborSearch& search, std::size_t s_i, std::size_t s_j)
+{
+  return offset_of(search.point_in_spatial_order(s_i), search.point_in_spatial_order(s_j));
 }
 } // namespace internal
 /// \endcond
@@ -317,7 +337,8 @@ namespace internal {
 //   first, in one thread, costs a quarter of an all-points query pass;
 // - on Linux, large blocks are 2 MiB aligned and marked MADV_HUGEPAGE: first-touch page faults
 //   of 4 KiB pages cost as much again as the queries on virtual machines (measured: 1.2 s for
-//   192 MB), huge pages cut their number 512-fold. Elsewhere plain new/delete.
+//   192 MB), huge pages cut their number 512-fold. Elsewhere plain new/delete. From 4 MiB on:
+//   rounding up to whole huge pages then wastes less than a third.
 template <typename T>
 struct Uninitialized_allocator : std::allocator<T>
 {
@@ -336,7 +357,7 @@ struct Uninitialized_allocator : std::allocator<T>
   {
 #if defined(__linux__) && defined(MADV_HUGEPAGE)
     const std::size_t bytes = n * sizeof(T);
-    if(bytes >= 16 * huge_page) {
+    if(bytes >= 2 * huge_page) {
       void* p = std::aligned_alloc(huge_page, (bytes + huge_page - 1) / huge_page * huge_page);
       if(p == nullptr)
         throw std::bad_alloc();
@@ -349,7 +370,7 @@ struct Uninitialized_allocator : std::allocator<T>
   void deallocate(T* p, std::size_t n) noexcept
   {
 #if defined(__linux__) && defined(MADV_HUGEPAGE)
-    if(n * sizeof(T) >= 16 * huge_page) {
+    if(n * sizeof(T) >= 2 * huge_page) {
       std::free(p);
       return;
     }

@@ -110,8 +110,28 @@ struct Eigen_entropy
 
 /// \cond SKIP_IN_MANUAL
 namespace internal {
-// -x ln x with the thesis's convention that a vanishing term is dropped (§1.3): 0 ln 0 = 0.
-inline double entropy_term(double x) { return x > 0. ? -x * std::log(x) : 0.; }
+// x ln x with the thesis's convention that a vanishing term is dropped (§1.3): 0 ln 0 = 0.
+inline double x_log_x(double x) { return x > 0. ? x * std::log(x) : 0.; }
+
+// (1.10)-(1.12) from eigenvalues already sorted decreasingly and clamped to >= 0: the form the
+// size selection's inner loop calls, 15 times per point.
+inline Eigen_entropy entropy_measures_of_sorted(double l1, double l2, double l3)
+{
+  Eigen_entropy e;
+  e.eigenvalues = {l1, l2, l3};
+  if(!(l1 > 0.))
+    return e;
+  e.degenerate = false;
+  // Divisions, not products with a reciprocal: x * (1/x) may round to 1 - ulp, and a flat ring
+  // (λ1 = λ2, λ3 = 0) must give E^dim = 0 exactly for the smallest-k rule to see the tie.
+  e.linearity = (l1 - l2) / l1;  // (1.10)
+  e.planarity = (l2 - l3) / l1;  // (1.10)
+  e.scattering = l3 / l1;        // (1.10)
+  e.e_dim = -(x_log_x(e.linearity) + x_log_x(e.planarity) + x_log_x(e.scattering)); // (1.11)
+  const double sum = l1 + l2 + l3;
+  e.e_lambda = -(x_log_x(l1 / sum) + x_log_x(l2 / sum) + x_log_x(l3 / sum)); // (1.12)
+  return e;
+}
 } // namespace internal
 /// \endcond
 
@@ -126,22 +146,8 @@ inline double entropy_term(double x) { return x > 0. ? -x * std::log(x) : 0.; }
 inline Eigen_entropy eigen_entropy_measures(std::array<double, 3> eigenvalues)
 {
   std::sort(eigenvalues.begin(), eigenvalues.end(), [](double a, double b) { return a > b; });
-  Eigen_entropy e;
-  for(int l = 0; l < 3; ++l)
-    e.eigenvalues[l] = (std::max)(0., eigenvalues[l]);
-  const double l1 = e.eigenvalues[0], l2 = e.eigenvalues[1], l3 = e.eigenvalues[2];
-  if(!(l1 > 0.))
-    return e;
-  e.degenerate = false;
-  e.linearity = (l1 - l2) / l1;  // (1.10)
-  e.planarity = (l2 - l3) / l1;  // (1.10)
-  e.scattering = l3 / l1;        // (1.10)
-  e.e_dim = internal::entropy_term(e.linearity) + internal::entropy_term(e.planarity) +
-            internal::entropy_term(e.scattering); // (1.11)
-  const double sum = l1 + l2 + l3;
-  e.e_lambda = internal::entropy_term(l1 / sum) + internal::entropy_term(l2 / sum) +
-               internal::entropy_term(l3 / sum); // (1.12)
-  return e;
+  return internal::entropy_measures_of_sorted((std::max)(0., eigenvalues[0]), (std::max)(0., eigenvalues[1]),
+                                              (std::max)(0., eigenvalues[2]));
 }
 
 /// \cond SKIP_IN_MANUAL
@@ -177,7 +183,8 @@ struct Covariance_sums
   // as Σ w p p^T - s m^T - m s^T + W m m^T with s = Σ w p and W = Σ w.
   Symmetric_3x3 covariance() const
   {
-    std::array<double, 3> m{sum[0] / count, sum[1] / count, sum[2] / count};
+    const double inverse_count = 1. / count;
+    const std::array<double, 3> m{sum[0] * inverse_count, sum[1] * inverse_count, sum[2] * inverse_count};
     auto entry = [&](double wpp, int r, int c) {
       return wpp - wsum[r] * m[c] - m[r] * wsum[c] + weight * m[r] * m[c];
     };
@@ -322,7 +329,8 @@ Size_choice choose_neighborhood_size(std::size_t nb_neighbors, PointAt point_at,
     const std::size_t k = j + 1;
     if(k < k_min || !(sums.weight > 0.))
       continue;
-    const Eigen_entropy e = eigen_entropy_measures(symmetric_eigenvalues(sums.covariance()));
+    const std::array<double, 3> l = symmetric_eigenvalues(sums.covariance()); // sorted
+    const Eigen_entropy e = entropy_measures_of_sorted((std::max)(0., l[0]), (std::max)(0., l[1]), (std::max)(0., l[2]));
     if(e.degenerate)
       continue;
     if(!(e.e_dim >= choice.e_dim)) { // also true while choice.e_dim is NaN
@@ -375,29 +383,27 @@ select_shape_aware_neighborhood_sizes(const NeighborSearch& search,
   const internal::Shape_aware_params params = internal::shape_aware_params(np);
   const std::size_t n = search.size();
   internal::require(normals.size() == n, "normals", "one per point", normals.size());
-  // Normals are read once per neighbor: stored in spatial order they share cache lines the way
-  // the neighbors' points do, and `position` (4 bytes a point) is the only scattered read.
+  // Normals and points are read once per neighbor, both by position in spatial order (which the
+  // neighbors carry): they share cache lines the way the neighbors do, with no scattered read.
   const auto& order = search.spatial_order();
-  std::vector<std::uint32_t> position(n);
   std::vector<std::array<double, 3>> unit_normals(n); // by position in spatial order
-  for(std::size_t s = 0; s < n; ++s) {
-    position[order[s]] = std::uint32_t(s);
+  for(std::size_t s = 0; s < n; ++s)
     unit_normals[s] = internal::unit_normal(normals[order[s]], order[s]);
-  }
 
   Shape_aware_neighborhood_sizes result;
   result.k_dim.assign(n, 0);
   result.k_lambda.assign(n, 0);
   result.e_dim.assign(n, std::numeric_limits<double>::quiet_NaN());
   result.e_lambda.assign(n, std::numeric_limits<double>::quiet_NaN());
-  const bool complete = for_each_neighborhood<ConcurrencyTag>(
+  const bool complete = internal::for_each_neighborhood_in_spatial_order<ConcurrencyTag>(
     search, Neighborhood::k_nearest(params.k_max),
-    [&](std::size_t i, const std::vector<Neighbor>& neighbors) {
-      const auto& ni = unit_normals[position[i]];
+    [&](std::size_t s, std::size_t i, const std::vector<Neighbor>& neighbors) {
+      const auto& ni = unit_normals[s];
       const internal::Size_choice choice = internal::choose_neighborhood_size(
-        neighbors.size(), [&](std::size_t j) { return internal::offset(search, i, neighbors[j].index); },
+        neighbors.size(),
+        [&](std::size_t j) { return internal::offset_in_spatial_order(search, s, neighbors[j].position); },
         [&](std::size_t j) {
-          const auto& nj = unit_normals[position[neighbors[j].index]];
+          const auto& nj = unit_normals[neighbors[j].position];
           return internal::shape_aware_weight_of_dot(ni[0] * nj[0] + ni[1] * nj[1] + ni[2] * nj[2], params.a, params.b);
         },
         params.k_min, params.k_max);
