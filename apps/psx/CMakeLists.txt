@@ -34,6 +34,20 @@ if(PSX_BUILD_TESTS)
   # Table B.2, a = 0, b = inf: E_dim average 0.3549 (ours 0.3549 to four digits).
   set_tests_properties(psx_neighborhoods_json PROPERTIES
     PASS_REGULAR_EXPRESSION "\"points\": 6475,.*\"e_dim_avg\": 0\\.354")
+  add_test(NAME psx_density_json
+           COMMAND psx density ${PSX_DATA_DIR}/meshes/fandisk.off ${bad}/fandisk_density.ply --weights rbf --json)
+  set_tests_properties(psx_density_json PROPERTIES
+    PASS_REGULAR_EXPRESSION "\"points\": 6475, \"max_curvature_range\": \\[-[0-9.]+, [0-9.]+\\], \"mean_abs_weight_deviation\": 0\\.[0-9]+")
+  add_test(NAME psx_density_uniform_weights_deviate_by_zero
+           COMMAND psx density ${bad}/ok.xyz ${bad}/ok_density.ply --weights uniform --k 6 --json)
+  set_tests_properties(psx_density_uniform_weights_deviate_by_zero PROPERTIES
+    PASS_REGULAR_EXPRESSION "\"mean_abs_weight_deviation\": 0}")
+  add_test(NAME psx_density_bad_weights COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:psx> -DEXPECTED=2
+           "-DARGS=density;${bad}/ok.xyz;${bad}/out.ply;--weights;magic"
+           -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit_code.cmake)
+  add_test(NAME psx_density_garbage_input COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:psx> -DEXPECTED=3
+           "-DARGS=density;${bad}/garbage.ply;${bad}/out.ply"
+           -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit_code.cmake)
   add_test(NAME psx_normals_jet COMMAND psx normals ${bad}/ok.xyz ${bad}/ok_normals.ply --method jet --k 6)
   add_test(NAME psx_pipeline COMMAND psx pipeline --out ${CMAKE_CURRENT_BINARY_DIR}/pipeline_out)
   set_tests_properties(psx_pipeline PROPERTIES PASS_REGULAR_EXPRESSION "wrote .*pipeline.ply")

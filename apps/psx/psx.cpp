@@ -3,10 +3,13 @@
 //   psx normals IN OUT [--method pca|jet] [--k 16] [--orient mst|none]
 //   psx neighborhoods IN OUT [--k-min 6] [--k-max 20] [--sigmoid-a A] [--sigmoid-b B|inf]
 //                            [--normals mesh|pca|input] [--json]
+//   psx density IN OUT [--weights uniform|tau|cov|arc|rbf] [--k 12] [--json]
 //   psx pipeline [IN] [--out DIR]
 //
 // Formats by extension (PLY/OFF/XYZ); per-point results as named PLY properties; progress on
 // stderr; exit codes: 0 ok, 2 usage error, 3 unreadable or invalid input, 4 computation failed.
+#include <CGAL/Point_set_processing_ext/density_weighted_operators.h>
+#include <CGAL/Point_set_processing_ext/directional_density_weights.h>
 #include <CGAL/Point_set_processing_ext/estimate_pca_normals.h>
 #include <CGAL/Point_set_processing_ext/mesh_vertex_normals.h>
 #include <CGAL/Point_set_processing_ext/shape_aware_neighborhoods.h>
@@ -306,6 +309,91 @@ int run_neighborhoods(int argc, char** argv)
   return ok;
 }
 
+// Directional density weights (thesis ch. 6) and what they correct: principal curvatures from
+// Taubin's shape operator, weighted PCA normals, and how far the weights are from uniform.
+int run_density(int argc, char** argv)
+{
+  const Arguments args(argc, argv, 2, {"weights", "k", "json"}, {"json"});
+  if(args.positional.size() != 2)
+    throw Failure(usage_error, "usage: psx density IN OUT [--weights uniform|tau|cov|arc|rbf] [--k 12] [--json]");
+  // σ ≡ 1 turns (6.18) into Taubin's ω^Tau (6.17): "tau" is the thesis's name for that column.
+  const std::map<std::string, psx::Density_weight> kinds{{"uniform", psx::Density_weight::uniform},
+                                                         {"tau", psx::Density_weight::uniform},
+                                                         {"cov", psx::Density_weight::cov},
+                                                         {"arc", psx::Density_weight::arc},
+                                                         {"rbf", psx::Density_weight::rbf}};
+  const std::string kind_name = args.text("weights", "rbf");
+  if(kinds.count(kind_name) == 0)
+    throw Failure(usage_error, "--weights must be uniform, tau, cov, arc or rbf, got '" + kind_name + "'");
+  const unsigned k = args.count("k", unsigned(psx::internal::defaults::density_k));
+  if(k < 2)
+    throw Failure(usage_error, "--k must be >= 2");
+  Point_set points = read_points(args.positional[0]);
+  if(!points.has_normal_map()) {
+    std::cerr << "psx: the input has no normals: estimating them for the curvature signs (PCA, k = 16, MST)\n";
+    estimate_normals(points, "pca", 16, true);
+  }
+
+  progress("density weights (" + kind_name + ", relaxed " + std::to_string(k) + " nearest)");
+  const auto search = psx::make_kd_tree_search<CGAL::Parallel_tag>(points);
+  const auto weights = psx::compute_directional_density_weights<CGAL::Parallel_tag>(
+    search, psx::parameters::density_weight(kinds.at(kind_name))
+              .neighborhood(psx::Neighborhood::relaxed_k_nearest(k))
+              .callback(progress_bar("weights")));
+  std::vector<std::array<double, 3>> input_normals;
+  for(auto it = points.begin(); it != points.end(); ++it) {
+    const Vector& n = points.normal(*it);
+    input_normals.push_back({n.x(), n.y(), n.z()});
+  }
+  progress("shape operator and weighted PCA normals");
+  const auto curvatures = psx::estimate_principal_curvatures<CGAL::Parallel_tag>(search, weights, input_normals);
+  const auto normals = psx::estimate_weighted_pca_normals<CGAL::Parallel_tag>(search, weights);
+
+  auto k1 = points.add_property_map<double>("k1", 0.).first;
+  auto k2 = points.add_property_map<double>("k2", 0.).first;
+  auto max_curvature = points.add_property_map<double>("max_curvature", 0.).first;
+  auto deviation = points.add_property_map<double>("mean_weight_deviation", 0.).first;
+  double lowest = std::numeric_limits<double>::infinity(), highest = -lowest, deviation_sum = 0.;
+  std::size_t i = 0, nb_without_curvature = 0;
+  for(auto it = points.begin(); it != points.end(); ++it, ++i) {
+    k1[*it] = curvatures[i].k1; // NaN where no neighbor has a tangential offset
+    k2[*it] = curvatures[i].k2;
+    // The maximum principal curvature of Table 6.2 and Figs. 6.7-6.10: max{κ1, κ2} = κ1.
+    const double kmax = curvatures[i].k1;
+    max_curvature[*it] = kmax;
+    if(std::isnan(kmax))
+      ++nb_without_curvature;
+    else {
+      lowest = std::min(lowest, kmax);
+      highest = std::max(highest, kmax);
+    }
+    const std::size_t size = weights.neighborhoods.neighbors(i).size();
+    const double* sigma = weights.weights_of(i);
+    double sum = 0.;
+    for(std::size_t j = 0; j < size; ++j)
+      sum += std::abs(sigma[j] - 1.);
+    deviation[*it] = size > 0 ? sum / double(size) : 0.;
+    deviation_sum += deviation[*it];
+    // The weighted PCA normal, turned to the side of the input (or MST) normal.
+    const auto& n = normals[i];
+    const double side = n[0] * input_normals[i][0] + n[1] * input_normals[i][1] + n[2] * input_normals[i][2];
+    if(n[0] != 0. || n[1] != 0. || n[2] != 0.)
+      points.normal(*it) = side < 0. ? Vector(-n[0], -n[1], -n[2]) : Vector(n[0], n[1], n[2]);
+  }
+  if(nb_without_curvature > 0)
+    std::cerr << "psx: " << nb_without_curvature << " points have no curvature (no tangential neighbor): k1 = k2 = nan\n";
+  write_points(args.positional[1], points);
+  std::ostringstream json;
+  json << std::setprecision(6) << "{\"points\": " << points.size() << ", \"max_curvature_range\": [" << lowest << ", "
+       << highest << "], \"mean_abs_weight_deviation\": " << deviation_sum / double(points.size()) << "}";
+  if(args.has("json"))
+    std::cout << json.str() << "\n";
+  else
+    std::cout << "wrote " << args.positional[1] << " (properties k1 k2 max_curvature mean_weight_deviation nx ny nz): "
+              << json.str() << "\n";
+  return ok;
+}
+
 // The default model of the demo: a cube sampled on a 40 x 40 grid per face, with Gaussian noise
 // of 0.2 l_nn along the normals (the noisy cube of thesis §1.5.1).
 psx::Synthetic_point_set<Kernel> default_model()
@@ -390,6 +478,7 @@ void print_usage()
                "  normals IN OUT [--method pca|jet] [--k 16] [--orient mst|none]\n"
                "  neighborhoods IN OUT [--k-min 6] [--k-max 20] [--sigmoid-a A] [--sigmoid-b B|inf]\n"
                "                       [--normals mesh|pca|input] [--json]\n"
+               "  density IN OUT [--weights uniform|tau|cov|arc|rbf] [--k 12] [--json]\n"
                "  pipeline [IN] [--out DIR]\n";
 }
 
@@ -407,6 +496,8 @@ int main(int argc, char** argv)
       return run_normals(argc, argv);
     if(command == "neighborhoods")
       return run_neighborhoods(argc, argv);
+    if(command == "density")
+      return run_density(argc, argv);
     if(command == "pipeline")
       return run_pipeline(argc, argv);
     if(command == "--help" || command == "help") {

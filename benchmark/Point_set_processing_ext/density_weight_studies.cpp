@@ -1,21 +1,35 @@
-// Studies of thesis ch. 6 with the package's directional density weights.
+// Studies of thesis ch. 6 with the package's directional density weights, each printed beside
+// the thesis's numbers.
 //
-//   density_weight_studies [--runs N] [--seed S]
+//   density_weight_studies [--runs N] [--seed S] [--study kgons|blue-noise|cylinder|laplacian|all]
 //
-// The thinned cylinder of §6.3.2 (Table 6.3): N experiments (default 1,000), each a fresh
-// probabilistic thinning of the 20 x 100 cylinder; normals by PCA weighted with each σ on the
-// relaxed 12 nearest neighborhoods (6.1); angle errors to the exact normals in degrees, over
-// all points ("including boundary") and without the three lowest and highest circles. Both
-// orientations of σ^RBF are run, which is how the package's default orientation was chosen.
+// - Table 6.1: max |σ - 1| on regular k-gons, k = 3..20, exact and with angular/radial jitter.
+// - Figure 6.6: |σ - 1| on Bridson blue-noise samples of a 500 x 500 square (radius 10, 30
+//   tries), points in [100, 400]^2; N/5 samples (200 for N = 1,000, as the thesis).
+// - Table 6.3: the thinned cylinder of §6.3.2, N experiments (default 1,000), each a fresh
+//   probabilistic thinning of the 20 x 100 cylinder; normals by PCA weighted with each σ on the
+//   relaxed 12 nearest neighborhoods (6.1), and CGAL's pca/jet estimators (plain 12 nearest);
+//   angle errors to the exact normals in degrees, over all points ("including boundary") and
+//   without the three lowest and highest circles. Both orientations of σ^RBF are run, which is
+//   how the package's default orientation was chosen.
+// - Table 6.4: the weighted graph Laplacian on the unit square (22 x 22 grid, 500 uniform,
+//   500 Gaussian points), N experiments, points in [0.2, 0.8]^2, with σ_ij and with ω_ij of
+//   (6.17)/(6.18) as printed.
 #include <CGAL/Point_set_processing_ext/density_weighted_operators.h>
 #include <CGAL/Point_set_processing_ext/synthetic_point_sets.h>
+
+#include <CGAL/jet_estimate_normals.h>
+#include <CGAL/pca_estimate_normals.h>
+#include <CGAL/property_map.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <iomanip>
 #include <iostream>
+#include <random>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace psx = CGAL::Point_set_processing_ext;
@@ -31,48 +45,142 @@ struct Column
   double thesis_average_including, thesis_average_excluding; // Table 6.3, NaN if absent
 };
 
-struct Error_statistics
+struct Statistics
 {
-  double sum = 0., sum_sq = 0., max = 0.;
+  double sum = 0., sum_sq = 0., max = -1e300, min = 1e300;
   std::size_t count = 0;
   void add(double e)
   {
     sum += e;
     sum_sq += e * e;
     max = std::max(max, e);
+    min = std::min(min, e);
     ++count;
   }
   double mean() const { return sum / double(count); }
   double standard_deviation() const { return std::sqrt(std::max(0., sum_sq / double(count) - mean() * mean())); }
 };
 
-} // namespace
+const double pi = 3.14159265358979323846;
+const std::vector<std::pair<std::string, psx::Density_weight>> sigma_kinds{
+  {"Cov", psx::Density_weight::cov}, {"Arc", psx::Density_weight::arc}, {"RBF", psx::Density_weight::rbf}};
 
-int main(int argc, char** argv)
+// Table 6.1. The thesis's numbers are missing from our copy; on exact k-gons all three weights
+// are 1 analytically, so the exact rows show rounding only. Jitter: each vertex's angle moved
+// uniformly by up to ±2 % of the spacing 2π/k and its radius by up to ±2 %, 1,000 draws per k.
+// σ^Arc and σ^RBF see angles only; σ^RBF barely moves, because neighbors stay near the edge of
+// each other's bump support 2π/k, where the bump is flat.
+void kgon_study(std::uint64_t seed)
 {
-  std::size_t runs = 1000;
-  std::uint64_t seed = 1;
-  for(int i = 1; i < argc; ++i) {
-    if(!std::strcmp(argv[i], "--runs") && i + 1 < argc)
-      runs = std::stoul(argv[++i]);
-    else if(!std::strcmp(argv[i], "--seed") && i + 1 < argc)
-      seed = std::stoull(argv[++i]);
-    else {
-      std::cerr << "usage: density_weight_studies [--runs N] [--seed S]\n";
-      return 2;
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> jitter(-0.02, 0.02);
+  std::cout << "Table 6.1: max |sigma - 1| on regular k-gons (exact; jittered by 2 % in angle and radius, 1,000 draws)\n\n"
+            << "| k | Cov exact | Arc exact | RBF exact | Cov jittered | Arc jittered | RBF jittered |\n"
+            << "|---|---|---|---|---|---|---|\n";
+  for(std::size_t k = 3; k <= 20; ++k) {
+    std::vector<double> exact(3, 0.), jittered(3, 0.);
+    for(int draw = 0; draw <= 1000; ++draw) {
+      std::vector<std::array<double, 3>> offsets;
+      for(std::size_t j = 0; j < k; ++j) {
+        const double spacing = 2. * pi / double(k);
+        const double angle = spacing * (double(j) + (draw == 0 ? 0. : jitter(rng)));
+        const double radius = draw == 0 ? 1. : 1. + jitter(rng);
+        offsets.push_back({radius * std::cos(angle), radius * std::sin(angle), 0.});
+      }
+      for(std::size_t c = 0; c < 3; ++c) {
+        const auto sigma = psx::directional_density_weights(offsets, psx::parameters::density_weight(sigma_kinds[c].second));
+        for(double w : sigma)
+          (draw == 0 ? exact : jittered)[c] = std::max((draw == 0 ? exact : jittered)[c], std::abs(w - 1.));
+      }
+    }
+    std::cout << "| " << k << std::scientific << std::setprecision(1);
+    for(double d : exact)
+      std::cout << " | " << d;
+    for(double d : jittered)
+      std::cout << " | " << d;
+    std::cout << " |\n" << std::fixed;
+  }
+  std::cout << "\n";
+}
+
+// Figure 6.6.
+void blue_noise_study(std::size_t nb_samples, std::uint64_t seed)
+{
+  std::vector<Statistics> deviation(3);
+  double considered = 0.;
+  for(std::size_t sample = 0; sample < nb_samples; ++sample) {
+    const auto points = psx::poisson_disk_sample_rectangle<Kernel>(500., 500., 10., 30, seed + sample);
+    const psx::Kd_tree_search<Kernel> search(points);
+    std::vector<bool> inside(points.size());
+    for(std::size_t i = 0; i < points.size(); ++i) {
+      inside[i] = points[i].x() >= 100. && points[i].x() <= 400. && points[i].y() >= 100. && points[i].y() <= 400.;
+      considered += inside[i];
+    }
+    for(std::size_t c = 0; c < 3; ++c) {
+      const auto weights = psx::compute_directional_density_weights<CGAL::Parallel_tag>(
+        search, psx::parameters::density_weight(sigma_kinds[c].second));
+      for(std::size_t i = 0; i < points.size(); ++i)
+        if(inside[i]) {
+          const double* sigma = weights.weights_of(i);
+          for(std::size_t j = 0; j < weights.neighborhoods.neighbors(i).size(); ++j)
+            deviation[c].add(std::abs(sigma[j] - 1.));
+        }
     }
   }
+  const double thesis[4][3] = {{0.200, 0.239, 0.258}, {0., 0., 0.}, {1.000, 1.560, 1.026}, {0.092, 0.054, 0.042}};
+  std::cout << "Figure 6.6: |sigma - 1| on " << nb_samples << " blue-noise samples (500 x 500, r = 10, 30 tries), "
+            << std::fixed << std::setprecision(1) << considered / double(nb_samples)
+            << " points in [100, 400]^2 on average (thesis: 567.2); relaxed 12 nearest\n\n"
+            << "| | Cov | Arc | RBF | thesis Cov | thesis Arc | thesis RBF |\n|---|---|---|---|---|---|---|\n"
+            << std::setprecision(3);
+  const char* rows[4] = {"average", "minimum", "maximum", "s.d."};
+  for(int r = 0; r < 4; ++r) {
+    std::cout << "| " << rows[r];
+    for(std::size_t c = 0; c < 3; ++c) {
+      const Statistics& d = deviation[c];
+      std::cout << " | " << (r == 0 ? d.mean() : r == 1 ? d.min : r == 2 ? d.max : d.standard_deviation());
+    }
+    for(std::size_t c = 0; c < 3; ++c)
+      std::cout << " | " << thesis[r][c];
+    std::cout << " |\n";
+  }
+  std::cout << "\n";
+}
+
+// CGAL's estimators on plain k nearest neighborhoods, as users call them.
+template <typename Estimate>
+std::vector<Kernel::Vector_3> cgal_normals(const std::vector<Kernel::Point_3>& points, Estimate estimate)
+{
+  std::vector<std::pair<Kernel::Point_3, Kernel::Vector_3>> with_normals;
+  for(const auto& p : points)
+    with_normals.emplace_back(p, CGAL::NULL_VECTOR);
+  estimate(with_normals);
+  std::vector<Kernel::Vector_3> normals;
+  for(const auto& pn : with_normals)
+    normals.push_back(pn.second);
+  return normals;
+}
+
+// Table 6.3.
+void cylinder_study(std::size_t runs, std::uint64_t seed)
+{
   const double nan = std::nan("");
   const std::vector<Column> columns{
     {"PCA (uniform)", psx::Density_weight::uniform, psx::Rbf_orientation::reciprocal, 1.225, 0.031},
     {"Cov", psx::Density_weight::cov, psx::Rbf_orientation::reciprocal, 1.455, 0.033},
     {"Arc", psx::Density_weight::arc, psx::Rbf_orientation::reciprocal, 4.125, 0.079},
     {"RBF as printed", psx::Density_weight::rbf, psx::Rbf_orientation::as_printed, 1.206, 0.031},
-    {"RBF reciprocal (default)", psx::Density_weight::rbf, psx::Rbf_orientation::reciprocal, nan, nan}};
-  std::vector<Error_statistics> including(columns.size()), excluding(columns.size());
+    {"RBF reciprocal (default)", psx::Density_weight::rbf, psx::Rbf_orientation::reciprocal, nan, nan},
+    {"CGAL pca_estimate_normals (12-NN)", psx::Density_weight::uniform, psx::Rbf_orientation::reciprocal, nan, nan},
+    {"CGAL jet_estimate_normals (12-NN)", psx::Density_weight::uniform, psx::Rbf_orientation::reciprocal, nan, nan}};
+  const std::size_t cgal_pca = 5, cgal_jet = 6;
+  std::vector<Statistics> including(columns.size()), excluding(columns.size());
   std::vector<std::size_t> beats_pca(columns.size(), 0);
   double points = 0.;
   const double spacing = 0.1, boundary_band = 2.5 * spacing; // circles 0, 1, 2 and 17, 18, 19
+  using Pair_point_map = CGAL::First_of_pair_property_map<std::pair<Kernel::Point_3, Kernel::Vector_3>>;
+  using Pair_normal_map = CGAL::Second_of_pair_property_map<std::pair<Kernel::Point_3, Kernel::Vector_3>>;
+  const auto pair_maps = CGAL::parameters::point_map(Pair_point_map()).normal_map(Pair_normal_map());
 
   for(std::size_t run = 0; run < runs; ++run) {
     const auto cylinder = psx::thin_along_x(psx::generate_cylinder(), seed + run);
@@ -80,14 +188,27 @@ int main(int argc, char** argv)
     const psx::Kd_tree_search<Kernel> search(cylinder.points);
     std::vector<double> run_mean(columns.size());
     for(std::size_t c = 0; c < columns.size(); ++c) {
-      const auto weights = psx::compute_directional_density_weights<CGAL::Parallel_tag>(
-        search, psx::parameters::density_weight(columns[c].kind).rbf_orientation(columns[c].orientation));
-      const auto normals = psx::estimate_weighted_pca_normals<CGAL::Parallel_tag>(search, weights);
+      std::vector<std::array<double, 3>> normals;
+      if(c == cgal_pca || c == cgal_jet) {
+        for(const auto& n : cgal_normals(cylinder.points, [&](auto& range) {
+              if(c == cgal_pca)
+                CGAL::pca_estimate_normals<CGAL::Sequential_tag>(range, 12, pair_maps);
+              else
+                CGAL::jet_estimate_normals<CGAL::Sequential_tag>(range, 12, pair_maps);
+            }))
+          normals.push_back({n.x(), n.y(), n.z()});
+      } else {
+        const auto weights = psx::compute_directional_density_weights<CGAL::Parallel_tag>(
+          search, psx::parameters::density_weight(columns[c].kind).rbf_orientation(columns[c].orientation));
+        normals = psx::estimate_weighted_pca_normals<CGAL::Parallel_tag>(search, weights);
+      }
       double sum = 0.;
       for(std::size_t i = 0; i < normals.size(); ++i) {
         const auto& truth = cylinder.normals[i];
-        const double cosine = std::abs(normals[i][0] * truth.x() + normals[i][1] * truth.y() + normals[i][2] * truth.z());
-        const double error = std::acos(std::min(1., cosine)) * 180. / 3.14159265358979323846;
+        const double length = std::sqrt(normals[i][0] * normals[i][0] + normals[i][1] * normals[i][1] + normals[i][2] * normals[i][2]);
+        const double cosine =
+          std::abs(normals[i][0] * truth.x() + normals[i][1] * truth.y() + normals[i][2] * truth.z()) / length;
+        const double error = std::acos(std::min(1., cosine)) * 180. / pi;
         including[c].add(error);
         const double z = cylinder.points[i].z();
         if(z > boundary_band && z < 1.9 - boundary_band)
@@ -117,6 +238,122 @@ int main(int argc, char** argv)
     std::cout << thesis(columns[c].thesis_average_including) << " | " << thesis(columns[c].thesis_average_excluding)
               << " |\n";
   }
-  std::cout << "\nThesis: RBF beats PCA in 85.5 % of the experiments.\n";
+  std::cout << "\nThesis: RBF beats PCA in 85.5 % of the experiments.\n\n";
+}
+
+// Table 6.4. Two readings of the thesis's "ω_ij^Cov, ω_ij^Arc, ω_ij^RBF" against the graph
+// Laplacian with ω_ij = 1: the σ_ij themselves (mean one, so every column sums to |N_i| like
+// the uniform one), and ω_ij of (6.18) literally, 2π σ_ij ‖e_ij‖ / Σ_l ‖e_il‖, which sums to
+// about 2π instead of |N_i| ≈ 12 and so halves every length by its scale alone. The thesis's
+// RBF column (about half the uniform one) matches the second reading.
+void laplacian_study(std::size_t runs, std::uint64_t seed)
+{
+  struct Row
+  {
+    std::string name;
+    psx::Density_weight kind;
+  };
+  const std::vector<Row> weights_rows{{"uniform", psx::Density_weight::uniform},
+                                      {"Cov", psx::Density_weight::cov},
+                                      {"Arc", psx::Density_weight::arc},
+                                      {"RBF", psx::Density_weight::rbf}};
+  const double thesis_average[2][4] = {{0.311, 0.343, 1.5e12, 0.154}, {0.161, 0.177, std::nan(""), 0.125}};
+  const double thesis_maximum[2][4] = {{0.845, 0.960, 2.0e16, 0.788}, {0.982, 1.061, 1.9e16, 0.932}};
+  std::cout << "Laplacian on the unit square (Table 6.4): " << runs
+            << " experiments per sampling, points in [0.2, 0.8]^2, relaxed 12 nearest; |Delta p_i|\n\n";
+  for(const auto sampling : {psx::Square_sampling::grid, psx::Square_sampling::uniform, psx::Square_sampling::gaussian}) {
+    const bool grid = sampling == psx::Square_sampling::grid;
+    const std::size_t nb_runs = grid ? 1 : runs;
+    std::vector<Statistics> with_sigma(4), with_omega(4);
+    double considered = 0.;
+    for(std::size_t run = 0; run < nb_runs; ++run) {
+      const auto square = psx::generate_unit_square<Kernel>(sampling, grid ? 22 : 500, seed + run);
+      const psx::Kd_tree_search<Kernel> search(square.points);
+      std::vector<std::size_t> inside;
+      for(std::size_t i = 0; i < square.size(); ++i) {
+        const auto& p = square.points[i];
+        if(p.x() >= 0.2 && p.x() <= 0.8 && p.y() >= 0.2 && p.y() <= 0.8)
+          inside.push_back(i);
+      }
+      considered += double(inside.size());
+      for(std::size_t w = 0; w < 4; ++w) {
+        const auto weights = psx::compute_directional_density_weights<CGAL::Sequential_tag>(
+          search, psx::parameters::density_weight(weights_rows[w].kind));
+        const auto laplacian = psx::compute_weighted_laplacian<CGAL::Sequential_tag>(search, weights);
+        for(std::size_t i : inside) {
+          with_sigma[w].add(std::sqrt(laplacian[i][0] * laplacian[i][0] + laplacian[i][1] * laplacian[i][1] +
+                                      laplacian[i][2] * laplacian[i][2]));
+          // ω of (6.17)/(6.18) as printed.
+          const auto neighbors = weights.neighborhoods.neighbors(i);
+          const double* sigma = weights.weights_of(i);
+          double total_length = 0.;
+          for(std::size_t j = 0; j < neighbors.size(); ++j)
+            total_length += std::sqrt(neighbors.squared_distance(j));
+          std::array<double, 3> sum{};
+          for(std::size_t j = 0; j < neighbors.size(); ++j) {
+            const double omega = 2. * pi * sigma[j] * std::sqrt(neighbors.squared_distance(j)) / total_length;
+            const auto& q = square.points[neighbors.index(j)];
+            const auto& p = square.points[i];
+            sum[0] += omega * (q.x() - p.x());
+            sum[1] += omega * (q.y() - p.y());
+          }
+          with_omega[w].add(std::hypot(sum[0], sum[1]));
+        }
+      }
+    }
+    const char* name = grid ? "grid 22 x 22" : sampling == psx::Square_sampling::uniform ? "500 uniform" : "500 Gaussian";
+    std::cout << name << ", " << std::fixed << std::setprecision(1) << considered / double(nb_runs)
+              << " points considered on average (thesis: " << (grid ? "144" : sampling == psx::Square_sampling::uniform ? "179.9" : "296.6")
+              << ")\n\n| weights | sigma avg | sigma max | sigma s.d. | omega (6.18) avg | omega max | omega s.d. | thesis avg | thesis max |\n"
+              << "|---|---|---|---|---|---|---|---|---|\n";
+    for(std::size_t w = 0; w < 4; ++w) {
+      std::cout << "| " << weights_rows[w].name << std::setprecision(3);
+      for(const Statistics& st : {with_sigma[w], with_omega[w]})
+        std::cout << " | " << st.mean() << " | " << st.max << " | " << st.standard_deviation();
+      if(grid)
+        std::cout << " | ~0 | ~0 |\n";
+      else {
+        const int s = sampling == psx::Square_sampling::uniform ? 0 : 1;
+        std::cout << std::defaultfloat << std::setprecision(3) << " | " << thesis_average[s][w] << " | "
+                  << thesis_maximum[s][w] << " |\n" << std::fixed;
+      }
+    }
+    std::cout << "\n";
+  }
+  std::cout << "Thesis: RBF about 4 % better than the graph Laplacian (its table shows about 50 %, the scale of omega).\n\n";
+}
+
+} // namespace
+
+int main(int argc, char** argv)
+{
+  std::size_t runs = 1000;
+  std::uint64_t seed = 1;
+  std::string study = "all";
+  for(int i = 1; i < argc; ++i) {
+    if(!std::strcmp(argv[i], "--runs") && i + 1 < argc)
+      runs = std::stoul(argv[++i]);
+    else if(!std::strcmp(argv[i], "--seed") && i + 1 < argc)
+      seed = std::stoull(argv[++i]);
+    else if(!std::strcmp(argv[i], "--study") && i + 1 < argc)
+      study = argv[++i];
+    else {
+      std::cerr << "usage: density_weight_studies [--runs N] [--seed S] [--study kgons|blue-noise|cylinder|laplacian|all]\n";
+      return 2;
+    }
+  }
+  const bool all = study == "all";
+  if(!all && study != "kgons" && study != "blue-noise" && study != "cylinder" && study != "laplacian") {
+    std::cerr << "density_weight_studies: unknown study '" << study << "'\n";
+    return 2;
+  }
+  if(all || study == "kgons")
+    kgon_study(seed);
+  if(all || study == "blue-noise")
+    blue_noise_study(std::max<std::size_t>(1, runs / 5), seed);
+  if(all || study == "cylinder")
+    cylinder_study(runs, seed);
+  if(all || study == "laplacian")
+    laplacian_study(runs, seed);
   return 0;
 }
