@@ -1,7 +1,8 @@
 // Studies of thesis ch. 6 with the package's directional density weights, each printed beside
 // the thesis's numbers.
 //
-//   density_weight_studies [--runs N] [--seed S] [--study kgons|blue-noise|cylinder|laplacian|all]
+//   density_weight_studies [--runs N] [--seed S] [--data DIR] [--out DIR]
+//                          [--study kgons|blue-noise|cylinder|laplacian|curvature|models|all]
 //
 // - Table 6.1: max |σ - 1| on regular k-gons, k = 3..20, exact and with angular/radial jitter.
 // - Figure 6.6: |σ - 1| on Bridson blue-noise samples of a 500 x 500 square (radius 10, 30
@@ -15,9 +16,22 @@
 // - Table 6.4: the weighted graph Laplacian on the unit square (22 x 22 grid, 500 uniform,
 //   500 Gaussian points), N experiments, points in [0.2, 0.8]^2, with σ_ij and with ω_ij of
 //   (6.17)/(6.18) as printed.
+// - Curvature accuracy (beyond the thesis): sphere, cylinder and torus with known principal
+//   curvatures, uniform and thinned (density growing with x), κ1 and κ2 from Taubin's shape
+//   operator with ω^Tau and ω^RBF and from CGAL's Monge_via_jet_fitting (degree 2) on the same
+//   relaxed 12 nearest neighborhoods plus the point itself.
+// - Table 6.2 and Figures 6.7-6.9: range of the maximum principal curvature max{κ1, κ2} = κ1
+//   with ω^Tau and ω^RBF on CGAL's fandisk (DIR/meshes/fandisk.off, with --data) and other CGAL
+//   models, the cube with two sparse sides, the Gaussian bump and the noisy octahedron; with
+//   --out, one "x y z k1_tau k1_rbf" file per model for scripts/plot_curvature_models.py.
 #include <CGAL/Point_set_processing_ext/density_weighted_operators.h>
 #include <CGAL/Point_set_processing_ext/synthetic_point_sets.h>
 
+#include <CGAL/Point_set_processing_ext/mesh_vertex_normals.h>
+
+#include <CGAL/Monge_via_jet_fitting.h>
+#include <CGAL/Polygon_mesh_processing/IO/polygon_mesh_io.h>
+#include <CGAL/Surface_mesh.h>
 #include <CGAL/jet_estimate_normals.h>
 #include <CGAL/pca_estimate_normals.h>
 #include <CGAL/property_map.h>
@@ -25,6 +39,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <filesystem>
+#include <fstream>
 #include <iomanip>
 #include <iostream>
 #include <random>
@@ -244,8 +260,10 @@ void cylinder_study(std::size_t runs, std::uint64_t seed)
 // Table 6.4. Two readings of the thesis's "ω_ij^Cov, ω_ij^Arc, ω_ij^RBF" against the graph
 // Laplacian with ω_ij = 1: the σ_ij themselves (mean one, so every column sums to |N_i| like
 // the uniform one), and ω_ij of (6.18) literally, 2π σ_ij ‖e_ij‖ / Σ_l ‖e_il‖, which sums to
-// about 2π instead of |N_i| ≈ 12 and so halves every length by its scale alone. The thesis's
-// RBF column (about half the uniform one) matches the second reading.
+// about 2π instead of |N_i| ≈ 12 and so shrinks every length by its scale alone. The σ reading
+// reproduces the thesis's Gaussian rows and the RBF entry of its uniform rows (1,000 runs:
+// 0.161, 0.177, 0.120 against 0.161, 0.177, 0.125; 0.148 against 0.154); the uniform rows'
+// graph-Laplacian and Cov entries (0.311, 0.343) follow from neither reading.
 void laplacian_study(std::size_t runs, std::uint64_t seed)
 {
   struct Row
@@ -320,7 +338,191 @@ void laplacian_study(std::size_t runs, std::uint64_t seed)
     }
     std::cout << "\n";
   }
-  std::cout << "Thesis: RBF about 4 % better than the graph Laplacian (its table shows about 50 %, the scale of omega).\n\n";
+  std::cout << "Thesis: RBF about 4 % better than the graph Laplacian; Arc off the scale (ours: arcs of the ordered "
+               "directions, which always sum to 2 pi, keep it finite).\n\n";
+}
+
+// Curvature accuracy against the analytic principal curvatures.
+struct Shape_with_curvatures
+{
+  std::string name;
+  psx::Synthetic_point_set<Kernel> points;
+  std::vector<std::array<double, 2>> curvatures; // κ1 >= κ2, Taubin's sign (outward normals)
+  std::vector<bool> measured;                    // away from boundaries
+};
+
+std::vector<Shape_with_curvatures> curvature_shapes(std::uint64_t seed)
+{
+  std::vector<Shape_with_curvatures> shapes;
+  auto add = [&](const std::string& name, const psx::Synthetic_point_set<Kernel>& set, auto truth, auto inside) {
+    for(const bool thinned : {false, true}) {
+      Shape_with_curvatures shape{name + (thinned ? ", thinned" : ", uniform"), thinned ? psx::thin_along_x(set, seed) : set, {}, {}};
+      for(const auto& p : shape.points.points) {
+        shape.curvatures.push_back(truth(p));
+        shape.measured.push_back(inside(p));
+      }
+      shapes.push_back(std::move(shape));
+    }
+  };
+  add("sphere R = 1", psx::generate_sphere<Kernel>(6000, 1., seed), [](const Kernel::Point_3&) { return std::array<double, 2>{1., 1.}; },
+      [](const Kernel::Point_3&) { return true; });
+  // 60 circles of 100 points 0.0628 apart (square cells), radius 1; the 3 circles at each end
+  // are not measured.
+  add("cylinder r = 1", psx::generate_cylinder<Kernel>(60, 100, 2. * pi / 100., 1.),
+      [](const Kernel::Point_3&) { return std::array<double, 2>{1., 0.}; },
+      [](const Kernel::Point_3& p) { return p.z() > 0.2 && p.z() < 59. * 2. * pi / 100. - 0.2; });
+  const double R = 1., r = 0.4;
+  add("torus R = 1, r = 0.4", psx::generate_torus<Kernel>(12000, R, r, seed),
+      [=](const Kernel::Point_3& p) {
+        const double ring = std::hypot(p.x(), p.y()), cos_v = (ring - R) / r;
+        const double across = 1. / r, along = cos_v / (R + r * cos_v);
+        return std::array<double, 2>{std::max(across, along), std::min(across, along)};
+      },
+      [](const Kernel::Point_3&) { return true; });
+  return shapes;
+}
+
+void curvature_study(std::uint64_t seed)
+{
+  using Monge_fitting = CGAL::Monge_via_jet_fitting<Kernel>;
+  std::cout << "Curvature accuracy: mean |kappa - true| / max(|kappa1|, |kappa2|) of the true curvatures, in %; "
+               "relaxed 12 nearest (+ the point for Monge)\n\n"
+            << "| shape | points | Tau k1 | Tau k2 | RBF k1 | RBF k2 | CGAL Monge k1 | CGAL Monge k2 |\n"
+            << "|---|---|---|---|---|---|---|---|\n";
+  for(const Shape_with_curvatures& shape : curvature_shapes(seed)) {
+    const auto& set = shape.points;
+    const psx::Kd_tree_search<Kernel> search(set.points);
+    std::vector<std::array<double, 3>> normals;
+    for(const auto& n : set.normals)
+      normals.push_back({n.x(), n.y(), n.z()});
+    std::vector<Statistics> error(6);
+    auto add_error = [&](std::size_t method, std::size_t i, double k1, double k2) {
+      const auto& truth = shape.curvatures[i];
+      const double scale = std::max(std::abs(truth[0]), std::abs(truth[1]));
+      error[2 * method].add(100. * std::abs(k1 - truth[0]) / scale);
+      error[2 * method + 1].add(100. * std::abs(k2 - truth[1]) / scale);
+    };
+    const psx::Density_weight kinds[2] = {psx::Density_weight::uniform, psx::Density_weight::rbf};
+    psx::Directional_density_weights last;
+    for(std::size_t m = 0; m < 2; ++m) {
+      last = psx::compute_directional_density_weights<CGAL::Parallel_tag>(search, psx::parameters::density_weight(kinds[m]));
+      const auto curvatures = psx::estimate_principal_curvatures<CGAL::Parallel_tag>(search, last, normals);
+      for(std::size_t i = 0; i < set.size(); ++i)
+        if(shape.measured[i])
+          add_error(m, i, curvatures[i].k1, curvatures[i].k2);
+    }
+    for(std::size_t i = 0; i < set.size(); ++i) {
+      if(!shape.measured[i])
+        continue;
+      std::vector<Kernel::Point_3> local{set.points[i]};
+      const auto neighbors = last.neighborhoods.neighbors(i);
+      for(std::size_t j = 0; j < neighbors.size(); ++j)
+        local.push_back(set.points[neighbors.index(j)]);
+      Monge_fitting fitting;
+      auto monge = fitting(local.begin(), local.end(), 2, 2);
+      monge.comply_wrt_given_normal(set.normals[i]);
+      // Monge's z axis is the normal, so a surface bending away from it has negative k: the
+      // opposite of Taubin's sign.
+      add_error(2, i, -monge.principal_curvatures(1), -monge.principal_curvatures(0));
+    }
+    std::cout << "| " << shape.name << " | " << set.size() << std::fixed << std::setprecision(2);
+    for(const Statistics& e : error)
+      std::cout << " | " << e.mean();
+    std::cout << " |\n";
+  }
+  std::cout << "\n";
+}
+
+// Table 6.2 and Figures 6.7-6.9.
+struct Curvature_model
+{
+  std::string file, name; // file: the stem of the output file
+  std::vector<Kernel::Point_3> points;
+  std::vector<std::array<double, 3>> normals; // oriented, for the curvature signs
+  double thesis_tau = std::nan(""), thesis_rbf = std::nan("");
+};
+
+std::vector<Curvature_model> curvature_models(const std::string& data)
+{
+  std::vector<Curvature_model> models;
+  auto from_set = [](const std::string& file, const std::string& name, const psx::Synthetic_point_set<Kernel>& set) {
+    Curvature_model model{file, name, set.points, {}};
+    for(const auto& n : set.normals)
+      model.normals.push_back({n.x(), n.y(), n.z()});
+    return model;
+  };
+  struct Mesh_model
+  {
+    std::string stem, name, file;
+    double thesis_tau, thesis_rbf;
+  };
+  if(!data.empty())
+    for(const Mesh_model& m : {Mesh_model{"fandisk", "fandisk", "meshes/fandisk.off", 14.142, 15.014},
+                               Mesh_model{"dragon", "Chinese dragon (10k)", "meshes/ChineseDragon-10kv.off", std::nan(""), std::nan("")},
+                               Mesh_model{"elephant", "elephant", "meshes/elephant.off", std::nan(""), std::nan("")}}) {
+      CGAL::Surface_mesh<Kernel::Point_3> mesh;
+      if(!CGAL::IO::read_polygon_mesh(data + "/" + m.file, mesh) || mesh.number_of_faces() == 0) {
+        std::cerr << "density_weight_studies: skipping " << m.file << " (not readable)\n";
+        continue;
+      }
+      Curvature_model model{m.stem, m.name, {}, {}, m.thesis_tau, m.thesis_rbf};
+      const auto normals = psx::compute_mean_face_normals_at_vertices(mesh);
+      std::size_t i = 0;
+      for(auto v : mesh.vertices()) {
+        model.points.push_back(mesh.point(v));
+        model.normals.push_back({normals[i].x(), normals[i].y(), normals[i].z()});
+        ++i;
+      }
+      models.push_back(std::move(model));
+    }
+  models.push_back(from_set("cube_sparse_sides", "cube, two sparse sides (Fig. 6.7)", psx::generate_cube<Kernel>(41, 1., true)));
+  models.push_back(from_set("gaussian_bump", "Gaussian bump (Fig. 6.8)", psx::generate_gaussian_bump<Kernel>(40)));
+  auto octahedron = psx::generate_regular_polyhedron<Kernel>(psx::Regular_polyhedron::octahedron, 0.03, 7);
+  psx::add_gaussian_noise(octahedron, 0.2, psx::Noise_direction::along_normal, 7);
+  models.push_back(from_set("noisy_octahedron", "noisy octahedron (Fig. 6.9, noise 0.2 l_nn)", octahedron));
+  return models;
+}
+
+void models_study(const std::string& data, const std::string& out)
+{
+  std::cout << "Maximum principal curvature max{k1, k2} (Table 6.2): range [min, max] with omega^Tau and omega^RBF, "
+               "omega normalized to sum 2 pi (default) and as printed; relaxed 12 nearest, input normals for the sign\n\n"
+            << "| model | points | Tau | RBF | Tau as printed | RBF as printed | thesis Tau | thesis RBF |\n"
+            << "|---|---|---|---|---|---|---|---|\n";
+  if(!out.empty())
+    std::filesystem::create_directories(out);
+  for(const Curvature_model& model : curvature_models(data)) {
+    const psx::Kd_tree_search<Kernel> search(model.points);
+    std::vector<std::vector<double>> k1(2);
+    std::cout << "| " << model.name << " | " << model.points.size() << std::fixed << std::setprecision(3);
+    for(const auto normalization : {psx::Omega_normalization::sum_two_pi, psx::Omega_normalization::as_printed})
+      for(std::size_t w = 0; w < 2; ++w) {
+        const auto weights = psx::compute_directional_density_weights<CGAL::Parallel_tag>(
+          search, psx::parameters::density_weight(w == 0 ? psx::Density_weight::uniform : psx::Density_weight::rbf));
+        const auto curvatures = psx::estimate_principal_curvatures<CGAL::Parallel_tag>(search, weights, model.normals, normalization);
+        double lowest = 1e300, highest = -1e300;
+        std::vector<double> values;
+        for(const auto& c : curvatures) {
+          values.push_back(c.k1);
+          if(!std::isnan(c.k1)) {
+            lowest = std::min(lowest, c.k1);
+            highest = std::max(highest, c.k1);
+          }
+        }
+        std::cout << " | [" << lowest << ", " << highest << "]";
+        if(normalization == psx::Omega_normalization::sum_two_pi)
+          k1[w] = values;
+      }
+    auto thesis = [](double v) { return std::isnan(v) ? std::string("-") : std::to_string(v).substr(0, 6); };
+    std::cout << " | " << thesis(model.thesis_tau) << " | " << thesis(model.thesis_rbf) << " |\n";
+    if(!out.empty()) {
+      std::ofstream stream(std::filesystem::path(out) / (model.file + "_mpc.xyz"));
+      stream << std::setprecision(9);
+      for(std::size_t i = 0; i < model.points.size(); ++i)
+        stream << model.points[i] << " " << k1[0][i] << " " << k1[1][i] << "\n";
+    }
+  }
+  std::cout << "\nThe thesis reports the maximum only (its models all contain MPC = 0).\n\n";
 }
 
 } // namespace
@@ -329,7 +531,7 @@ int main(int argc, char** argv)
 {
   std::size_t runs = 1000;
   std::uint64_t seed = 1;
-  std::string study = "all";
+  std::string study = "all", data, out;
   for(int i = 1; i < argc; ++i) {
     if(!std::strcmp(argv[i], "--runs") && i + 1 < argc)
       runs = std::stoul(argv[++i]);
@@ -337,13 +539,18 @@ int main(int argc, char** argv)
       seed = std::stoull(argv[++i]);
     else if(!std::strcmp(argv[i], "--study") && i + 1 < argc)
       study = argv[++i];
+    else if(!std::strcmp(argv[i], "--data") && i + 1 < argc)
+      data = argv[++i];
+    else if(!std::strcmp(argv[i], "--out") && i + 1 < argc)
+      out = argv[++i];
     else {
-      std::cerr << "usage: density_weight_studies [--runs N] [--seed S] [--study kgons|blue-noise|cylinder|laplacian|all]\n";
+      std::cerr << "usage: density_weight_studies [--runs N] [--seed S] [--data DIR] [--out DIR] [--study kgons|blue-noise|cylinder|laplacian|curvature|models|all]\n";
       return 2;
     }
   }
   const bool all = study == "all";
-  if(!all && study != "kgons" && study != "blue-noise" && study != "cylinder" && study != "laplacian") {
+  if(!all && study != "kgons" && study != "blue-noise" && study != "cylinder" && study != "laplacian" &&
+     study != "curvature" && study != "models") {
     std::cerr << "density_weight_studies: unknown study '" << study << "'\n";
     return 2;
   }
@@ -355,5 +562,9 @@ int main(int argc, char** argv)
     cylinder_study(runs, seed);
   if(all || study == "laplacian")
     laplacian_study(runs, seed);
+  if(all || study == "curvature")
+    curvature_study(seed);
+  if(all || study == "models")
+    models_study(data, out);
   return 0;
 }

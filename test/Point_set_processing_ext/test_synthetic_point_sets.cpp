@@ -218,4 +218,26 @@ TEST_CASE("generators reject bad parameters", "[synthetic][errors]")
   REQUIRE_THROWS_WITH(psx::generate_cylinder(0), Contains("`nb_circles`"));
   REQUIRE_THROWS_WITH(psx::generate_parallel_planes(10, 0.), Contains("`gap`"));
   REQUIRE_THROWS_WITH(psx::generate_regular_polyhedron(psx::Regular_polyhedron::cube, 0.), Contains("`spacing`"));
+  REQUIRE_THROWS_WITH(psx::generate_torus(0), Contains("`nb_points`"));
+  REQUIRE_THROWS_WITH(psx::generate_torus(10, 1., 1.), Contains("`major_radius`"));
+  REQUIRE_THROWS_WITH(psx::generate_torus(10, 1., 0.), Contains("`minor_radius`"));
+}
+
+TEST_CASE("torus: points on the surface, outward unit normals, area-uniform", "[synthetic]")
+{
+  const double R = 1., r = 0.4;
+  const auto torus = psx::generate_torus(20000, R, r, 5);
+  REQUIRE(torus.size() == 20000);
+  std::size_t outer = 0;
+  for(std::size_t i = 0; i < torus.size(); ++i) {
+    const Point& p = torus.points[i];
+    const double ring = std::hypot(p.x(), p.y());
+    // Distance to the tube's center circle is r; the normal points from that circle to p.
+    REQUIRE(std::hypot(ring - R, p.z()) == Approx(r).epsilon(1e-12));
+    const Vector from_center(p.x() - R * p.x() / ring, p.y() - R * p.y() / ring, p.z());
+    REQUIRE(torus.normals[i] * from_center / r == Approx(1.).epsilon(1e-12));
+    outer += ring > R;
+  }
+  // By area the outer half (cos v > 0) holds (π R + 2 r) / (2 π R) of the surface: 62.7 %.
+  REQUIRE(double(outer) / 20000. == Approx((3.14159265358979 * R + 2. * r) / (2. * 3.14159265358979 * R)).margin(0.01));
 }

@@ -145,6 +145,36 @@ Synthetic_point_set<GeomTraits> generate_sphere(std::size_t nb_points, double ra
 }
 
 /// \ingroup PkgPointSetProcessingExtSynthetic
+/// `nb_points` points uniformly distributed (by area) on the torus around the z axis with
+/// major radius `major_radius` (center of the tube) and minor radius `minor_radius` (the
+/// tube), outward normals. At the tube angle v (v = 0 on the outer equator) the principal
+/// curvatures, positive where the surface bends away from the outward normal, are 1/r across
+/// the tube and cos v / (R + r cos v) along it: negative on the inner half.
+/// Throws unless 0 < `minor_radius` < `major_radius` and `nb_points` >= 1.
+template <typename GeomTraits = internal::Default_kernel>
+Synthetic_point_set<GeomTraits> generate_torus(std::size_t nb_points, double major_radius = 1.,
+                                               double minor_radius = 0.4, std::uint64_t seed = 1)
+{
+  internal::require(nb_points >= 1, "nb_points", ">= 1", nb_points);
+  internal::require(std::isfinite(minor_radius) && minor_radius > 0., "minor_radius", "finite and > 0", minor_radius);
+  internal::require(std::isfinite(major_radius) && major_radius > minor_radius, "major_radius",
+                    "finite and > minor_radius", major_radius);
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> angle(0., 2. * internal::pi), unit(0., 1.);
+  Synthetic_point_set<GeomTraits> set;
+  while(set.size() < nb_points) {
+    // The area element is r (R + r cos v) du dv: accept v with probability (R + r cos v)/(R + r).
+    const double u = angle(rng), v = angle(rng);
+    if(unit(rng) * (major_radius + minor_radius) > major_radius + minor_radius * std::cos(v))
+      continue;
+    const typename GeomTraits::Vector_3 n(std::cos(v) * std::cos(u), std::cos(v) * std::sin(u), std::sin(v));
+    const double ring = major_radius + minor_radius * std::cos(v);
+    set.add({ring * std::cos(u), ring * std::sin(u), minor_radius * std::sin(v)}, n);
+  }
+  return set;
+}
+
+/// \ingroup PkgPointSetProcessingExtSynthetic
 /// The cylinder of thesis §6.3.2: `nb_circles` circles of radius `radius` around the z axis,
 /// `spacing` apart (from z = 0 up), each with `nb_per_circle` equally spaced points; defaults
 /// 20 x 100 points, 0.1 apart, radius 1. Normals (x, y, 0)/radius, also on the two boundary
