@@ -98,6 +98,11 @@ TEST_CASE("k nearest equal brute force, with ties, duplicates and k >= n", "[nei
           REQUIRE(search.spatial_order()[found[j].position] == found[j].index);
           REQUIRE(&search.point_in_spatial_order(found[j].position) == &search.point(found[j].index));
         }
+        // The by-position form, which the batch loops use, answers the same.
+        std::vector<psx::Neighbor> by_position;
+        const auto s = std::find(search.spatial_order().begin(), search.spatial_order().end(), i) - search.spatial_order().begin();
+        search.k_nearest_in_spatial_order(std::size_t(s), k, by_position);
+        REQUIRE(indices_of(by_position) == indices_of(found));
       }
   }
 }
@@ -129,6 +134,10 @@ TEST_CASE("radius queries are closed balls and equal brute force", "[neighborhoo
       REQUIRE(indices_of(found) == expected);
       for(const psx::Neighbor& n : found)
         REQUIRE(search.spatial_order()[n.position] == n.index);
+      std::vector<psx::Neighbor> by_position;
+      const auto s = std::find(search.spatial_order().begin(), search.spatial_order().end(), i) - search.spatial_order().begin();
+      search.within_radius_in_spatial_order(std::size_t(s), r, by_position);
+      REQUIRE(indices_of(by_position) == expected);
     }
 }
 

@@ -133,6 +133,13 @@ public:
     k_nearest_impl(m_sorted_points[m_position[i]], m_position[i], k, out);
   }
 
+  /// `k_nearest()` of the point at position `s` of `spatial_order()`: batch loops visit points
+  /// in that order, and this form spares them the lookup of each index's position.
+  void k_nearest_in_spatial_order(std::size_t s, std::size_t k, std::vector<Neighbor>& out) const
+  {
+    k_nearest_impl(m_sorted_points[s], std::uint32_t(s), k, out);
+  }
+
   /// The `k` nearest points of an arbitrary query point (none excluded), sorted by `closer()`.
   void k_nearest(const Point_3& query, std::size_t k, std::vector<Neighbor>& out) const
   {
@@ -143,6 +150,12 @@ public:
   void within_radius(std::size_t i, double radius, std::vector<Neighbor>& out) const
   {
     within_radius_impl(m_sorted_points[m_position[i]], m_position[i], radius * radius, out);
+  }
+
+  /// `within_radius()` of the point at position `s` of `spatial_order()`.
+  void within_radius_in_spatial_order(std::size_t s, double radius, std::vector<Neighbor>& out) const
+  {
+    within_radius_impl(m_sorted_points[s], std::uint32_t(s), radius * radius, out);
   }
 
   /// All points at distance <= `radius` of an arbitrary query point, sorted by `closer()`.

@@ -174,15 +174,36 @@ inline void drop_closer_than(double epsilon_m, std::vector<Neighbor>& neighbors)
                   neighbors.end());
 }
 
-// All points within `max_distance + epsilon_r` of point i, at distance >= epsilon_m: the
-// second set of (1.7)/(1.8) united with the first.
+// The two primitive queries of one point of a back end, by input index (the public API) or
+// by position in spatial_order() (the batch loops, which visit points in that order: no
+// scattered lookup of an index's position, a cache miss per query on large random-order sets).
 template <typename NeighborSearch>
-void relax(const NeighborSearch& search, std::size_t i, double max_distance, double epsilon_r,
-           double epsilon_m, std::vector<Neighbor>& out)
+struct Query_by_index
+{
+  const NeighborSearch& search;
+  std::size_t i;
+  std::size_t nb_points() const { return search.size(); }
+  void k_nearest(std::size_t k, std::vector<Neighbor>& out) const { search.k_nearest(i, k, out); }
+  void within_radius(double r, std::vector<Neighbor>& out) const { search.within_radius(i, r, out); }
+};
+template <typename NeighborSearch>
+struct Query_by_position
+{
+  const NeighborSearch& search;
+  std::size_t s;
+  std::size_t nb_points() const { return search.size(); }
+  void k_nearest(std::size_t k, std::vector<Neighbor>& out) const { search.k_nearest_in_spatial_order(s, k, out); }
+  void within_radius(double r, std::vector<Neighbor>& out) const { search.within_radius_in_spatial_order(s, r, out); }
+};
+
+// All points within `max_distance + epsilon_r` of the query point, at distance >= epsilon_m:
+// the second set of (1.7)/(1.8) united with the first.
+template <typename Query>
+void relax(const Query& query, double max_distance, double epsilon_r, double epsilon_m, std::vector<Neighbor>& out)
 {
   const double reach = max_distance + epsilon_r;
   // Query a hair wider: squaring `reach` may round a point at distance exactly `reach` out.
-  search.within_radius(i, reach * (1. + 1e-12), out);
+  query.within_radius(reach * (1. + 1e-12), out);
   drop_closer_than(epsilon_m, out);
   // within_radius compares squared distances; (1.7) compares distances: |d - d_max| <= eps_r.
   out.erase(std::remove_if(out.begin(), out.end(),
@@ -190,34 +211,20 @@ void relax(const NeighborSearch& search, std::size_t i, double max_distance, dou
             out.end());
 }
 
-} // namespace internal
-/// \endcond
-
-/// \ingroup PkgPointSetProcessingExtNeighborhoods
-/// Writes the neighbors of point `i` under `definition` into `out` (cleared first), sorted by
-/// `closer()`.
-///
-/// \tparam NeighborSearch a neighbor search back end: `Kd_tree_search` (exact) or any class with
-///         `size()`, `point(i)`, `spatial_order()`, `point_in_spatial_order(s)`,
-///         `k_nearest(i, k, out)` and `within_radius(i, r, out)` with the conventions of
-///         `Neighborhood` and `Neighbor`.
-///
-/// Complexity: one or two back-end queries (the relaxed kinds add a radius query, and the relaxed
-/// k nearest re-queries while points closer than ε_m hide among the k nearest).
-template <typename NeighborSearch>
-void find_neighbors(const NeighborSearch& search, std::size_t i, const Neighborhood& definition,
-                    std::vector<Neighbor>& out)
+// find_neighbors() for either kind of query.
+template <typename Query>
+void find_neighbors_of(const Query& query, const Neighborhood& definition, std::vector<Neighbor>& out)
 {
   using Kind = Neighborhood::Kind;
   switch(definition.kind()) {
   case Kind::k_nearest:
-    search.k_nearest(i, definition.k(), out);
+    query.k_nearest(definition.k(), out);
     return;
   case Kind::radius:
-    search.within_radius(i, definition.radius(), out);
+    query.within_radius(definition.radius(), out);
     return;
   case Kind::k_nearest_in_radius: {
-    search.k_nearest(i, definition.k(), out);
+    query.k_nearest(definition.k(), out);
     const double squared_radius = definition.radius() * definition.radius();
     while(!out.empty() && out.back().squared_distance > squared_radius)
       out.pop_back();
@@ -225,11 +232,11 @@ void find_neighbors(const NeighborSearch& search, std::size_t i, const Neighborh
   }
   case Kind::relaxed_k_nearest: {
     // Ask for one more than k, and more while points closer than ε_m take places among them.
-    const std::size_t nb_others = search.size() - 1;
+    const std::size_t nb_others = query.nb_points() - 1;
     const std::size_t k = definition.k();
     std::size_t asked = k + 1;
     for(;;) {
-      search.k_nearest(i, asked, out);
+      query.k_nearest(asked, out);
       const std::size_t nb_too_close =
         std::size_t(std::count_if(out.begin(), out.end(), [&](const Neighbor& n) {
           return n.squared_distance < definition.epsilon_m() * definition.epsilon_m();
@@ -239,7 +246,7 @@ void find_neighbors(const NeighborSearch& search, std::size_t i, const Neighborh
         break;
       asked = wanted;
     }
-    internal::drop_closer_than(definition.epsilon_m(), out);
+    drop_closer_than(definition.epsilon_m(), out);
     if(out.empty())
       return;
     const double farthest = std::sqrt(out[(std::min)(out.size(), k) - 1].squared_distance);
@@ -253,18 +260,40 @@ void find_neighbors(const NeighborSearch& search, std::size_t i, const Neighborh
         out.pop_back();
       return;
     }
-    internal::relax(search, i, farthest, definition.epsilon_r(), definition.epsilon_m(), out);
+    relax(query, farthest, definition.epsilon_r(), definition.epsilon_m(), out);
     return;
   }
   case Kind::relaxed_radius: {
-    search.within_radius(i, definition.radius(), out);
+    query.within_radius(definition.radius(), out);
     if(out.empty())
       return;
     const double farthest = std::sqrt(out.back().squared_distance);
-    internal::relax(search, i, farthest, definition.epsilon_r(), definition.epsilon_m(), out);
+    relax(query, farthest, definition.epsilon_r(), definition.epsilon_m(), out);
     return;
   }
   }
+}
+} // namespace internal
+/// \endcond
+
+/// \ingroup PkgPointSetProcessingExtNeighborhoods
+/// Writes the neighbors of point `i` under `definition` into `out` (cleared first), sorted by
+/// `closer()`.
+///
+/// \tparam NeighborSearch a neighbor search back end: `Kd_tree_search` (exact) or any class with
+///         `size()`, `point(i)`, `spatial_order()`, `point_in_spatial_order(s)`,
+///         `k_nearest(i, k, out)`, `within_radius(i, r, out)` and their by-position forms
+///         `k_nearest_in_spatial_order(s, k, out)`, `within_radius_in_spatial_order(s, r, out)`,
+///         with the conventions of `Neighborhood` and `Neighbor`.
+///
+/// Complexity: one or two back-end queries (the relaxed radius kind adds a radius query, the
+/// relaxed k nearest one only where the k-th distance ties within ε_r, and it re-queries while
+/// points closer than ε_m hide among the k nearest).
+template <typename NeighborSearch>
+void find_neighbors(const NeighborSearch& search, std::size_t i, const Neighborhood& definition,
+                    std::vector<Neighbor>& out)
+{
+  internal::find_neighbors_of(internal::Query_by_index<NeighborSearch>{search, i}, definition, out);
 }
 
 /// \cond SKIP_IN_MANUAL
@@ -281,7 +310,7 @@ bool for_each_neighborhood_in_spatial_order(const NeighborSearch& search, const 
     [&](std::size_t begin, std::size_t end) {
       std::vector<Neighbor> neighbors;
       for(std::size_t s = begin; s < end; ++s) {
-        find_neighbors(search, order[s], definition, neighbors);
+        find_neighbors_of(Query_by_position<NeighborSearch>{search, s}, definition, neighbors);
         body(s, std::size_t(order[s]), static_cast<const std::vector<Neighbor>&>(neighbors));
       }
     },
@@ -445,9 +474,10 @@ public:
   const std::vector<std::uint32_t>& order() const { return m_order; }
 
   /// \cond SKIP_IN_MANUAL
-  std::vector<std::uint32_t> m_order;      // row -> input index
-  std::vector<std::uint32_t> m_row_of;     // input index -> row
-  std::vector<std::size_t> m_offsets;      // row -> first entry, size() + 1 entries
+  // All filled by the workers right after allocation (uninitialized: no serial zero fill).
+  std::vector<std::uint32_t> m_order;                    // row -> input index
+  internal::Uninitialized_vector<std::uint32_t> m_row_of; // input index -> row
+  internal::Uninitialized_vector<std::size_t> m_offsets;  // row -> first entry, size() + 1 entries
   internal::Uninitialized_vector<std::uint32_t> m_indices;
   internal::Uninitialized_vector<double> m_squared_distances;
   /// \endcond
@@ -513,7 +543,7 @@ Neighborhoods compute_neighborhoods(const NeighborSearch& search, const Neighbor
       std::vector<Neighbor> neighbors;
       std::vector<Neighbor>& block = block_lists[begin / chunk];
       for(std::size_t row = begin; row < end; ++row) {
-        find_neighbors(search, order[row], definition, neighbors);
+        internal::find_neighbors_of(internal::Query_by_position<NeighborSearch>{search, row}, definition, neighbors);
         result.m_offsets[row + 1] = neighbors.size();
         block.insert(block.end(), neighbors.begin(), neighbors.end());
       }
