@@ -31,6 +31,13 @@ int main(int argc, char** argv)
     std::cout << " " << n.index << " (d=" << std::sqrt(n.squared_distance) << ")";
   std::cout << "\n";
 
+  // Batch loops visit points in the search's spatial order and query by position there; each
+  // neighbor says where it is stored, so per-point data laid out in that order is read nearby.
+  const std::size_t s = 0; // the first point in spatial order
+  search.k_nearest_in_spatial_order(s, 8, neighbors);
+  std::cout << "point " << search.spatial_order()[s] << " (first in spatial order): nearest neighbor "
+            << neighbors.front().index << " stored at position " << neighbors.front().position << "\n";
+
   search.within_radius(Kernel::Point_3(0, 0, 1), 0.05, neighbors); // any query point
   std::cout << neighbors.size() << " points within 0.05 of the north pole\n";
   return neighbors.empty() && argc == 1 ? 1 : 0;

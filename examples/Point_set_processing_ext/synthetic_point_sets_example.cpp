@@ -21,7 +21,8 @@ int main()
   const auto cylinder = psx::thin_along_x(psx::generate_cylinder(), 3); // §6.3.2
   const auto dodecahedron = psx::generate_regular_polyhedron(psx::Regular_polyhedron::dodecahedron, 0.05);
   const auto blue_noise = psx::poisson_disk_sample_rectangle(500., 500., 10.); // Fig. 6.6
+  const auto torus = psx::generate_torus(5000, 1., 0.4); // known curvatures 1/r and cos v/(R + r cos v)
   std::cout << "thinned cylinder: " << cylinder.size() << " points; dodecahedron: " << dodecahedron.size()
-            << "; Poisson disk: " << blue_noise.size() << "\n";
+            << "; Poisson disk: " << blue_noise.size() << "; torus: " << torus.size() << "\n";
   return corners == 8 ? 0 : 1;
 }
