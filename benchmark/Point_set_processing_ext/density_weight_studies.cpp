@@ -487,12 +487,16 @@ void models_study(const std::string& data, const std::string& out)
 {
   std::cout << "Maximum principal curvature max{k1, k2} (Table 6.2): range [min, max] with omega^Tau and omega^RBF, "
                "omega normalized to sum 2 pi (default) and as printed; relaxed 12 nearest, input normals for the sign\n\n"
-            << "| model | points | Tau | RBF | Tau as printed | RBF as printed | thesis Tau | thesis RBF |\n"
-            << "|---|---|---|---|---|---|---|---|\n";
+            << "| model | points | Tau | RBF | Tau as printed | RBF as printed | Tau max x l_nn | RBF max x l_nn | thesis Tau | thesis RBF |\n"
+            << "|---|---|---|---|---|---|---|---|---|---|\n";
   if(!out.empty())
     std::filesystem::create_directories(out);
   for(const Curvature_model& model : curvature_models(data)) {
     const psx::Kd_tree_search<Kernel> search(model.points);
+    // The maxima in units of the mean spacing l_nn as well: curvature scales with 1/size, the
+    // product does not, so it compares models of different sizes (and the thesis's scaling).
+    const double spacing = psx::compute_mean_spacing<CGAL::Parallel_tag>(search);
+    std::vector<double> maxima;
     std::vector<std::vector<double>> k1(2);
     std::cout << "| " << model.name << " | " << model.points.size() << std::fixed << std::setprecision(3);
     for(const auto normalization : {psx::Omega_normalization::sum_two_pi, psx::Omega_normalization::as_printed})
@@ -510,9 +514,13 @@ void models_study(const std::string& data, const std::string& out)
           }
         }
         std::cout << " | [" << lowest << ", " << highest << "]";
-        if(normalization == psx::Omega_normalization::sum_two_pi)
+        if(normalization == psx::Omega_normalization::sum_two_pi) {
           k1[w] = values;
+          maxima.push_back(highest);
+        }
       }
+    for(double m : maxima)
+      std::cout << " | " << m * spacing;
     auto thesis = [](double v) { return std::isnan(v) ? std::string("-") : std::to_string(v).substr(0, 6); };
     std::cout << " | " << thesis(model.thesis_tau) << " | " << thesis(model.thesis_rbf) << " |\n";
     if(!out.empty()) {
