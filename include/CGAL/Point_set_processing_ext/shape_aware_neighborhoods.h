@@ -113,10 +113,13 @@ namespace internal {
 // x ln x with the thesis's convention that a vanishing term is dropped (§1.3): 0 ln 0 = 0.
 inline double x_log_x(double x) { return x > 0. ? x * std::log(x) : 0.; }
 
-// (1.10)-(1.12) from eigenvalues already sorted decreasingly and clamped to >= 0: the form the
-// size selection's inner loop calls, 15 times per point.
+// (1.10)-(1.12) from eigenvalues already sorted decreasingly: the form the size selection's
+// inner loop calls, 15 times per point. Negative rounding is clamped to 0 here.
 inline Eigen_entropy entropy_measures_of_sorted(double l1, double l2, double l3)
 {
+  l1 = (std::max)(0., l1);
+  l2 = (std::max)(0., l2);
+  l3 = (std::max)(0., l3);
   Eigen_entropy e;
   e.eigenvalues = {l1, l2, l3};
   if(!(l1 > 0.))
@@ -146,8 +149,7 @@ inline Eigen_entropy entropy_measures_of_sorted(double l1, double l2, double l3)
 inline Eigen_entropy eigen_entropy_measures(std::array<double, 3> eigenvalues)
 {
   std::sort(eigenvalues.begin(), eigenvalues.end(), [](double a, double b) { return a > b; });
-  return internal::entropy_measures_of_sorted((std::max)(0., eigenvalues[0]), (std::max)(0., eigenvalues[1]),
-                                              (std::max)(0., eigenvalues[2]));
+  return internal::entropy_measures_of_sorted(eigenvalues[0], eigenvalues[1], eigenvalues[2]);
 }
 
 /// \cond SKIP_IN_MANUAL
@@ -330,7 +332,7 @@ Size_choice choose_neighborhood_size(std::size_t nb_neighbors, PointAt point_at,
     if(k < k_min || !(sums.weight > 0.))
       continue;
     const std::array<double, 3> l = symmetric_eigenvalues(sums.covariance()); // sorted
-    const Eigen_entropy e = entropy_measures_of_sorted((std::max)(0., l[0]), (std::max)(0., l[1]), (std::max)(0., l[2]));
+    const Eigen_entropy e = entropy_measures_of_sorted(l[0], l[1], l[2]);
     if(e.degenerate)
       continue;
     if(!(e.e_dim >= choice.e_dim)) { // also true while choice.e_dim is NaN
