@@ -11,6 +11,8 @@
 // building its own tree. Every contender runs with 1 thread (Sequential_tag) and with 2 threads
 // (Parallel_tag); each timing is the best of 3, the contenders taking turns.
 // Printed ratios are time(ours) / time(theirs) at the same number of threads.
+#include "benchmark_support.h"
+
 #include <CGAL/Point_set_processing_ext/Kd_tree_search.h>
 #include <CGAL/Point_set_processing_ext/density_weighted_operators.h>
 #include <CGAL/Point_set_processing_ext/directional_density_weights.h>
@@ -38,20 +40,6 @@ using Point_set = CGAL::Point_set_3<Point>;
 
 namespace {
 
-// Best time of each contender over `repeats` rounds, the contenders taking turns (see
-// neighborhood_benchmark: the speed of this virtual machine drifts over tens of seconds).
-std::vector<double> best_seconds_taking_turns(const std::vector<std::function<void()>>& contenders, int repeats)
-{
-  std::vector<double> best(contenders.size(), 1e300);
-  for(int r = 0; r < repeats; ++r)
-    for(std::size_t c = 0; c < contenders.size(); ++c) {
-      const auto start = std::chrono::steady_clock::now();
-      contenders[c]();
-      best[c] = std::min(best[c], std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
-    }
-  return best;
-}
-
 template <typename ConcurrencyTag>
 std::size_t our_curvatures(const Point_set& points)
 {
@@ -77,7 +65,7 @@ Timings time_all(Point_set& points, int threads, int repeats)
     };
   };
   const auto normal_map = CGAL::parameters::normal_map(points.normal_map());
-  const std::vector<double> best = best_seconds_taking_turns(
+  const std::vector<double> best = psx_benchmark::best_seconds_taking_turns(
     {with_threads([&] { our_curvatures<ConcurrencyTag>(points); }),
      with_threads([&] { CGAL::jet_estimate_normals<ConcurrencyTag>(points, 12, normal_map); }),
      with_threads([&] { CGAL::pca_estimate_normals<ConcurrencyTag>(points, 12, normal_map); })},
@@ -89,18 +77,11 @@ Timings time_all(Point_set& points, int threads, int repeats)
 
 int main(int argc, char** argv)
 {
-  std::size_t n = 1000000;
-  bool json = false;
-  for(int i = 1; i < argc; ++i) {
-    if(!std::strcmp(argv[i], "--points") && i + 1 < argc)
-      n = std::stoul(argv[++i]);
-    else if(!std::strcmp(argv[i], "--json"))
-      json = true;
-    else {
-      std::cerr << "usage: density_benchmark [--points N] [--json]\n";
-      return 2;
-    }
-  }
+  const psx_benchmark::Options options = psx_benchmark::parse_options(argc, argv, "density_benchmark");
+  if(!options.valid)
+    return 2;
+  const std::size_t n = options.points;
+  const bool json = options.json;
   const int repeats = 3;
   auto sphere = psx::generate_sphere(n, 1., 2026); // drawn in random order
   psx::add_gaussian_noise(sphere, 0.1, psx::Noise_direction::random, 2026);

@@ -6,6 +6,8 @@
 // directions), stored in random order. Each timing is the best of `repeats` runs, one thread
 // unless said otherwise. "ours" always includes building the search (spatial sort + tree).
 // Printed ratios are time(ours) / time(theirs); the two-thread figure is a speed-up.
+#include "benchmark_support.h"
+
 #include <CGAL/Point_set_processing_ext/Kd_tree_search.h>
 #include <CGAL/Point_set_processing_ext/estimate_pca_normals.h>
 #include <CGAL/Point_set_processing_ext/neighborhoods.h>
@@ -37,21 +39,6 @@ using Point = Kernel::Point_3;
 using Vector = Kernel::Vector_3;
 
 namespace {
-
-// Best time of each contender over `repeats` rounds, the contenders taking turns within a round:
-// on this virtual machine speed drifts by 10-20 % over tens of seconds, and taking turns lets
-// every contender meet the same fast and slow phases instead of one getting all the slow ones.
-std::vector<double> best_seconds_taking_turns(const std::vector<std::function<void()>>& contenders, int repeats)
-{
-  std::vector<double> best(contenders.size(), 1e300);
-  for(int r = 0; r < repeats; ++r)
-    for(std::size_t c = 0; c < contenders.size(); ++c) {
-      const auto start = std::chrono::steady_clock::now();
-      contenders[c]();
-      best[c] = std::min(best[c], std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
-    }
-  return best;
-}
 
 // Every contender produces the same fresh output: k neighbor indices and squared distances per
 // point, in flat arrays allocated by the run (as psx::Neighborhoods are).
@@ -133,18 +120,11 @@ psx::Neighborhoods our_all_knn(const std::vector<Point>& points, unsigned k)
 
 int main(int argc, char** argv)
 {
-  std::size_t n = 1000000;
-  bool json = false;
-  for(int i = 1; i < argc; ++i) {
-    if(!std::strcmp(argv[i], "--points") && i + 1 < argc)
-      n = std::stoul(argv[++i]);
-    else if(!std::strcmp(argv[i], "--json"))
-      json = true;
-    else {
-      std::cerr << "usage: neighborhood_benchmark [--points N] [--json]\n";
-      return 2;
-    }
-  }
+  const psx_benchmark::Options options = psx_benchmark::parse_options(argc, argv, "neighborhood_benchmark");
+  if(!options.valid)
+    return 2;
+  const std::size_t n = options.points;
+  const bool json = options.json;
   // Best of 3 for every contender, taking turns: on this virtual machine the first run of
   // anything touching fresh memory pays the host's page backing (up to 25 % more), whoever runs
   // it, and the speed of the same program drifts by 10-20 % over a run.
@@ -164,7 +144,7 @@ int main(int argc, char** argv)
                                                   [&] { cgal_all_knn(sorted, k); },
                                                   [&] { nanoflann_all_knn(random_order, k); },
                                                   [&] { nanoflann_all_knn(sorted, k); }};
-    const std::vector<double> best = best_seconds_taking_turns(contenders, repeats);
+    const std::vector<double> best = psx_benchmark::best_seconds_taking_turns(contenders, repeats);
     t["ours_knn" + K] = best[0];
     t["cgal_knn" + K + "_random"] = best[1];
     t["cgal_knn" + K + "_sorted"] = best[2];
@@ -172,7 +152,7 @@ int main(int argc, char** argv)
     t["nanoflann_knn" + K + "_sorted"] = best[4];
   }
   // The speed-up from its own pair of back-to-back runs, so that both meet the same phase.
-  const std::vector<double> threads = best_seconds_taking_turns(
+  const std::vector<double> threads = psx_benchmark::best_seconds_taking_turns(
     {[&] { our_all_knn<CGAL::Sequential_tag>(random_order, 16); },
      [&] {
        // TBB takes the minimum over all live controls: this one lives in the run only.
@@ -188,7 +168,7 @@ int main(int argc, char** argv)
   point_set.add_normal_map();
   for(const Point& p : random_order)
     point_set.insert(p);
-  const std::vector<double> pca = best_seconds_taking_turns(
+  const std::vector<double> pca = psx_benchmark::best_seconds_taking_turns(
     {[&] { psx::estimate_pca_normals<CGAL::Sequential_tag>(point_set, 16, psx::parameters::normal_map(point_set.normal_map())); },
      [&] { CGAL::pca_estimate_normals<CGAL::Sequential_tag>(point_set, 16, CGAL::parameters::normal_map(point_set.normal_map())); }},
     repeats);
@@ -197,7 +177,7 @@ int main(int argc, char** argv)
 
   // Size selection over k = 6..20 against one plain 20-NN pass on the same (prebuilt) search.
   const psx::Kd_tree_search<Kernel> search(random_order);
-  const std::vector<double> selection = best_seconds_taking_turns(
+  const std::vector<double> selection = psx_benchmark::best_seconds_taking_turns(
     {[&] { psx::select_shape_aware_neighborhood_sizes<CGAL::Sequential_tag>(search, sphere.normals); },
      [&] { psx::compute_neighborhoods<CGAL::Sequential_tag>(search, psx::Neighborhood::k_nearest(20)); }},
     repeats);
