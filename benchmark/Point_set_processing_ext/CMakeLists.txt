@@ -6,6 +6,7 @@ psx_add_executable(density_weight_studies density_weight_studies.cpp)
 psx_add_executable(density_benchmark density_benchmark.cpp)
 psx_add_executable(mls_benchmark mls_benchmark.cpp)
 psx_add_executable(mls_studies mls_studies.cpp)
+psx_add_executable(nvt_benchmark nvt_benchmark.cpp)
 # PCL is the MLS reference of the benchmark only (libpcl-dev); without it the benchmark compares
 # with CGAL's jet smoothing alone.
 # Found by hand: PCL's CMake package configures VTK, whose targets fail on this system.
@@ -47,6 +48,8 @@ if(PSX_BUILD_TESTS)
   add_test(NAME study_mls_features
            COMMAND mls_studies --study features --data ${PSX_DATA_DIR} --out ${CMAKE_CURRENT_BINARY_DIR}/study_mls)
   set_tests_properties(study_mls_features PROPERTIES PASS_REGULAR_EXPRESSION "cube_clean \\| 0\\.29[0-9]+ \\| 0\\.09[0-9]+ \\| mu_2rad \\| 1 ")
+  add_test(NAME benchmark_nvt_smoke COMMAND nvt_benchmark --points 20000 --json)
+  set_tests_properties(benchmark_nvt_smoke PROPERTIES PASS_REGULAR_EXPRESSION "\"vs_bilateral_1_thread\": [0-9.]+")
   add_test(NAME study_kd_tree_query_cost_smoke
            COMMAND kd_tree_query_cost --max-points 10000 --out ${CMAKE_CURRENT_BINARY_DIR}/study)
 endif()

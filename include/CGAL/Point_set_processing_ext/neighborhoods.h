@@ -542,18 +542,30 @@ Neighborhoods compute_neighborhoods(const NeighborSearch& search, const Neighbor
     return complete ? result : Neighborhoods();
   }
 
-  // Variable sizes: each block keeps its lists, then one prefix sum places them.
+  // Variable sizes: each block keeps its lists, then one prefix sum places them. The blocks keep
+  // indices and distances apart, as the result does, so that placing them is two plain copies;
+  // room for 16 neighbors per point is reserved up front, which spares most of the regrowth.
   const std::size_t chunk = internal::default_chunk_size;
-  std::vector<std::vector<Neighbor>> block_lists((n + chunk - 1) / chunk);
+  struct Block
+  {
+    std::vector<std::uint32_t> indices;
+    std::vector<double> squared_distances;
+  };
+  std::vector<Block> blocks((n + chunk - 1) / chunk);
   const bool complete = internal::for_each_chunk<ConcurrencyTag>(
     n,
     [&](std::size_t begin, std::size_t end) {
       std::vector<Neighbor> neighbors;
-      std::vector<Neighbor>& block = block_lists[begin / chunk];
+      Block& block = blocks[begin / chunk];
+      block.indices.reserve(16 * (end - begin));
+      block.squared_distances.reserve(16 * (end - begin));
       for(std::size_t row = begin; row < end; ++row) {
         internal::find_neighbors_of(internal::Query_by_position<NeighborSearch>{search, row}, definition, neighbors);
         result.m_offsets[row + 1] = neighbors.size();
-        block.insert(block.end(), neighbors.begin(), neighbors.end());
+        for(const Neighbor& nb : neighbors) {
+          block.indices.push_back(nb.index);
+          block.squared_distances.push_back(nb.squared_distance);
+        }
       }
     },
     callback, chunk);
@@ -565,14 +577,13 @@ Neighborhoods compute_neighborhoods(const NeighborSearch& search, const Neighbor
   result.m_squared_distances.resize(result.m_offsets[n]);
   internal::for_each_chunk<ConcurrencyTag>(
     n,
-    [&](std::size_t begin, std::size_t end) {
-      const std::vector<Neighbor>& block = block_lists[begin / chunk];
-      std::size_t w = result.m_offsets[begin];
-      for(const Neighbor& nb : block) {
-        result.m_indices[w] = nb.index;
-        result.m_squared_distances[w] = nb.squared_distance;
-        ++w;
-      }
+    [&](std::size_t begin, std::size_t) {
+      Block& block = blocks[begin / chunk];
+      const std::size_t w = result.m_offsets[begin];
+      std::copy(block.indices.begin(), block.indices.end(), result.m_indices.begin() + std::ptrdiff_t(w));
+      std::copy(block.squared_distances.begin(), block.squared_distances.end(),
+                result.m_squared_distances.begin() + std::ptrdiff_t(w));
+      block = Block(); // freed as soon as placed: the peak stays near one copy
     },
     {}, chunk);
   return result;

@@ -23,6 +23,7 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
+#include <optional>
 #include <vector>
 
 namespace CGAL {
@@ -189,13 +190,14 @@ Nvt_denoising_summary nvt_denoise_point_set(PointRange& points, const NamedParam
       normals[i] = internal::normalized3(internal::to_vec3(estimated[i]));
   }
 
-  // ε and ν: explicit, or from the spacing.
+  // ε and ν: explicit, or from the spacing. The tree of the spacing serves the first iteration.
+  std::optional<Kd_tree_search<Kernel>> search;
   double epsilon = double(internal::parameter_or(np, CGAL::internal_np::neighbor_radius, 0.));
   if(internal::has_parameter(np, CGAL::internal_np::neighbor_radius))
     internal::require(epsilon > 0. && std::isfinite(epsilon), "neighbor_radius", "positive and finite", epsilon);
   else {
-    const Kd_tree_search<Kernel> search(input, internal::defaults::bucket_size, ConcurrencyTag());
-    epsilon = defaults::nvt_epsilon_in_spacing * compute_mean_spacing<ConcurrencyTag>(search, defaults::nvt_spacing_k);
+    search.emplace(input, internal::defaults::bucket_size, ConcurrencyTag());
+    epsilon = defaults::nvt_epsilon_in_spacing * compute_mean_spacing<ConcurrencyTag>(*search, defaults::nvt_spacing_k);
     internal::require(epsilon > 0., "points", "not all at one place", "all coincident");
   }
   const double nu = double(internal::parameter_or(np, internal_np::nvt_nu, defaults::nvt_nu_in_epsilon * epsilon));
@@ -207,8 +209,9 @@ Nvt_denoising_summary nvt_denoise_point_set(PointRange& points, const NamedParam
   std::vector<Vec3> filtered(n), moves(n);
   std::vector<internal::Feature_class> classes(n);
   for(long iteration = 0; iteration < o.iterations; ++iteration) {
-    const Kd_tree_search<Kernel> search(positions, internal::defaults::bucket_size, ConcurrencyTag());
-    const Neighborhoods neighborhoods = compute_neighborhoods<ConcurrencyTag>(search, Neighborhood::radius(epsilon));
+    if(iteration > 0 || !search)
+      search.emplace(positions, internal::defaults::bucket_size, ConcurrencyTag());
+    const Neighborhoods neighborhoods = compute_neighborhoods<ConcurrencyTag>(*search, Neighborhood::radius(epsilon));
     const auto& order = neighborhoods.order();
     const auto offset_of_neighbor = [&](std::size_t i, const Neighborhoods::Range& nbrs) {
       return [&, i](std::size_t j) { return internal::offset_of(positions[i], positions[nbrs.index(j)]); };

@@ -63,7 +63,11 @@ Nvt_update nvt_normal_update(const Vec3& normal, std::size_t count, NormalAt nor
   if(result.nb_voters == 0)
     return result;
   tensor /= double(result.nb_voters);
-  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(tensor); // (8.4), increasing order
+  // (8.4), increasing order. The closed form (a third of the iterative solver's cost) is
+  // accurate for the eigenvectors the update uses: those of eigenvalues apart from the others
+  // (x1 of a flat tensor, the span of x1 and x2 at an edge), and T~ = I needs none.
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver;
+  solver.computeDirect(tensor);
   for(int l = 0; l < 3; ++l)
     result.eigenvalues[l] = solver.eigenvalues()(2 - l);
   // BEO. λ1 < τ (possible for τ > 1/3, which §8.3.1 uses: up to 0.4) is not among the printed
@@ -124,7 +128,9 @@ Feature_class classify_point(const Vec3& normal, std::size_t count, OffsetAt off
       covariance.noalias() += v * v.transpose();
     }
   covariance /= double(members) * epsilon * epsilon; // (8.8), then divided by ε²
-  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(covariance); // (8.10)
+  // (8.10) in closed form: y1 is used at edges only, where μ1 stands apart from μ2 and μ3.
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver;
+  solver.computeDirect(covariance);
   Feature_class result;
   for(int l = 0; l < 3; ++l)
     result.normalized_eigenvalues[l] = solver.eigenvalues()(2 - l);
