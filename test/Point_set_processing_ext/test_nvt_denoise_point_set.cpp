@@ -81,6 +81,35 @@ TEST_CASE("NVT denoising of a noisy cube: closer to the surface, better normals 
   CHECK(summary.corners > 0);
 }
 
+TEST_CASE("NVT denoising of a cube with two sparse sides keeps its edges sharp", "[nvt_denoise]")
+{
+  // The thesis's cube (Fig. 8.10): a grid of vertices, two opposite sides coarser; noise of
+  // 0.3 l along the normal; initial normals PCA (k = 16) + MST.
+  auto cube = psx::generate_cube(21, 1., true);
+  const std::vector<Point> clean = cube.points;
+  const double spacing = psx::add_gaussian_noise(cube, 0.3, psx::Noise_direction::along_normal, 44);
+  const std::vector<Point> noisy = cube.points;
+  Point_set set = with_normals(noisy, psx::internal::oriented_pca_normals(noisy, 16));
+  const auto summary =
+    psx::nvt_denoise_point_set<CGAL::Parallel_tag>(set, psx::parameters::normal_map(set.normal_map()));
+  REQUIRE(summary.completed);
+  // Points within 2 l of an edge come closer to the surface: a rounded edge would leave it.
+  double near_before = 0., near_after = 0.;
+  std::size_t nb_near = 0;
+  for(std::size_t i = 0; i < clean.size(); ++i) {
+    std::array<double, 3> a{std::abs(clean[i].x()), std::abs(clean[i].y()), std::abs(clean[i].z())};
+    std::sort(a.begin(), a.end());
+    if(0.5 - a[1] <= 2. * spacing) {
+      near_before += std::abs(distance_to_cube(noisy[i]));
+      near_after += std::abs(distance_to_cube(set.point(Point_set::Index(static_cast<Point_set::Index::size_type>(i)))));
+      ++nb_near;
+    }
+  }
+  INFO(clean.size() << " points, l = " << spacing << "; " << nb_near << " points within 2 l of an edge, mean distance to the surface "
+                    << near_before / nb_near << " -> " << near_after / nb_near);
+  CHECK(near_after < 0.6 * near_before);
+}
+
 TEST_CASE("NVT denoising of a noisy sphere shrinks it little (E_v of (8.18))", "[nvt_denoise]")
 {
   auto sphere = psx::generate_sphere(5000, 1., 17);
