@@ -15,7 +15,8 @@ namespace {
 double angle(const Vec3& a, const Vec3& b) { return std::acos(std::min(1., psx::internal::dot3(a, b))); }
 psx::internal::Nvt_update update(const Vec3& n, const std::vector<Vec3>& neighbors, double rho, double tau = 0.1)
 {
-  return psx::internal::nvt_normal_update(n, neighbors.size(), [&](std::size_t j) { return neighbors[j]; }, rho, tau, 3.);
+  return psx::internal::nvt_normal_update(n, neighbors.size(), [&](std::size_t j) { return neighbors[j]; },
+                                          psx::internal::Binary_vote{rho}, tau, 3.);
 }
 } // namespace
 
@@ -74,6 +75,31 @@ TEST_CASE("NVT/BEO at a cube corner keeps the normal, on a noisy plane it pulls 
   const auto alone = update(x, plane, 0.5);
   CHECK(alone.nb_voters == 0);
   CHECK(angle(alone.normal, x) == 0.);
+}
+
+TEST_CASE("The shape-aware votes of §1.5.1 weigh the tensor (1.13), and b = inf is the cut-off", "[nvt]")
+{
+  // a = 0.9, b = 1: (1.13) rises from the cosine 2a - 1 = 0.8 to 1 at the cosine 1 and weighs
+  // the cosine 0.9 (x = 0.95, the middle of [a, a']) by one half.
+  const Vec3 a{0., 0., 1.}, c{std::sqrt(1. - 0.81), 0., 0.9};
+  std::vector<Vec3> neighbors(8, a);
+  neighbors.insert(neighbors.end(), 8, c);
+  const auto soft = psx::internal::nvt_normal_update(a, neighbors.size(), [&](std::size_t j) { return neighbors[j]; },
+                                                     psx::internal::Sigmoid_vote{0.9, 1.}, 0.1, 3.);
+  // T = (8 a a^T + 4 c c^T) / 12: eigenvalues 1/2 +- sqrt(1/4 - (2/3)(1/3) sin^2), sin^2 = 0.19.
+  const double root = std::sqrt(0.25 - 2. / 9. * 0.19);
+  CHECK(soft.nb_voters == 16);
+  CHECK(soft.eigenvalues[0] == Approx(0.5 + root).epsilon(1e-12));
+  CHECK(soft.eigenvalues[1] == Approx(0.5 - root).epsilon(1e-12));
+  CHECK(std::abs(soft.eigenvalues[2]) < 1e-12);
+  // The cut-off at rho is the sigmoid with a = (1 + rho)/2 and b = inf: the same update.
+  for(double rho : {0.5, 0.95}) {
+    const auto hard = update(a, neighbors, rho);
+    const auto sharp = psx::internal::nvt_normal_update(a, neighbors.size(), [&](std::size_t j) { return neighbors[j]; },
+                                                        psx::internal::Sigmoid_vote{(1. + rho) / 2., HUGE_VAL}, 0.1, 3.);
+    CHECK(sharp.nb_voters == hard.nb_voters);
+    CHECK(angle(sharp.normal, hard.normal) < 1e-15);
+  }
 }
 
 // Stage 3 kernels: the restricted quadric updates of §8.2.3 on exact configurations.

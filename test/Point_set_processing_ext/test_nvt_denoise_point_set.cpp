@@ -132,6 +132,36 @@ TEST_CASE("NVT denoising of a noisy sphere shrinks it little (E_v of (8.18))", "
   CHECK(rms_after < rms_before);
 }
 
+TEST_CASE("NVT denoising with sigmoid votes (§1.5.1): b = inf reproduces the cut-off, b = 1 denoises too",
+          "[nvt_denoise]")
+{
+  auto cube = psx::generate_cube(15);
+  psx::add_gaussian_noise(cube, 0.3, psx::Noise_direction::along_normal, 9);
+  const std::vector<Vector> pca = psx::internal::oriented_pca_normals(cube.points, 16);
+  namespace np = psx::parameters;
+  Point_set hard = with_normals(cube.points, pca), sharp = hard, soft = hard;
+  psx::nvt_denoise_point_set<CGAL::Sequential_tag>(hard, np::normal_map(hard.normal_map()).number_of_iterations(5));
+  const auto summary = psx::nvt_denoise_point_set<CGAL::Sequential_tag>(
+    sharp, np::normal_map(sharp.normal_map()).number_of_iterations(5).shape_aware(true).sigmoid_a(0.975).sigmoid_b(HUGE_VAL));
+  CHECK(summary.shape_aware);
+  double largest_difference = 0., before = 0., after = 0.;
+  const auto soft_summary = psx::nvt_denoise_point_set<CGAL::Sequential_tag>(
+    soft, np::normal_map(soft.normal_map()).shape_aware(true));
+  CHECK(soft_summary.sigmoid_a == 0.95); // a = rho by default
+  CHECK(soft_summary.sigmoid_b == 1.);
+  for(std::size_t i = 0; i < cube.size(); ++i) {
+    const Point_set::Index index(static_cast<Point_set::Index::size_type>(i));
+    largest_difference = std::max(largest_difference, std::sqrt(CGAL::squared_distance(hard.point(index), sharp.point(index))));
+    before += std::abs(distance_to_cube(cube.points[i]));
+    after += std::abs(distance_to_cube(soft.point(index)));
+  }
+  CHECK(largest_difference < 1e-12);
+  INFO("mean distance " << before / cube.size() << " -> " << after / cube.size() << " with a = 0.95, b = 1");
+  CHECK(after < 0.6 * before);
+  CHECK_THROWS_WITH(psx::nvt_denoise_point_set<CGAL::Sequential_tag>(soft, np::normal_map(soft.normal_map()).shape_aware(true).sigmoid_b(0.5)),
+                    Contains("`sigmoid_b`"));
+}
+
 TEST_CASE("NVT denoising rejects bad input and leaves it untouched, also when cancelled", "[nvt_denoise]")
 {
   const auto cube = psx::generate_cube(6);

@@ -62,6 +62,8 @@ struct Nvt_options
 {
   double tau, rho, feature_threshold, alpha, damping;
   long iterations;
+  bool shape_aware;           // §1.5.1: sigmoid votes in stage 1
+  double sigmoid_a, sigmoid_b; // (1.13); a defaults to ρ, as the thesis set it (a = 0.95 with ρ = 0.95)
 };
 
 template <typename NamedParameters>
@@ -74,6 +76,11 @@ Nvt_options nvt_options(const NamedParameters& np)
   o.alpha = double(parameter_or(np, internal_np::nvt_alpha, defaults::nvt_alpha));
   o.damping = double(parameter_or(np, internal_np::nvt_damping, defaults::nvt_damping));
   o.iterations = long(parameter_or(np, CGAL::internal_np::number_of_iterations, long(defaults::nvt_iterations)));
+  o.shape_aware = bool(parameter_or(np, internal_np::shape_aware, false));
+  o.sigmoid_a = double(parameter_or(np, internal_np::sigmoid_a, o.rho));
+  o.sigmoid_b = double(parameter_or(np, internal_np::sigmoid_b, defaults::sigmoid_b));
+  if(o.shape_aware)
+    check_sigmoid(o.sigmoid_a, o.sigmoid_b);
   require(o.tau > 0. && o.tau < 1., "nvt_tau", "in (0, 1)", o.tau);
   require(o.rho >= -1. && o.rho <= 1., "nvt_rho", "in [-1, 1]", o.rho);
   require(o.feature_threshold > 0. && o.feature_threshold < 1., "feature_threshold", "in (0, 1)", o.feature_threshold);
@@ -104,6 +111,8 @@ struct Nvt_denoising_summary
   double nu = 0.;             ///< ν, the bound on the distance to the input position
   double tau = 0.;            ///< τ of the BEO
   double rho = 0.;            ///< ρ, the cosine threshold of (8.3)/(8.9)
+  bool shape_aware = false;   ///< stage 1 voted with the sigmoid weights of §1.5.1
+  double sigmoid_a = 0., sigmoid_b = 0.; ///< their (a, b) (1.13), when `shape_aware`
   std::size_t corners = 0, edges = 0, flats = 0; ///< classes of the last iteration
   double moved_mean = 0.;     ///< mean distance of the output to the input positions
   bool estimated_normals = false; ///< the input had none: PCA + MST normals were used
@@ -116,7 +125,8 @@ struct Nvt_denoising_summary
 /// Each iteration runs three stages on all points, each from the previous stage's results
 /// (Jacobi style):
 /// 1. normal filtering: the vertex-based normal voting tensor (8.1) of the neighbors within ε
-///    whose normals pass the cut-off <n_i, n_j> >= ρ (8.2)/(8.3), binary eigenvalue
+///    whose normals pass the cut-off <n_i, n_j> >= ρ (8.2)/(8.3) (or, with `shape_aware(true)`,
+///    of all of them weighted by the sigmoid w^sig(a, b) of (1.13), §1.5.1), binary eigenvalue
 ///    optimization with τ, the update ñ = D n + T~ n (8.6)/(8.7), normalized;
 /// 2. classification into corners, edges and flat points from the covariance (8.8) of the
 ///    neighbors with similar filtered normals (one ρ for (8.3) and (8.9); eigenvalues divided by
@@ -133,14 +143,16 @@ struct Nvt_denoising_summary
 ///        back); `number_of_iterations` (I, 20); `nvt_tau` (τ, 0.3); `nvt_rho` (ρ, 0.95, a cosine
 ///        in [-1, 1]); `feature_threshold` (0.05); `neighbor_radius` (ε, default 2 ℓ_a with ℓ_a
 ///        the mean distance to the 6 nearest neighbors); `nvt_nu` (ν, default 2ε); `nvt_alpha`
-///        (α, 0.1); `nvt_damping` (D, 3); `feature_map` (optional output, `int`:
+///        (α, 0.1); `nvt_damping` (D, 3); `shape_aware` (false: the sigmoid votes of §1.5.1
+///        in stage 1), `sigmoid_a` (a, default ρ as in §1.5.1; (1.13) starts at the cosine
+///        2a - 1) and `sigmoid_b` (b, 1); `feature_map` (optional output, `int`:
 ///        `Denoising_feature`); `callback` (called after each iteration with the fraction done;
 ///        returning false cancels and leaves the points untouched).
 /// \returns the resolved parameters and counts.
 /// \throws std::invalid_argument (input untouched) for fewer than 4 points, non-finite
 ///         coordinates, zero input normals, or a parameter out of range: τ not in (0, 1),
 ///         ρ not in [-1, 1], ε, ν or D not positive and finite, α not in (0, 1], I = 0,
-///         `feature_threshold` not in (0, 1).
+///         `feature_threshold` not in (0, 1), and with `shape_aware` a not in [0, 1) or b < 1.
 ///
 /// The point count never changes.
 template <typename ConcurrencyTag, typename PointRange,
@@ -171,6 +183,9 @@ Nvt_denoising_summary nvt_denoise_point_set(PointRange& points, const NamedParam
   Nvt_denoising_summary summary;
   summary.tau = o.tau;
   summary.rho = o.rho;
+  summary.shape_aware = o.shape_aware;
+  summary.sigmoid_a = o.sigmoid_a;
+  summary.sigmoid_b = o.sigmoid_b;
   std::vector<Vec3> normals(n);
   const bool has_normals = internal::has_normals(points, np);
   if constexpr(NP_helper::has_normal_map()) {
@@ -216,17 +231,23 @@ Nvt_denoising_summary nvt_denoise_point_set(PointRange& points, const NamedParam
     const auto offset_of_neighbor = [&](std::size_t i, const Neighborhoods::Range& nbrs) {
       return [&, i](std::size_t j) { return internal::offset_of(positions[i], positions[nbrs.index(j)]); };
     };
-    // Stage 1 (8.1)-(8.7).
-    internal::for_each_chunk<ConcurrencyTag>(n, [&](std::size_t begin, std::size_t end) {
-      for(std::size_t row = begin; row < end; ++row) {
-        const std::size_t i = order[row];
-        const auto nbrs = neighborhoods.neighbors(i);
-        filtered[i] = internal::nvt_normal_update(
-                        normals[i], nbrs.size(), [&](std::size_t j) { return normals[nbrs.index(j)]; }, o.rho, o.tau,
-                        o.damping)
-                        .normal;
-      }
-    });
+    // Stage 1 (8.1)-(8.7), with the binary votes of (8.3) or the sigmoid ones of §1.5.1.
+    const auto filter_normals = [&](auto vote) {
+      internal::for_each_chunk<ConcurrencyTag>(n, [&](std::size_t begin, std::size_t end) {
+        for(std::size_t row = begin; row < end; ++row) {
+          const std::size_t i = order[row];
+          const auto nbrs = neighborhoods.neighbors(i);
+          filtered[i] = internal::nvt_normal_update(
+                          normals[i], nbrs.size(), [&](std::size_t j) { return normals[nbrs.index(j)]; }, vote, o.tau,
+                          o.damping)
+                          .normal;
+        }
+      });
+    };
+    if(o.shape_aware)
+      filter_normals(internal::Sigmoid_vote{o.sigmoid_a, o.sigmoid_b});
+    else
+      filter_normals(internal::Binary_vote{o.rho});
     // Stage 2 (8.8)-(8.10).
     internal::for_each_chunk<ConcurrencyTag>(n, [&](std::size_t begin, std::size_t end) {
       for(std::size_t row = begin; row < end; ++row) {

@@ -10,6 +10,7 @@
 // The per-point kernels of the denoising; the loop over all points builds on them.
 
 #include <CGAL/Point_set_processing_ext/internal/vector3.h>
+#include <CGAL/Point_set_processing_ext/shape_aware_neighborhoods.h>
 
 #include <Eigen/Eigenvalues>
 
@@ -33,36 +34,58 @@ struct Nvt_update
   Vec3 normal{};                ///< ñ_i of (8.7), unit
   Nvt_kind kind = Nvt_kind::flat;
   std::array<double, 3> eigenvalues{}; ///< λ1 >= λ2 >= λ3 of T_i (8.4); they sum to 1
-  std::size_t nb_voters = 0;    ///< |N_{ε,ρ}(p_i)| of (8.2)
+  std::size_t nb_voters = 0;    ///< neighbors with a positive vote: |N_{ε,ρ}(p_i)| of (8.2)
+};
+
+/// The vote of a neighbor in (8.1) from <n_i, n_j>: the binary cut-off (8.2)/(8.3), 1 if the
+/// cosine is at least ρ (ρ in [-1, 1]), else 0.
+struct Binary_vote
+{
+  double rho;
+  double operator()(double dot) const { return dot >= rho ? 1. : 0.; }
+};
+
+/// The shape-aware vote of §1.5.1: the sigmoid weight w^sig(a, b) of (1.13) in place of the
+/// cut-off. (1.13) evaluates the sigmoid at (1 + cos)/2, so the sigmoid starts at the cosine
+/// 2a - 1; the thesis's remark that a = ρ, b = ∞ is the cut-off (8.3) holds for a sigmoid of the
+/// cosine itself: in (1.13)'s scale the cut-off at ρ is a = (1 + ρ)/2, b = ∞.
+struct Sigmoid_vote
+{
+  double a, b;
+  double operator()(double dot) const { return shape_aware_weight_of_dot(dot, a, b); }
 };
 
 /// Stage 1 at one point: `normal` is n_i (unit), `normal_at(j)` the unit normals of the
-/// `count` metric neighbors N_ε(p_i) (p_i itself excluded, as in (8.2)).
+/// `count` metric neighbors N_ε(p_i) (p_i itself excluded, as in (8.2)), `vote(<n_i, n_j>)` the
+/// weight in [0, 1] of neighbor j (`Binary_vote` or `Sigmoid_vote`).
 ///
-/// (8.3) keeps the neighbors with <n_i, n_j> >= ρ (a cosine: ρ in [-1, 1]). (8.1) averages
-/// n_j n_j^T over them; as the normals are unit, trace T_i = 1 and λ1 >= 1/3. BEO: λ~ = (1, 1, 1)
+/// (8.1) averages n_j n_j^T with these weights (the binary vote: over N_{ε,ρ}); as the normals
+/// are unit, trace T_i = 1 and λ1 >= 1/3. BEO: λ~ = (1, 1, 1)
 /// if λ3 >= τ, (1, 1, 0) if λ2 >= τ > λ3, (1, 0, 0) if λ1 >= τ > λ2, and (1, 1, 1) also when
 /// λ1 < τ (the case the text leaves out); T~ = Σ λ~_l x_l x_l^T (8.6); ñ = D n_i + T~ n_i (8.7),
 /// normalized.
-/// Without voters (every neighbor's normal too different) the normal is kept.
-template <typename NormalAt>
-Nvt_update nvt_normal_update(const Vec3& normal, std::size_t count, NormalAt normal_at, double rho, double tau,
+/// Without voters (every neighbor's vote zero) the normal is kept.
+template <typename NormalAt, typename Vote>
+Nvt_update nvt_normal_update(const Vec3& normal, std::size_t count, NormalAt normal_at, Vote vote, double tau,
                              double damping)
 {
   Nvt_update result;
   result.normal = normal;
   Eigen::Matrix3d tensor = Eigen::Matrix3d::Zero();
+  double total_weight = 0.;
   for(std::size_t j = 0; j < count; ++j) {
     const Vec3 n = normal_at(j);
-    if(dot3(normal, n) < rho) // (8.3)
+    const double w = vote(dot3(normal, n)); // (8.3), or (1.13) for the shape-aware vote
+    if(!(w > 0.))
       continue;
     const Eigen::Vector3d v(n[0], n[1], n[2]);
-    tensor.noalias() += v * v.transpose(); // (8.1)
+    tensor.noalias() += w * (v * v.transpose()); // (8.1)
+    total_weight += w;
     ++result.nb_voters;
   }
   if(result.nb_voters == 0)
     return result;
-  tensor /= double(result.nb_voters);
+  tensor /= total_weight;
   // (8.4), increasing order. The closed form (a third of the iterative solver's cost) is
   // accurate for the eigenvectors the update uses: those of eigenvalues apart from the others
   // (x1 of a flat tensor, the span of x1 and x2 at an edge), and T~ = I needs none.
