@@ -4,6 +4,8 @@
 
 #include <catch2/catch.hpp>
 
+#include <array>
+
 #include <cmath>
 #include <random>
 #include <vector>
@@ -100,6 +102,17 @@ TEST_CASE("The shape-aware votes of §1.5.1 weigh the tensor (1.13), and b = inf
     CHECK(sharp.nb_voters == hard.nb_voters);
     CHECK(angle(sharp.normal, hard.normal) < 1e-15);
   }
+}
+
+TEST_CASE("The automatic tau is the log-middle of the noise eigenvalue and the smallest dominant one", "[nvt]")
+{
+  // Three tensors: the 99th percentile of lambda2 of three values is the middle one (0.04), the
+  // smallest lambda1 0.8: tau = sqrt(0.04 * 0.8).
+  const std::vector<std::array<double, 3>> three{{0.9, 0.09, 0.01}, {0.95, 0.04, 0.01}, {0.8, 0.01, 0.}};
+  CHECK(psx::internal::automatic_tau(three, 0.3) == Approx(std::sqrt(0.04 * 0.8)).epsilon(1e-14));
+  CHECK(psx::internal::automatic_tau({}, 0.3) == 0.3); // no tensor: the fallback
+  // Noise-free (lambda2 = 0 everywhere): half the smallest dominant eigenvalue.
+  CHECK(psx::internal::automatic_tau({{1., 0., 0.}, {0.9, 0., 0.}}, 0.3) == Approx(0.45));
 }
 
 // Stage 3 kernels: the restricted quadric updates of §8.2.3 on exact configurations.

@@ -79,6 +79,29 @@ TEST_CASE("NVT denoising of a noisy cube: closer to the surface, better normals 
   CHECK(mad_ours <= 0.7 * mad_pca);
   CHECK(summary.edges > 0);
   CHECK(summary.corners > 0);
+
+  // The automatic τ (§8.3.1) lands in the thesis's range for synthetic data and keeps the floors.
+  Point_set automatic = with_normals(noisy, pca);
+  const auto chosen = psx::nvt_denoise_point_set<CGAL::Parallel_tag>(
+    automatic, psx::parameters::normal_map(automatic.normal_map()).nvt_automatic_tau(true));
+  double after_automatic = 0., mad_automatic = 0.;
+  for(std::size_t i = 0; i < noisy.size(); ++i) {
+    const Point_set::Index index(static_cast<Point_set::Index::size_type>(i));
+    after_automatic += std::abs(distance_to_cube(automatic.point(index)));
+    std::array<double, 3> a{std::abs(cube.points[i].x()), std::abs(cube.points[i].y()), std::abs(cube.points[i].z())};
+    std::sort(a.begin(), a.end());
+    if(0.5 - a[1] > 2. * spacing)
+      mad_automatic += angle_degrees(automatic.normal(index), cube.normals[i]) / double(far_from_edges);
+  }
+  INFO("automatic tau " << chosen.tau << ": mean distance " << after_automatic / noisy.size() << ", MAD away from edges "
+                        << mad_automatic << " deg");
+  CHECK(chosen.tau > 0.1);
+  CHECK(chosen.tau < 0.4);
+  CHECK(after_automatic <= 0.6 * before);
+  CHECK(mad_automatic <= 0.7 * mad_pca);
+  CHECK_THROWS_WITH(psx::nvt_denoise_point_set<CGAL::Parallel_tag>(
+                      automatic, psx::parameters::normal_map(automatic.normal_map()).nvt_automatic_tau(true).nvt_tau(0.2)),
+                    Contains("`nvt_tau`"));
 }
 
 TEST_CASE("NVT denoising of a cube with two sparse sides keeps its edges sharp", "[nvt_denoise]")

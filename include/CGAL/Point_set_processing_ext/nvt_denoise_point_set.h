@@ -62,6 +62,7 @@ struct Nvt_options
 {
   double tau, rho, feature_threshold, alpha, damping;
   long iterations;
+  bool automatic_tau;         // τ from the tensors' eigenvalues at the input normals (§8.3.1)
   bool shape_aware;           // §1.5.1: sigmoid votes in stage 1
   double sigmoid_a, sigmoid_b; // (1.13); a defaults to ρ, as the thesis set it (a = 0.95 with ρ = 0.95)
 };
@@ -76,6 +77,9 @@ Nvt_options nvt_options(const NamedParameters& np)
   o.alpha = double(parameter_or(np, internal_np::nvt_alpha, defaults::nvt_alpha));
   o.damping = double(parameter_or(np, internal_np::nvt_damping, defaults::nvt_damping));
   o.iterations = long(parameter_or(np, CGAL::internal_np::number_of_iterations, long(defaults::nvt_iterations)));
+  o.automatic_tau = bool(parameter_or(np, internal_np::nvt_automatic_tau, false));
+  if(o.automatic_tau)
+    require(!has_parameter(np, internal_np::nvt_tau), "nvt_tau", "left out with nvt_automatic_tau(true)", o.tau);
   o.shape_aware = bool(parameter_or(np, internal_np::shape_aware, false));
   o.sigmoid_a = double(parameter_or(np, internal_np::sigmoid_a, o.rho));
   o.sigmoid_b = double(parameter_or(np, internal_np::sigmoid_b, defaults::sigmoid_b));
@@ -109,7 +113,7 @@ struct Nvt_denoising_summary
   std::size_t iterations = 0; ///< iterations completed
   double epsilon = 0.;        ///< ε, the neighborhood radius
   double nu = 0.;             ///< ν, the bound on the distance to the input position
-  double tau = 0.;            ///< τ of the BEO
+  double tau = 0.;            ///< τ of the BEO (the automatic choice, if asked)
   double rho = 0.;            ///< ρ, the cosine threshold of (8.3)/(8.9)
   bool shape_aware = false;   ///< stage 1 voted with the sigmoid weights of §1.5.1
   double sigmoid_a = 0., sigmoid_b = 0.; ///< their (a, b) (1.13), when `shape_aware`
@@ -140,7 +144,9 @@ struct Nvt_denoising_summary
 /// \param points the input; positions (and normals, when a normal map is there) are replaced
 /// \param np `point_map`; `normal_map` (input normals, replaced by the filtered ones; without
 ///        one, PCA normals with k = 16 oriented by MST are estimated and nothing is written
-///        back); `number_of_iterations` (I, 20); `nvt_tau` (τ, 0.3); `nvt_rho` (ρ, 0.95, a cosine
+///        back); `number_of_iterations` (I, 20); `nvt_tau` (τ, 0.3); `nvt_automatic_tau` (false;
+///        true chooses τ from the tensors' eigenvalues at the input normals, see
+///        `internal::automatic_tau()`, and excludes `nvt_tau`); `nvt_rho` (ρ, 0.95, a cosine
 ///        in [-1, 1]); `feature_threshold` (0.05); `neighbor_radius` (ε, default 2 ℓ_a with ℓ_a
 ///        the mean distance to the 6 nearest neighbors); `nvt_nu` (ν, default 2ε); `nvt_alpha`
 ///        (α, 0.1); `nvt_damping` (D, 3); `shape_aware` (false: the sigmoid votes of §1.5.1
@@ -220,6 +226,7 @@ Nvt_denoising_summary nvt_denoise_point_set(PointRange& points, const NamedParam
   summary.epsilon = epsilon;
   summary.nu = nu;
 
+  double tau = o.tau; // replaced by the automatic choice in the first iteration, if asked
   std::vector<Point_3> positions = input;
   std::vector<Vec3> filtered(n), moves(n);
   std::vector<internal::Feature_class> classes(n);
@@ -231,14 +238,34 @@ Nvt_denoising_summary nvt_denoise_point_set(PointRange& points, const NamedParam
     const auto offset_of_neighbor = [&](std::size_t i, const Neighborhoods::Range& nbrs) {
       return [&, i](std::size_t j) { return internal::offset_of(positions[i], positions[nbrs.index(j)]); };
     };
-    // Stage 1 (8.1)-(8.7), with the binary votes of (8.3) or the sigmoid ones of §1.5.1.
+    // Stage 1 (8.1)-(8.7), with the binary votes of (8.3) or the sigmoid ones of §1.5.1. With the
+    // automatic τ, a first pass of the first iteration collects the tensors' eigenvalues.
     const auto filter_normals = [&](auto vote) {
+      if(iteration == 0 && o.automatic_tau) {
+        std::vector<std::array<double, 3>> eigenvalues(n);
+        std::vector<char> voted(n, 0);
+        internal::for_each_chunk<ConcurrencyTag>(n, [&](std::size_t begin, std::size_t end) {
+          for(std::size_t i = begin; i < end; ++i) {
+            const auto nbrs = neighborhoods.neighbors(i);
+            const internal::Nvt_update u = internal::nvt_normal_update(
+              normals[i], nbrs.size(), [&](std::size_t j) { return normals[nbrs.index(j)]; }, vote, tau, o.damping);
+            eigenvalues[i] = u.eigenvalues;
+            voted[i] = u.nb_voters > 0;
+          }
+        });
+        std::size_t w = 0;
+        for(std::size_t i = 0; i < n; ++i)
+          if(voted[i])
+            eigenvalues[w++] = eigenvalues[i];
+        eigenvalues.resize(w);
+        tau = internal::automatic_tau(eigenvalues, tau);
+      }
       internal::for_each_chunk<ConcurrencyTag>(n, [&](std::size_t begin, std::size_t end) {
         for(std::size_t row = begin; row < end; ++row) {
           const std::size_t i = order[row];
           const auto nbrs = neighborhoods.neighbors(i);
           filtered[i] = internal::nvt_normal_update(
-                          normals[i], nbrs.size(), [&](std::size_t j) { return normals[nbrs.index(j)]; }, vote, o.tau,
+                          normals[i], nbrs.size(), [&](std::size_t j) { return normals[nbrs.index(j)]; }, vote, tau,
                           o.damping)
                           .normal;
         }
@@ -248,6 +275,7 @@ Nvt_denoising_summary nvt_denoise_point_set(PointRange& points, const NamedParam
       filter_normals(internal::Sigmoid_vote{o.sigmoid_a, o.sigmoid_b});
     else
       filter_normals(internal::Binary_vote{o.rho});
+    summary.tau = tau;
     // Stage 2 (8.8)-(8.10).
     internal::for_each_chunk<ConcurrencyTag>(n, [&](std::size_t begin, std::size_t end) {
       for(std::size_t row = begin; row < end; ++row) {

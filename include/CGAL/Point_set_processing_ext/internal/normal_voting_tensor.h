@@ -14,8 +14,11 @@
 
 #include <Eigen/Eigenvalues>
 
+#include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstddef>
+#include <vector>
 
 namespace CGAL {
 namespace Point_set_processing_ext {
@@ -106,6 +109,34 @@ Nvt_update nvt_normal_update(const Vec3& normal, std::size_t count, NormalAt nor
   }
   result.normal = normalized3({updated.x(), updated.y(), updated.z()});
   return result;
+}
+
+/// The automatic τ (§8.3.1, the thesis's future work): "τ needs to be smaller than the lowest
+/// [dominant] eigenvalue of all T_i", and above the eigenvalues noise leaves in flat tensors, or
+/// the BEO keeps the noise. From the eigenvalues of all tensors at the input normals
+/// (`eigenvalues[i]` = λ1 >= λ2 >= λ3 of T_i, points without voters left out): τ is the
+/// geometric mean of the 99th percentile of λ2 (the noise level, robust to the few points
+/// whose voters straddle a feature) and the smallest λ1 (the smallest dominant eigenvalue),
+/// the middle of the admissible range on a log scale. Measured on the noisy cube of the tests
+/// (σ = 0.3 ℓ): ρ = 0.8 gives 0.35, ρ = 0.95 gives 0.21, within the thesis's hand-tuned 0.25..0.4
+/// for synthetic data; data with less noise get a smaller τ, as the thesis's 0.05..0.1 for scans.
+/// Without any tensor, `fallback`.
+inline double automatic_tau(const std::vector<std::array<double, 3>>& eigenvalues, double fallback)
+{
+  if(eigenvalues.empty())
+    return fallback;
+  std::vector<double> second(eigenvalues.size());
+  double smallest_dominant = 1.;
+  for(std::size_t i = 0; i < eigenvalues.size(); ++i) {
+    second[i] = eigenvalues[i][1];
+    smallest_dominant = (std::min)(smallest_dominant, eigenvalues[i][0]);
+  }
+  const auto q99 = second.begin() + std::ptrdiff_t(0.99 * double(second.size() - 1));
+  std::nth_element(second.begin(), q99, second.end());
+  // λ2 >= 0 up to rounding; a noise-free set (λ2 = 0) gets half the smallest dominant eigenvalue
+  // as the floor of the noise level would be 0.
+  const double noise = (std::max)(*q99, 0.);
+  return noise > 0. ? std::sqrt(noise * smallest_dominant) : 0.5 * smallest_dominant;
 }
 
 /// Stage 2 at one point (§8.2.2): the class of p_i and, for an edge, its direction.
