@@ -70,6 +70,23 @@ if(PSX_BUILD_TESTS)
   add_test(NAME psx_features_bad_measure COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:psx> -DEXPECTED=2
            "-DARGS=features;${bad}/ok.xyz;${bad}/out.ply;--measure;curvature"
            -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit_code.cmake)
+  add_test(NAME psx_denoise_json
+           COMMAND psx denoise ${PSX_DATA_DIR}/meshes/fandisk.off ${bad}/fandisk_denoised.ply --auto --iterations 5 --json)
+  set_tests_properties(psx_denoise_json PROPERTIES FIXTURES_SETUP psx_denoised
+    PASS_REGULAR_EXPRESSION "\"points\": 6475, \"iterations\": 5, \"tau\": 0\\.[0-9]+, \"rho\": 0\\.95, \"epsilon\": [0-9.]+, \"moved_mean\": [0-9.e-]+, \"corners\": [0-9]+, \"edges\": [1-9][0-9]*}")
+  # The denoised fandisk against the fandisk mesh: within a thousandth of the diagonal on average.
+  add_test(NAME psx_compare_with_mesh COMMAND psx compare ${bad}/fandisk_denoised.ply ${PSX_DATA_DIR}/meshes/fandisk.off --json)
+  set_tests_properties(psx_compare_with_mesh PROPERTIES FIXTURES_REQUIRED psx_denoised
+    PASS_REGULAR_EXPRESSION "\"points\": 6475, \"reference\": \"mesh\", \"mean\": [0-9.e-]+, \"rms\": [0-9.e-]+, \"max\": [0-9.e-]+, \"relative_mean\": (0\\.000[0-9]+|[0-9.]+e-0[4-9])")
+  add_test(NAME psx_compare_with_itself COMMAND psx compare ${bad}/fandisk_denoised.ply ${bad}/fandisk_denoised.ply --json)
+  set_tests_properties(psx_compare_with_itself PROPERTIES FIXTURES_REQUIRED psx_denoised
+    PASS_REGULAR_EXPRESSION "\"reference\": \"points\", \"mean\": 0, \"rms\": 0, \"max\": 0, .*\"mad\": 0}")
+  add_test(NAME psx_denoise_tau_and_auto COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:psx> -DEXPECTED=2
+           "-DARGS=denoise;${bad}/ok.xyz;${bad}/out.ply;--tau;0.2;--auto"
+           -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit_code.cmake)
+  add_test(NAME psx_denoise_garbage_input COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:psx> -DEXPECTED=3
+           "-DARGS=denoise;${bad}/garbage.ply;${bad}/out.ply"
+           -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit_code.cmake)
   add_test(NAME psx_normals_jet COMMAND psx normals ${bad}/ok.xyz ${bad}/ok_normals.ply --method jet --k 6)
   add_test(NAME psx_pipeline COMMAND psx pipeline --out ${CMAKE_CURRENT_BINARY_DIR}/pipeline_out)
   set_tests_properties(psx_pipeline PROPERTIES PASS_REGULAR_EXPRESSION "wrote .*pipeline.ply")

@@ -4,6 +4,8 @@
 //   psx neighborhoods IN OUT [--k-min 6] [--k-max 20] [--sigmoid-a A] [--sigmoid-b B|inf]
 //                            [--normals mesh|pca|input] [--json]
 //   psx density IN OUT [--weights uniform|tau|cov|arc|rbf] [--k 12] [--json]
+//   psx denoise IN OUT [--iterations 20] [--tau 0.3 | --auto] [--rho 0.95] [--sigmoid-a A --sigmoid-b B] [--json]
+//   psx compare IN REFERENCE [--sphere] [--json]
 //   psx pipeline [IN] [--out DIR]
 //
 // Formats by extension (PLY/OFF/XYZ); per-point results as named PLY properties; progress on
@@ -14,6 +16,8 @@
 #include <CGAL/Point_set_processing_ext/mesh_vertex_normals.h>
 #include <CGAL/Point_set_processing_ext/mls_feature_measures.h>
 #include <CGAL/Point_set_processing_ext/mls_projection.h>
+#include <CGAL/Point_set_processing_ext/nvt_denoise_point_set.h>
+#include <CGAL/Point_set_processing_ext/quality_metrics.h>
 #include <CGAL/Point_set_processing_ext/shape_aware_neighborhoods.h>
 #include <CGAL/Point_set_processing_ext/synthetic_point_sets.h>
 #include <CGAL/Point_set_processing_ext/version.h>
@@ -21,7 +25,9 @@
 #include <CGAL/Point_set_3.h>
 #include <CGAL/Point_set_3/IO.h>
 #include <CGAL/Polygon_mesh_processing/IO/polygon_mesh_io.h>
+#include <CGAL/Polygon_mesh_processing/triangulate_faces.h>
 #include <CGAL/Surface_mesh.h>
+#include <CGAL/boost/graph/generators.h>
 #include <CGAL/jet_estimate_normals.h>
 #include <CGAL/mst_orient_normals.h>
 
@@ -42,6 +48,7 @@ using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
 using Point = Kernel::Point_3;
 using Vector = Kernel::Vector_3;
 using Point_set = CGAL::Point_set_3<Point>;
+using Mesh = CGAL::Surface_mesh<Point>;
 
 namespace {
 
@@ -539,6 +546,97 @@ int run_features(int argc, char** argv)
   return ok;
 }
 
+// Feature-preserving denoising (thesis ch. 8, Algorithm 5; sigmoid votes of §1.5.1).
+int run_denoise(int argc, char** argv)
+{
+  const Arguments args(argc, argv, 2, {"iterations", "tau", "rho", "auto", "sigmoid-a", "sigmoid-b", "json"},
+                       {"auto", "json"});
+  if(args.positional.size() != 2)
+    throw Failure(usage_error, "usage: psx denoise IN OUT [--iterations 20] [--tau 0.3 | --auto] [--rho 0.95] "
+                               "[--sigmoid-a A --sigmoid-b B] [--json]");
+  if(args.has("auto") && args.has("tau"))
+    throw Failure(usage_error, "--tau and --auto exclude each other (--auto chooses tau)");
+  const unsigned iterations = args.count("iterations", unsigned(psx::internal::defaults::nvt_iterations));
+  const double tau = args.number("tau", psx::internal::defaults::nvt_tau);
+  const double rho = args.number("rho", psx::internal::defaults::nvt_rho);
+  const bool shape_aware = args.has("sigmoid-a") || args.has("sigmoid-b");
+  const double a = args.number("sigmoid-a", rho);
+  const double b = args.number("sigmoid-b", psx::internal::defaults::sigmoid_b);
+  if(shape_aware)
+    psx::internal::check_sigmoid(a, b); // a usage error before the input is read
+  Point_set points = read_points(args.positional[0]);
+  if(!points.has_normal_map()) {
+    std::cerr << "psx: the input has no normals: estimating them (PCA, k = 16, MST)\n";
+    estimate_normals(points, "pca", psx::internal::defaults::nvt_normal_k, true);
+  }
+  // The output's `feature` property: an input one of that name (as from an earlier run) is
+  // overwritten.
+  auto feature = points.add_property_map<int>("feature", 0).first;
+  const auto np = psx::parameters::normal_map(points.normal_map())
+                    .feature_map(feature)
+                    .number_of_iterations(iterations)
+                    .nvt_rho(rho)
+                    .shape_aware(shape_aware)
+                    .sigmoid_a(a)
+                    .sigmoid_b(b)
+                    .callback(progress_bar("denoising"));
+  progress(std::string(shape_aware ? "shape-aware " : "") + "NVT denoising, " + std::to_string(iterations) +
+           " iterations");
+  const psx::Nvt_denoising_summary summary =
+    args.has("auto") ? psx::nvt_denoise_point_set<CGAL::Parallel_tag>(points, np.nvt_automatic_tau(true))
+                     : psx::nvt_denoise_point_set<CGAL::Parallel_tag>(points, np.nvt_tau(tau));
+  write_points(args.positional[1], points);
+  std::ostringstream json;
+  json << std::setprecision(6) << "{\"points\": " << points.size() << ", \"iterations\": " << summary.iterations
+       << ", \"tau\": " << summary.tau << ", \"rho\": " << summary.rho << ", \"epsilon\": " << summary.epsilon
+       << ", \"moved_mean\": " << summary.moved_mean << ", \"corners\": " << summary.corners
+       << ", \"edges\": " << summary.edges << "}";
+  if(args.has("json"))
+    std::cout << json.str() << "\n";
+  else
+    std::cout << "wrote " << args.positional[1] << " (denoised points, filtered normals, feature 0 flat 1 edge 2 corner): "
+              << json.str() << "\n";
+  return ok;
+}
+
+// Error measures of §8.4 between a result and a reference (a mesh, or points).
+int run_compare(int argc, char** argv)
+{
+  const Arguments args(argc, argv, 2, {"sphere", "json"}, {"sphere", "json"});
+  if(args.positional.size() != 2)
+    throw Failure(usage_error, "usage: psx compare IN REFERENCE [--sphere] [--json]");
+  Point_set points = read_points(args.positional[0]);
+  const std::string reference_path = args.positional[1];
+  std::ostringstream json;
+  json << std::setprecision(6) << "{\"points\": " << points.size();
+  // A reference with faces is a surface; otherwise its points are the reference.
+  Mesh mesh;
+  bool is_mesh = false;
+  try {
+    is_mesh = CGAL::IO::read_polygon_mesh(reference_path, mesh) && !CGAL::is_empty(mesh) && faces(mesh).size() > 0;
+  } catch(const std::exception&) {
+    is_mesh = false;
+  }
+  if(is_mesh) {
+    CGAL::Polygon_mesh_processing::triangulate_faces(mesh);
+    const psx::Distance_statistics d = psx::distances_to_surface(points, mesh);
+    json << ", \"reference\": \"mesh\", \"mean\": " << d.mean << ", \"rms\": " << d.rms << ", \"max\": " << d.max
+         << ", \"relative_mean\": " << d.relative_mean() << ", \"relative_rms\": " << d.relative_rms();
+  } else {
+    const Point_set reference = read_points(reference_path);
+    const psx::Distance_statistics d = psx::distances_to_points(points, reference.points());
+    json << ", \"reference\": \"points\", \"mean\": " << d.mean << ", \"rms\": " << d.rms << ", \"max\": " << d.max
+         << ", \"relative_mean\": " << d.relative_mean() << ", \"relative_rms\": " << d.relative_rms();
+    if(points.has_normal_map() && reference.has_normal_map() && reference.size() == points.size())
+      json << ", \"mad\": " << psx::mean_angular_deviation(points.normals(), reference.normals());
+  }
+  if(args.has("sphere"))
+    json << ", \"e_v\": " << psx::sphere_shrinkage_measure(points, Point(0., 0., 0.));
+  json << "}";
+  std::cout << json.str() << "\n";
+  return ok;
+}
+
 // The default model of the demo: a cube sampled on a 40 x 40 grid per face, with Gaussian noise
 // of 0.2 l_nn along the normals (the noisy cube of thesis §1.5.1).
 psx::Synthetic_point_set<Kernel> default_model()
@@ -575,7 +673,7 @@ int run_pipeline(int argc, char** argv)
   if(k < 2)
     throw Failure(usage_error, "--k must be >= 2");
 
-  progress("stage 1/4: normals (PCA k = " + std::to_string(k) + " + MST orientation)");
+  progress("stage 1/5: normals (PCA k = " + std::to_string(k) + " + MST orientation)");
   if(points.has_normal_map())
     points.remove_normal_map();
   const std::size_t unoriented = estimate_normals(points, "pca", k, true);
@@ -596,10 +694,34 @@ int run_pipeline(int argc, char** argv)
                   << " deg, max " << worst << " deg; " << flipped << " normals oriented inward\n";
   }
 
-  progress("stage 2/4: shape-aware neighborhood sizes");
+  progress("stage 2/5: NVT denoising (Algorithm 5, automatic tau)");
+  std::ostringstream denoise_report;
+  {
+    Mesh cube; // the generated model's surface, for the distances
+    CGAL::make_hexahedron(Point(-0.5, -0.5, -0.5), Point(0.5, -0.5, -0.5), Point(0.5, 0.5, -0.5), Point(-0.5, 0.5, -0.5),
+                          Point(-0.5, 0.5, 0.5), Point(-0.5, -0.5, 0.5), Point(0.5, -0.5, 0.5), Point(0.5, 0.5, 0.5), cube);
+    CGAL::Polygon_mesh_processing::triangulate_faces(cube);
+    const double before = true_normals.empty() ? 0. : psx::distances_to_surface(points, cube).relative_mean();
+    auto feature = points.add_property_map<int>("feature", 0).first;
+    const psx::Nvt_denoising_summary denoised = psx::nvt_denoise_point_set<CGAL::Parallel_tag>(
+      points, psx::parameters::normal_map(points.normal_map())
+                .feature_map(feature)
+                .nvt_automatic_tau(true)
+                .callback(progress_bar("denoising")));
+    denoise_report << "denoising: " << denoised.iterations << " iterations, tau " << std::setprecision(3) << denoised.tau
+                   << " (automatic), rho " << denoised.rho << ", " << denoised.edges << " edge and " << denoised.corners
+                   << " corner points";
+    if(!true_normals.empty())
+      denoise_report << "; mean distance to the cube / diagonal " << before << " -> "
+                     << psx::distances_to_surface(points, cube).relative_mean() << ", MAD against the true normals "
+                     << psx::mean_angular_deviation(points.normals(), true_normals) << " deg";
+    denoise_report << "\n";
+  }
+
+  progress("stage 3/5: shape-aware neighborhood sizes");
   const Sizes_summary summary = add_shape_aware_sizes(points, args);
 
-  progress("stage 3/4: MLS feature measures (automatic radius, degree 2)");
+  progress("stage 4/5: MLS feature measures (automatic radius, degree 2)");
   const psx::Mls_feature_measures features = psx::compute_mls_feature_measures<CGAL::Parallel_tag>(
     points, psx::parameters::callback(progress_bar("features")));
   const std::vector<std::pair<std::string, const std::vector<double>*>> measures{
@@ -626,7 +748,7 @@ int run_pipeline(int argc, char** argv)
   }
   feature_report << "\n";
 
-  progress("stage 4/4: writing results");
+  progress("stage 5/5: writing results");
   const std::string ply = (out_dir / "pipeline.ply").string();
   write_points(ply, points);
   std::ofstream(out_dir / "summary.json") << summary.json << "\n";
@@ -636,10 +758,10 @@ int run_pipeline(int argc, char** argv)
             << CGAL_POINT_SET_PROCESSING_EXT_VERSION_MINOR << "." << CGAL_POINT_SET_PROCESSING_EXT_VERSION_PATCH << ")\n"
             << "input: " << input_name << ", " << points.size() << " points\n"
             << "normals: PCA k = " << k << ", MST orientation (" << unoriented << " not oriented)\n"
-            << normal_report.str()
+            << normal_report.str() << denoise_report.str()
             << "shape-aware sizes: " << summary.json << "\n"
             << feature_report.str()
-            << "wrote " << ply << " (properties nx ny nz k_dim k_lambda e_dim e_lambda mu_2rad mu_double mu_dist mu_func"
+            << "wrote " << ply << " (properties nx ny nz feature k_dim k_lambda e_dim e_lambda mu_2rad mu_double mu_dist mu_func"
             << (true_normals.empty() ? "" : " true_label") << ") and " << (out_dir / "summary.json").string()
             << " in " << std::setprecision(2) << seconds << " s\n";
   return ok;
@@ -654,6 +776,8 @@ void print_usage()
                "  density IN OUT [--weights uniform|tau|cov|arc|rbf] [--k 12] [--json]\n"
                "  mls IN OUT [--radius R | --auto] [--min-neighbors 30] [--degree 2] [--sigmoid-a A --sigmoid-b B] [--json]\n"
                "  features IN OUT [--measure 2rad|double|dist|func|all] [--radius R | --auto] [--degree 2] [--json]\n"
+               "  denoise IN OUT [--iterations 20] [--tau 0.3 | --auto] [--rho 0.95] [--sigmoid-a A --sigmoid-b B] [--json]\n"
+               "  compare IN REFERENCE [--sphere] [--json]\n"
                "  pipeline [IN] [--out DIR]\n";
 }
 
@@ -677,6 +801,10 @@ int main(int argc, char** argv)
       return run_mls(argc, argv);
     if(command == "features")
       return run_features(argc, argv);
+    if(command == "denoise")
+      return run_denoise(argc, argv);
+    if(command == "compare")
+      return run_compare(argc, argv);
     if(command == "pipeline")
       return run_pipeline(argc, argv);
     if(command == "--help" || command == "help") {
