@@ -85,6 +85,9 @@ double mean_angular_deviation(const VectorRange& normals, const ReferenceVectorR
 /// E_v (8.18): the mean of |p_i - c|² / R² over the points, 1 for points on the sphere of
 /// center c and radius R, below 1 when a smoothing shrank it. The thesis's unit sphere at the
 /// origin is the default.
+/// \param points the points (e.g. a denoised sphere)
+/// \param center c, the sphere's center
+/// \param radius R, the sphere's radius
 /// \param np `point_map`
 /// \throws std::invalid_argument for an empty range or R not positive and finite.
 template <typename PointRange, typename Point_3, typename NamedParameters = parameters::Default_named_parameters>
@@ -175,6 +178,8 @@ struct Face_tree
 /// The distance of each point to the closest point of the triangle mesh `reference` (an AABB
 /// tree of its faces; exact up to the rounding of the closest-point construction).
 /// \tparam TriangleMesh a model of `FaceListGraph` with triangle faces, e.g. `CGAL::Surface_mesh`
+/// \param points the points to measure
+/// \param reference the ground-truth surface
 /// \param np `point_map`
 /// \throws std::invalid_argument for an empty point range or a mesh without faces.
 template <typename PointRange, typename TriangleMesh, typename NamedParameters = parameters::Default_named_parameters>
@@ -195,7 +200,9 @@ Distance_statistics distances_to_surface(const PointRange& points, const Triangl
 /// \ingroup PkgPointSetProcessingExtMetrics
 /// The distance of each point to its nearest point of `reference_points` (the exact k-d tree
 /// back end): the measure when the reference is a point set, not a mesh.
-/// \param np `point_map` of `points`; the reference is a range of `Point_3`.
+/// \param points the points to measure
+/// \param reference_points the ground truth, a range of `Point_3`
+/// \param np `point_map` of `points`
 /// \throws std::invalid_argument for an empty range.
 template <typename PointRange, typename ReferencePointRange,
           typename NamedParameters = parameters::Default_named_parameters>
