@@ -5,6 +5,10 @@
 #include <CGAL/Point_set_processing_ext/synthetic_point_sets.h>
 
 #include <CGAL/Point_set_3.h>
+#include <CGAL/Point_set_processing_ext/mesh_vertex_normals.h>
+#include <CGAL/Point_set_processing_ext/quality_metrics.h>
+#include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
+#include <CGAL/Surface_mesh.h>
 
 #include <catch2/catch.hpp>
 
@@ -15,6 +19,7 @@ using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
 using Point = Kernel::Point_3;
 using Vector = Kernel::Vector_3;
 using Point_set = CGAL::Point_set_3<Point>;
+using Mesh = CGAL::Surface_mesh<Point>;
 using Catch::Matchers::Contains;
 
 namespace {
@@ -131,6 +136,63 @@ TEST_CASE("NVT denoising of a cube with two sparse sides keeps its edges sharp",
   INFO(clean.size() << " points, l = " << spacing << "; " << nb_near << " points within 2 l of an edge, mean distance to the surface "
                     << near_before / nb_near << " -> " << near_after / nb_near);
   CHECK(near_after < 0.6 * near_before);
+}
+
+TEST_CASE("NVT denoising of the thesis's noisy cube mesh pulls edge points onto their edge lines",
+          "[nvt_denoise]")
+{
+  // The set-up of Fig. 8.10 and Table 8.1: a noisy mesh (connectivity of the clean grid, here
+  // from the advancing front), its vertex normals (the mean face normals, blended only at
+  // edges) as input, (tau, rho, I) = (0.3, 0.95, 150).
+  auto cube = psx::generate_cube(21, 1., true);
+  const std::vector<Point> clean = cube.points;
+  const auto triangles = psx::advancing_front_triangles(clean);
+  const double spacing = psx::add_gaussian_noise(cube, 0.3, psx::Noise_direction::along_normal, 44);
+  const std::vector<Point> noisy = cube.points;
+  std::vector<std::vector<std::size_t>> polygons;
+  for(const auto& t : triangles)
+    polygons.push_back({t[0], t[1], t[2]});
+  Mesh mesh;
+  CGAL::Polygon_mesh_processing::polygon_soup_to_polygon_mesh(noisy, polygons, mesh);
+  REQUIRE(mesh.number_of_vertices() == noisy.size());
+  std::vector<Vector> normals = psx::compute_mean_face_normals_at_vertices(mesh);
+  if(normals.front() * cube.normals.front() < 0.) // the advancing front orients inward or outward
+    for(Vector& v : normals)
+      v = -v;
+  Point_set set = with_normals(noisy, normals);
+  psx::nvt_denoise_point_set<CGAL::Parallel_tag>(
+    set, psx::parameters::normal_map(set.normal_map()).nvt_tau(0.3).nvt_rho(0.95).number_of_iterations(150));
+  const auto denoised = [&](std::size_t i) {
+    return set.point(Point_set::Index(static_cast<Point_set::Index::size_type>(i)));
+  };
+  const auto distance_to_edge_line = [](const Point& p, const Point& on_edge) {
+    double squared = 0.;
+    for(int a = 0; a < 3; ++a)
+      if(std::abs(on_edge[a]) == 0.5)
+        squared += std::pow(p[a] - on_edge[a], 2);
+    return std::sqrt(squared);
+  };
+  double before = 0., after = 0.;
+  std::size_t nb_edge = 0;
+  for(std::size_t i = 0; i < clean.size(); ++i)
+    if(cube.labels[i] == psx::Feature_label::edge) {
+      before += distance_to_edge_line(noisy[i], clean[i]);
+      after += distance_to_edge_line(denoised(i), clean[i]);
+      ++nb_edge;
+    }
+  double corner_mean = 0.;
+  for(double x : {-0.5, 0.5})
+    for(double y : {-0.5, 0.5})
+      for(double z : {-0.5, 0.5}) {
+        double nearest = 1e300;
+        for(std::size_t i = 0; i < clean.size(); ++i)
+          nearest = std::min(nearest, std::sqrt(CGAL::squared_distance(denoised(i), Point(x, y, z))));
+        corner_mean += nearest / spacing / 8.;
+      }
+  INFO("edge points to their lines " << before / nb_edge << " -> " << after / nb_edge
+                                     << "; mean distance of the corners to their nearest point " << corner_mean << " l");
+  CHECK(after < 0.75 * before); // measured 0.66x
+  CHECK(corner_mean < 0.35);    // measured 0.24 l (one corner of eight at 0.60 l)
 }
 
 TEST_CASE("NVT denoising of a noisy sphere shrinks it little (E_v of (8.18))", "[nvt_denoise]")
