@@ -7,6 +7,7 @@ psx_add_executable(density_benchmark density_benchmark.cpp)
 psx_add_executable(mls_benchmark mls_benchmark.cpp)
 psx_add_executable(mls_studies mls_studies.cpp)
 psx_add_executable(nvt_benchmark nvt_benchmark.cpp)
+psx_add_executable(nvt_studies nvt_studies.cpp)
 # PCL is the MLS reference of the benchmark only (libpcl-dev); without it the benchmark compares
 # with CGAL's jet smoothing alone.
 # Found by hand: PCL's CMake package configures VTK, whose targets fail on this system.

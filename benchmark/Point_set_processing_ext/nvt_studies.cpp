@@ -1,0 +1,551 @@
+// Studies of the denoising chapter (thesis ch. 8), printed beside the thesis's numbers.
+//
+//   nvt_studies [--data DIR] [--out DIR] [--peers DIR] [--study table8.1|sphere|all] [--model NAME]
+//
+// table8.1: Table 8.1 on the thesis's models, each a mesh whose vertices are the points:
+//   - cube: the package's grid cube, 21 points per edge, two opposite sides coarser (1,842
+//     vertices, the thesis's had 1,906); connectivity from the advancing front on the clean grid;
+//   - fandisk: CGAL's fandisk split 1-to-4 once (25,894 vertices, exactly the thesis's count);
+//   - octahedron: CGAL's octahedron split 1-to-4 six times (16,386 vertices; the thesis's had
+//     40,242).
+//   Noise: Gaussian along the clean vertex normals, σ = 0.3 ℓ_a (ℓ_a: mean distance to the 6
+//   nearest neighbors), seeded. Every method gets the noisy points and the vertex normals of the
+//   noisy mesh (mean face normals), the thesis's input. Methods: ours with the thesis's
+//   (τ, ρ, I) for the model, ours with the automatic τ, ours with the sigmoid votes of §1.5.1
+//   (a = ρ, b = 1), CGAL's bilateral_smooth_point_set (k = 16, sharpness 25°, 3 passes),
+//   jet_smooth_point_set (k = 24), WLOP (CGAL defaults, as many points as the input), our MLS
+//   projection (automatic radius, degree 2) and, when `scripts/run_mls_peers OUT` has left
+//   `<model>_rimls.ply` / `<model>_apss.ply` in --peers, MeshLab's RIMLS and APSS.
+//   Columns:
+//   - MAD (8.20) as the thesis computes it: the clean mesh's vertex normals against the denoised
+//     model's, which are the mean face normals of the denoised positions on the input's
+//     connectivity (the same for every method that keeps the points and their order);
+//   - MAD of the method's own output normals (ours: the filtered normals) against the same
+//     reference, and against the exact face normal (the reference face nearest to the clean
+//     point; at edges and corners one of the incident faces, whichever the AABB tree finds);
+//   - D_v (8.19) on the advancing-front reconstruction of the output, relative to the bounding
+//     box diagonal, x 10^-3 as in the thesis's table;
+//   - mean and RMS distance to the clean surface relative to the diagonal, and the run time.
+// sphere: Figure 8.7 (E_v of the denoised unit sphere for four noise levels in random
+//   directions), Figure 8.9b (E_v over the iterations) and Figure 8.6 (the effect of ν), as CSV
+//   for scripts/plot_nvt_studies.py.
+#include <CGAL/Point_set_processing_ext/mesh_vertex_normals.h>
+#include <CGAL/Point_set_processing_ext/mls_projection.h>
+#include <CGAL/Point_set_processing_ext/neighborhoods.h>
+#include <CGAL/Point_set_processing_ext/nvt_denoise_point_set.h>
+#include <CGAL/Point_set_processing_ext/quality_metrics.h>
+#include <CGAL/Point_set_processing_ext/synthetic_point_sets.h>
+
+#include <CGAL/Point_set_3.h>
+#include <CGAL/Point_set_3/IO.h>
+#include <CGAL/Polygon_mesh_processing/IO/polygon_mesh_io.h>
+#include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
+#include <CGAL/Polygon_mesh_processing/triangulate_faces.h>
+#include <CGAL/Surface_mesh.h>
+#include <CGAL/bilateral_smooth_point_set.h>
+#include <CGAL/boost/graph/generators.h>
+#include <CGAL/jet_smooth_point_set.h>
+#include <CGAL/wlop_simplify_and_regularize_point_set.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <iomanip>
+#include <iostream>
+#include <map>
+#include <optional>
+#include <random>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace psx = CGAL::Point_set_processing_ext;
+namespace PMP = CGAL::Polygon_mesh_processing;
+using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
+using Point = Kernel::Point_3;
+using Vector = Kernel::Vector_3;
+using Point_set = CGAL::Point_set_3<Point>;
+using Mesh = CGAL::Surface_mesh<Point>;
+using Triangles = std::vector<std::vector<std::size_t>>;
+
+namespace {
+
+struct Thesis_parameters
+{
+  double tau, rho;
+  long iterations;
+};
+
+struct Model
+{
+  std::string name;
+  Mesh reference;                  // the clean surface
+  std::vector<Point> clean;        // the clean vertices
+  Triangles triangles;             // their connectivity
+  std::vector<Point> noisy;        // the input
+  std::vector<Vector> noisy_normals, clean_normals, face_normals;
+  Thesis_parameters thesis;
+  double spacing = 0.;             // ℓ_a
+};
+
+// The mean face normals at the vertices of `points` with the connectivity `triangles`.
+std::vector<Vector> vertex_normals(const std::vector<Point>& points, const Triangles& triangles)
+{
+  Mesh mesh;
+  PMP::polygon_soup_to_polygon_mesh(points, triangles, mesh);
+  return psx::compute_mean_face_normals_at_vertices(mesh);
+}
+
+// Splits every triangle into four at its edge midpoints: the surface stays the same.
+void split_one_to_four(std::vector<Point>& points, Triangles& triangles)
+{
+  std::map<std::pair<std::size_t, std::size_t>, std::size_t> midpoint;
+  const auto middle = [&](std::size_t a, std::size_t b) {
+    const auto key = std::minmax(a, b);
+    auto it = midpoint.find(key);
+    if(it != midpoint.end())
+      return it->second;
+    points.push_back(CGAL::midpoint(points[a], points[b]));
+    return midpoint[key] = points.size() - 1;
+  };
+  Triangles split;
+  for(const auto& t : triangles) {
+    const std::size_t ab = middle(t[0], t[1]), bc = middle(t[1], t[2]), ca = middle(t[2], t[0]);
+    split.push_back({t[0], ab, ca});
+    split.push_back({ab, t[1], bc});
+    split.push_back({ca, bc, t[2]});
+    split.push_back({ab, bc, ca});
+  }
+  triangles.swap(split);
+}
+
+std::optional<Mesh> read_mesh(const std::string& path)
+{
+  Mesh mesh;
+  if(!PMP::IO::read_polygon_mesh(path, mesh))
+    return std::nullopt;
+  PMP::triangulate_faces(mesh);
+  return mesh;
+}
+
+void mesh_to_soup(const Mesh& mesh, std::vector<Point>& points, Triangles& triangles)
+{
+  for(auto v : mesh.vertices())
+    points.push_back(mesh.point(v));
+  for(auto f : mesh.faces()) {
+    std::vector<std::size_t> t;
+    for(auto v : CGAL::vertices_around_face(mesh.halfedge(f), mesh))
+      t.push_back(std::size_t(v.idx()));
+    triangles.push_back(t);
+  }
+}
+
+// Noise along the clean vertex normals, σ = sigma_in_spacing ℓ_a; the noisy mesh's normals.
+void add_noise(Model& m, double sigma_in_spacing, unsigned seed)
+{
+  m.clean_normals = vertex_normals(m.clean, m.triangles);
+  // The advancing front may orient the cube inward: outward normals point away from the centroid.
+  Vector centroid(0., 0., 0.);
+  for(const Point& p : m.clean)
+    centroid = centroid + (p - CGAL::ORIGIN) / double(m.clean.size());
+  double outward = 0.;
+  for(std::size_t i = 0; i < m.clean.size(); ++i)
+    outward += m.clean_normals[i] * (m.clean[i] - CGAL::ORIGIN - centroid);
+  if(outward < 0.) {
+    for(auto& t : m.triangles)
+      std::swap(t[1], t[2]);
+    m.clean_normals = vertex_normals(m.clean, m.triangles);
+  }
+  const psx::Kd_tree_search<Kernel> search(m.clean);
+  m.spacing = psx::compute_mean_spacing<CGAL::Parallel_tag>(search, 6);
+  std::mt19937_64 random(seed);
+  std::normal_distribution<double> gauss(0., sigma_in_spacing * m.spacing);
+  m.noisy.clear();
+  for(std::size_t i = 0; i < m.clean.size(); ++i)
+    m.noisy.push_back(m.clean[i] + gauss(random) * m.clean_normals[i]);
+  m.noisy_normals = vertex_normals(m.noisy, m.triangles);
+  // The exact normal: of the reference face nearest to the clean point.
+  using Primitive = CGAL::AABB_face_graph_triangle_primitive<Mesh>;
+  CGAL::AABB_tree<CGAL::AABB_traits<Kernel, Primitive>> tree(faces(m.reference).first, faces(m.reference).second,
+                                                              m.reference);
+  m.face_normals.clear();
+  for(const Point& p : m.clean) {
+    const auto nearest = tree.closest_point_and_primitive(p);
+    m.face_normals.push_back(PMP::compute_face_normal(nearest.second, m.reference));
+  }
+}
+
+Mesh cube_mesh()
+{
+  Mesh mesh;
+  CGAL::make_hexahedron(Point(-0.5, -0.5, -0.5), Point(0.5, -0.5, -0.5), Point(0.5, 0.5, -0.5), Point(-0.5, 0.5, -0.5),
+                        Point(-0.5, 0.5, 0.5), Point(-0.5, -0.5, 0.5), Point(0.5, -0.5, 0.5), Point(0.5, 0.5, 0.5), mesh);
+  PMP::triangulate_faces(mesh);
+  return mesh;
+}
+
+std::vector<Model> table_models(const std::string& data)
+{
+  std::vector<Model> models;
+  {
+    Model cube;
+    cube.name = "cube";
+    cube.reference = cube_mesh();
+    cube.clean = psx::generate_cube(21, 1., true).points;
+    for(const auto& t : psx::advancing_front_triangles(cube.clean))
+      cube.triangles.push_back({t[0], t[1], t[2]});
+    cube.thesis = {0.3, 0.95, 150};
+    models.push_back(std::move(cube));
+  }
+  if(auto fandisk = read_mesh(data + "/meshes/fandisk.off")) {
+    Model m;
+    m.name = "fandisk";
+    m.reference = *fandisk;
+    mesh_to_soup(*fandisk, m.clean, m.triangles);
+    split_one_to_four(m.clean, m.triangles);
+    m.thesis = {0.3, 0.9, 150};
+    models.push_back(std::move(m));
+  } else
+    std::cerr << "nvt_studies: no fandisk under " << data << "/meshes: skipped\n";
+  if(auto octahedron = read_mesh(data + "/meshes/octahedron.off")) {
+    Model m;
+    m.name = "octahedron";
+    m.reference = *octahedron;
+    mesh_to_soup(*octahedron, m.clean, m.triangles);
+    for(int round = 0; round < 6; ++round)
+      split_one_to_four(m.clean, m.triangles);
+    m.thesis = {0.25, 0.9, 80};
+    models.push_back(std::move(m));
+  } else
+    std::cerr << "nvt_studies: no octahedron under " << data << "/meshes: skipped\n";
+  unsigned seed = 81;
+  for(Model& m : models)
+    add_noise(m, 0.3, seed++);
+  return models;
+}
+
+Point_set with_normals(const std::vector<Point>& points, const std::vector<Vector>& normals)
+{
+  Point_set set;
+  set.add_normal_map();
+  for(std::size_t i = 0; i < points.size(); ++i)
+    set.insert(points[i], normals[i]);
+  return set;
+}
+
+struct Result
+{
+  std::string method;
+  std::vector<Point> points;
+  std::vector<Vector> normals; // the method's own, empty if none
+  double seconds = 0.;
+  bool keeps_order = true;     // output point i is input point i moved (not so for WLOP)
+};
+
+template <typename Run>
+Result timed(const std::string& method, Run run)
+{
+  const auto start = std::chrono::steady_clock::now();
+  Result r = run();
+  r.method = method;
+  r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return r;
+}
+
+// Ours with the model's ρ and I; τ given, or automatic when `tau` is empty.
+Result ours(const Model& m, std::optional<double> tau, bool sigmoid, double* chosen_tau = nullptr)
+{
+  Point_set set = with_normals(m.noisy, m.noisy_normals);
+  auto np = psx::parameters::normal_map(set.normal_map())
+              .nvt_rho(m.thesis.rho)
+              .number_of_iterations(m.thesis.iterations)
+              .shape_aware(sigmoid);
+  const psx::Nvt_denoising_summary summary =
+    tau ? psx::nvt_denoise_point_set<CGAL::Parallel_tag>(set, np.nvt_tau(*tau))
+        : psx::nvt_denoise_point_set<CGAL::Parallel_tag>(set, np.nvt_automatic_tau(true));
+  if(chosen_tau)
+    *chosen_tau = summary.tau;
+  Result r;
+  r.points.assign(set.points().begin(), set.points().end());
+  r.normals.assign(set.normals().begin(), set.normals().end());
+  return r;
+}
+
+Result bilateral(const Model& m)
+{
+  std::vector<std::pair<Point, Vector>> points;
+  for(std::size_t i = 0; i < m.noisy.size(); ++i)
+    points.emplace_back(m.noisy[i], m.noisy_normals[i]);
+  for(int pass = 0; pass < 3; ++pass)
+    CGAL::bilateral_smooth_point_set<CGAL::Parallel_tag>(
+      points, 16,
+      CGAL::parameters::point_map(CGAL::First_of_pair_property_map<std::pair<Point, Vector>>())
+        .normal_map(CGAL::Second_of_pair_property_map<std::pair<Point, Vector>>())
+        .sharpness_angle(25.));
+  Result r;
+  for(const auto& [p, n] : points) {
+    r.points.push_back(p);
+    r.normals.push_back(n);
+  }
+  return r;
+}
+
+Result jet(const Model& m)
+{
+  Result r;
+  r.points = m.noisy;
+  CGAL::jet_smooth_point_set<CGAL::Parallel_tag>(r.points, 24);
+  return r;
+}
+
+Result wlop(const Model& m)
+{
+  Result r;
+  std::vector<Point> input = m.noisy;
+  CGAL::wlop_simplify_and_regularize_point_set<CGAL::Parallel_tag>(input, std::back_inserter(r.points),
+                                                                   CGAL::parameters::select_percentage(100.));
+  r.keeps_order = false; // a new sample: no vertex to compare normals with
+  return r;
+}
+
+Result mls(const Model& m)
+{
+  Point_set set = with_normals(m.noisy, m.noisy_normals);
+  auto projected = set.add_property_map<Vector>("projected", Vector(0., 0., 0.)).first;
+  psx::mls_project_point_set<CGAL::Parallel_tag>(
+    set, psx::parameters::normal_map(set.normal_map()).projected_normal_map(projected).degree_fitting(2));
+  Result r;
+  r.points.assign(set.points().begin(), set.points().end());
+  for(auto it = set.begin(); it != set.end(); ++it)
+    r.normals.push_back(projected[*it]);
+  return r;
+}
+
+std::optional<Result> peer(const std::filesystem::path& path)
+{
+  Point_set set;
+  if(!std::filesystem::exists(path) || !CGAL::IO::read_point_set(path.string(), set))
+    return std::nullopt;
+  Result r;
+  r.points.assign(set.points().begin(), set.points().end());
+  if(set.has_normal_map())
+    r.normals.assign(set.normals().begin(), set.normals().end());
+  return r;
+}
+
+// Table 8.1 of the thesis: MAD (degrees) and D_v x 10^-3, by model and method.
+struct Thesis_row
+{
+  const char* model;
+  const char* method;
+  double mad, d_v;
+};
+const Thesis_row thesis_table_8_1[] = {
+  {"cube", "APSS [GG07]", 5.56, 3.24},        {"cube", "RIMLS [OGG09]", 4.62, 5.41},
+  {"cube", "ours (0.3, 0.95, 150)", 2.85, 1.65}, {"fandisk", "APSS [GG07]", 3.72, 1.7},
+  {"fandisk", "RIMLS [OGG09]", 6.6, 1.81},    {"fandisk", "ours (0.3, 0.9, 150)", 4.4, 1.39},
+  {"octahedron", "APSS [GG07]", 3.35, 0.27},  {"octahedron", "RIMLS [OGG09]", 4.31, 0.39},
+  {"octahedron", "ours (0.25, 0.9, 80)", 1.11, 0.19}};
+
+std::string format(double value, int precision = 3)
+{
+  std::ostringstream s;
+  s << std::setprecision(precision) << value;
+  return s.str();
+}
+
+void table_8_1(const std::vector<Model>& models, const std::filesystem::path& out,
+               const std::optional<std::string>& peers, std::ostream& md)
+{
+  md << "## Table 8.1: quantitative comparison\n\n"
+     << "σ = 0.3 ℓ_a along the normals; every method gets the noisy mesh's vertex normals. MAD: "
+        "degrees against the clean mesh's vertex normals, of the denoised model's mesh vertex normals (input "
+        "connectivity) and of the method's own normals; MAD face: own normals against the exact face normals. "
+        "D_v, mean and RMS relative to the bounding-box diagonal. See the head of nvt_studies.cpp for every "
+        "setting.\n\n"
+     << "| model | method | MAD | MAD own | MAD face | D_v x 1e-3 | mean x 1e-3 | RMS x 1e-3 | seconds |\n"
+     << "|---|---|---|---|---|---|---|---|---|\n";
+  for(const Model& m : models) {
+    Point_set input = with_normals(m.noisy, m.noisy_normals);
+    CGAL::IO::write_point_set((out / (m.name + "_input.ply")).string(), input, CGAL::parameters::stream_precision(17));
+    std::cerr << "nvt_studies: " << m.name << ", " << m.noisy.size() << " points, l_a = " << m.spacing << "\n";
+    std::vector<Result> results;
+    results.push_back({"noisy input", m.noisy, m.noisy_normals, 0.});
+    const std::string params =
+      "(" + format(m.thesis.tau) + ", " + format(m.thesis.rho) + ", " + std::to_string(m.thesis.iterations) + ")";
+    results.push_back(timed("ours " + params, [&] { return ours(m, m.thesis.tau, false); }));
+    double automatic_tau = 0.;
+    results.push_back(timed("ours, automatic tau", [&] { return ours(m, std::nullopt, false, &automatic_tau); }));
+    results.back().method += " (" + format(automatic_tau) + ")";
+    results.push_back(timed("ours, sigmoid a = rho, b = 1", [&] { return ours(m, m.thesis.tau, true); }));
+    results.push_back(timed("CGAL bilateral (k 16, 3 passes)", [&] { return bilateral(m); }));
+    results.push_back(timed("CGAL jet smoothing (k 24)", [&] { return jet(m); }));
+    results.push_back(timed("CGAL WLOP", [&] { return wlop(m); }));
+    results.push_back(timed("our MLS (automatic r)", [&] { return mls(m); }));
+    if(peers)
+      for(const std::string name : {"apss", "rimls"})
+        if(auto r = peer(std::filesystem::path(*peers) / (m.name + "_" + name + ".ply"))) {
+          r->method = name == "apss" ? "APSS (MeshLab)" : "RIMLS (MeshLab)";
+          results.push_back(std::move(*r));
+        }
+    const double diagonal = psx::distances_to_surface(m.clean, m.reference).reference_diagonal;
+    for(const Result& r : results) {
+      const bool same_points = r.keeps_order && r.points.size() == m.clean.size();
+      const std::string mad =
+        same_points ? format(psx::mean_angular_deviation(vertex_normals(r.points, m.triangles), m.clean_normals)) : "-";
+      const bool own = same_points && r.normals.size() == m.clean.size();
+      const std::string mad_own = own ? format(psx::mean_angular_deviation(r.normals, m.clean_normals)) : "-";
+      const std::string mad_face = own ? format(psx::mean_angular_deviation(r.normals, m.face_normals)) : "-";
+      const auto triangles = psx::advancing_front_triangles(r.points);
+      const double d_v = psx::vertex_distance_error(r.points, triangles, m.reference) / diagonal;
+      const psx::Distance_statistics d = psx::distances_to_surface(r.points, m.reference);
+      md << "| " << m.name << " | " << r.method << " | " << mad << " | " << mad_own << " | " << mad_face << " | "
+         << format(1e3 * d_v) << " | " << format(1e3 * d.relative_mean()) << " | " << format(1e3 * d.relative_rms())
+         << " | " << (r.seconds > 0. ? format(r.seconds, 2) : "-") << " |\n";
+    }
+    for(const Thesis_row& row : thesis_table_8_1)
+      if(m.name == row.model)
+        md << "| " << m.name << " | thesis: " << row.method << " | " << row.mad << " | | | " << row.d_v << " | | | |\n";
+  }
+  md << "\n";
+}
+
+// How close the automatic τ comes to the best τ of a sweep (the thesis's hand tuning), by MAD.
+void tau_sweep(const std::vector<Model>& models, std::ostream& md)
+{
+  md << "## The automatic τ against a sweep (MAD of the mesh vertex normals, degrees; ρ and I as in Table 8.1)\n\n"
+     << "| model | τ = 0.02 | 0.05 | 0.1 | 0.2 | 0.3 | 0.4 | automatic τ | its MAD | best of the sweep |\n"
+     << "|---|---|---|---|---|---|---|---|---|---|\n";
+  for(const Model& m : models) {
+    md << "| " << m.name;
+    double best = HUGE_VAL;
+    for(double tau : {0.02, 0.05, 0.1, 0.2, 0.3, 0.4}) {
+      const double mad =
+        psx::mean_angular_deviation(vertex_normals(ours(m, tau, false).points, m.triangles), m.clean_normals);
+      best = std::min(best, mad);
+      md << " | " << format(mad);
+    }
+    double chosen = 0.;
+    const double mad =
+      psx::mean_angular_deviation(vertex_normals(ours(m, std::nullopt, false, &chosen).points, m.triangles), m.clean_normals);
+    md << " | " << format(chosen) << " | " << format(mad) << " | " << format(best) << " |\n";
+  }
+  md << "\n";
+}
+
+// Figures 8.6, 8.7 and 8.9b on a unit sphere with noise in random directions.
+void sphere_figures(const std::filesystem::path& out, std::ostream& md)
+{
+  const auto sphere = psx::generate_sphere(10000, 1., 5);
+  const psx::Kd_tree_search<Kernel> search(sphere.points);
+  const double spacing = psx::compute_mean_spacing<CGAL::Parallel_tag>(search, 6);
+  const auto noisy_sphere = [&](double sigma, unsigned seed) {
+    std::mt19937_64 random(seed);
+    std::normal_distribution<double> gauss(0., sigma * spacing);
+    std::uniform_real_distribution<double> uniform(-1., 1.);
+    std::vector<Point> points;
+    for(const Point& p : sphere.points) {
+      Vector d;
+      do
+        d = Vector(uniform(random), uniform(random), uniform(random));
+      while(d.squared_length() > 1. || d.squared_length() < 1e-6);
+      points.push_back(p + gauss(random) * d / std::sqrt(d.squared_length()));
+    }
+    return points;
+  };
+  const auto denoise = [&](const std::vector<Point>& points, auto np) {
+    Point_set set;
+    for(const Point& p : points)
+      set.insert(p);
+    psx::nvt_denoise_point_set<CGAL::Parallel_tag>(set, np);
+    return std::vector<Point>(set.points().begin(), set.points().end());
+  };
+  const auto rms_to_sphere = [](const std::vector<Point>& points) {
+    double sum = 0.;
+    for(const Point& p : points)
+      sum += std::pow(std::sqrt((p - CGAL::ORIGIN).squared_length()) - 1., 2);
+    return std::sqrt(sum / double(points.size()));
+  };
+  const Point center(0., 0., 0.);
+  md << "## Figure 8.7: shrinkage E_v (8.18) of the unit sphere (10,000 points, noise in random directions)\n\n"
+     << "Defaults (τ 0.3, ρ 0.95, 20 iterations, ν = 2ε). The thesis: 0.984, 0.983, 0.982, 0.9811.\n\n"
+     << "| σ / ℓ_a | E_v noisy | E_v denoised | RMS to the sphere noisy | denoised |\n|---|---|---|---|---|\n";
+  std::ofstream fig87(out / "figure_8_7.csv");
+  fig87 << "sigma,e_v_noisy,e_v_denoised\n";
+  for(double sigma : {0.13, 0.25, 0.35, 0.5}) {
+    const auto noisy = noisy_sphere(sigma, 7);
+    const auto result = denoise(noisy, psx::parameters::default_values());
+    const double before = psx::sphere_shrinkage_measure(noisy, center), after = psx::sphere_shrinkage_measure(result, center);
+    md << "| " << sigma << " | " << format(before, 5) << " | " << format(after, 5) << " | " << format(rms_to_sphere(noisy))
+       << " | " << format(rms_to_sphere(result)) << " |\n";
+    fig87 << sigma << "," << before << "," << after << "\n";
+  }
+  md << "\n## Figure 8.9b: E_v over the iterations (σ = 0.25 ℓ_a)\n\n| iterations | E_v |\n|---|---|\n";
+  std::ofstream fig89(out / "figure_8_9b.csv");
+  fig89 << "iterations,e_v\n";
+  const auto noisy = noisy_sphere(0.25, 11);
+  for(long iterations : {1L, 5L, 10L, 20L, 50L, 100L, 200L, 400L}) {
+    const double e_v = psx::sphere_shrinkage_measure(
+      denoise(noisy, psx::parameters::number_of_iterations(iterations)), center);
+    md << "| " << iterations << " | " << format(e_v, 5) << " |\n";
+    fig89 << iterations << "," << e_v << "\n";
+  }
+  md << "\n## Figure 8.6: the effect of ν (σ = 0.25 ℓ_a, 100 iterations)\n\n"
+     << "The thesis: E_v 0.984 at ν = 2 ℓ_a, 0.981 at ν = ℓ_a (which leaves noise).\n\n"
+     << "| ν / ℓ_a | E_v | RMS to the sphere |\n|---|---|---|\n";
+  std::ofstream fig86(out / "figure_8_6.csv");
+  fig86 << "nu,e_v,rms\n";
+  for(double nu : {0.25, 0.5, 1., 2., 4., 8.}) {
+    const auto result = denoise(noisy, psx::parameters::number_of_iterations(100).nvt_nu(nu * spacing));
+    const double e_v = psx::sphere_shrinkage_measure(result, center), rms = rms_to_sphere(result);
+    md << "| " << nu << " | " << format(e_v, 5) << " | " << format(rms) << " |\n";
+    fig86 << nu << "," << e_v << "," << rms << "\n";
+  }
+  md << "\nnoisy input: RMS " << format(rms_to_sphere(noisy)) << ", E_v " << format(psx::sphere_shrinkage_measure(noisy, center), 5)
+     << "\n\n";
+}
+
+} // namespace
+
+int main(int argc, char** argv)
+{
+  std::string data = "build/data", out = "out/studies/nvt", study = "all", only;
+  std::optional<std::string> peers;
+  for(int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if(a == "--data" && i + 1 < argc)
+      data = argv[++i];
+    else if(a == "--out" && i + 1 < argc)
+      out = argv[++i];
+    else if(a == "--peers" && i + 1 < argc)
+      peers = argv[++i];
+    else if(a == "--study" && i + 1 < argc)
+      study = argv[++i];
+    else if(a == "--model" && i + 1 < argc)
+      only = argv[++i];
+    else {
+      std::cerr << "usage: nvt_studies [--data DIR] [--out DIR] [--peers DIR] [--study table8.1|sphere|all] "
+                   "[--model cube|fandisk|octahedron]\n";
+      return 2;
+    }
+  }
+  std::filesystem::create_directories(out);
+  std::ostringstream md;
+  md << "# Denoising studies (thesis ch. 8)\n\n";
+  if(study == "table8.1" || study == "all") {
+    std::vector<Model> models = table_models(data);
+    if(!only.empty())
+      models.erase(std::remove_if(models.begin(), models.end(), [&](const Model& m) { return m.name != only; }),
+                   models.end());
+    table_8_1(models, out, peers, md);
+    tau_sweep(models, md);
+  }
+  if(study == "sphere" || study == "all")
+    sphere_figures(out, md);
+  std::cout << md.str();
+  std::ofstream(std::filesystem::path(out) / "nvt_studies.md") << md.str();
+  return 0;
+}
