@@ -51,6 +51,10 @@ if(PSX_BUILD_TESTS)
   set_tests_properties(study_mls_features PROPERTIES PASS_REGULAR_EXPRESSION "cube_clean \\| 0\\.29[0-9]+ \\| 0\\.09[0-9]+ \\| mu_2rad \\| 1 ")
   add_test(NAME benchmark_nvt_smoke COMMAND nvt_benchmark --points 20000 --json)
   set_tests_properties(benchmark_nvt_smoke PROPERTIES PASS_REGULAR_EXPRESSION "\"vs_bilateral_1_thread\": [0-9.]+")
+  add_test(NAME study_nvt_table_8_1_cube
+           COMMAND nvt_studies --study table8.1 --model cube --data ${PSX_DATA_DIR} --out ${CMAKE_CURRENT_BINARY_DIR}/study_nvt)
+  set_tests_properties(study_nvt_table_8_1_cube PROPERTIES
+    PASS_REGULAR_EXPRESSION "cube \\| ours \\(0\\.3, 0\\.95, 150\\) \\| [0-9.]+ \\|.*against a sweep")
   add_test(NAME study_kd_tree_query_cost_smoke
            COMMAND kd_tree_query_cost --max-points 10000 --out ${CMAKE_CURRENT_BINARY_DIR}/study)
 endif()

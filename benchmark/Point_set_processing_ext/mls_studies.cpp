@@ -20,16 +20,13 @@
 #include <CGAL/Point_set_processing_ext/feature_labeling.h>
 #include <CGAL/Point_set_processing_ext/mls_feature_measures.h>
 #include <CGAL/Point_set_processing_ext/mls_projection.h>
+#include <CGAL/Point_set_processing_ext/quality_metrics.h>
 #include <CGAL/Point_set_processing_ext/synthetic_point_sets.h>
 
-#include <CGAL/AABB_face_graph_triangle_primitive.h>
-#include <CGAL/AABB_traits.h>
-#include <CGAL/AABB_tree.h>
 #include <CGAL/IO/read_points.h>
 #include <CGAL/Point_set_3.h>
 #include <CGAL/Point_set_3/IO.h>
 #include <CGAL/Polygon_mesh_processing/IO/polygon_mesh_io.h>
-#include <CGAL/Polygon_mesh_processing/bbox.h>
 #include <CGAL/Polygon_mesh_processing/detect_features.h>
 #include <CGAL/Polygon_mesh_processing/triangulate_faces.h>
 #include <CGAL/Surface_mesh.h>
@@ -55,7 +52,6 @@ using Point = Kernel::Point_3;
 using Vector = Kernel::Vector_3;
 using Point_set = CGAL::Point_set_3<Point>;
 using Mesh = CGAL::Surface_mesh<Point>;
-using Aabb_tree = CGAL::AABB_tree<CGAL::AABB_traits<Kernel, CGAL::AABB_face_graph_triangle_primitive<Mesh>>>;
 
 namespace {
 
@@ -129,24 +125,12 @@ struct Distance_stats
   double min = 0., max = 0., mean = 0., rms = 0.;
 };
 
+// Exact point-to-triangle distances (the package's metric, an AABB tree), relative to the
+// diagonal of the clean surface's bounding box.
 Distance_stats distances_to(const Mesh& clean, const std::vector<Point>& points)
 {
-  Aabb_tree tree(faces(clean).first, faces(clean).second, clean);
-  const CGAL::Bbox_3 box = PMP::bbox(clean);
-  const double diagonal = std::sqrt(std::pow(box.xmax() - box.xmin(), 2) + std::pow(box.ymax() - box.ymin(), 2) +
-                                    std::pow(box.zmax() - box.zmin(), 2));
-  Distance_stats s;
-  s.min = HUGE_VAL;
-  for(const Point& p : points) {
-    const double d = std::sqrt(tree.squared_distance(p)) / diagonal;
-    s.min = std::min(s.min, d);
-    s.max = std::max(s.max, d);
-    s.mean += d;
-    s.rms += d * d;
-  }
-  s.mean /= double(points.size());
-  s.rms = std::sqrt(s.rms / double(points.size()));
-  return s;
+  const psx::Distance_statistics d = psx::distances_to_surface(points, clean);
+  return {d.relative_min(), d.relative_max(), d.relative_mean(), d.relative_rms()};
 }
 
 Point_set to_point_set(const Model& model)

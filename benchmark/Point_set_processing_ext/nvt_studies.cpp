@@ -11,7 +11,8 @@
 //   Noise: Gaussian along the clean vertex normals, σ = 0.3 ℓ_a (ℓ_a: mean distance to the 6
 //   nearest neighbors), seeded. Every method gets the noisy points and the vertex normals of the
 //   noisy mesh (mean face normals), the thesis's input. Methods: ours with the thesis's
-//   (τ, ρ, I) for the model, ours with the automatic τ, ours with the sigmoid votes of §1.5.1
+//   (τ, ρ, I) for the model, ours with the automatic τ, with the automatic τ and ρ, ours with the
+//   sigmoid votes of §1.5.1
 //   (a = ρ, b = 1), CGAL's bilateral_smooth_point_set (k = 16, sharpness 25°, 3 passes),
 //   jet_smooth_point_set (k = 24), WLOP (CGAL defaults, as many points as the input), our MLS
 //   projection (automatic radius, degree 2) and, when `scripts/run_mls_peers OUT` has left
@@ -255,19 +256,25 @@ Result timed(const std::string& method, Run run)
   return r;
 }
 
-// Ours with the model's ρ and I; τ given, or automatic when `tau` is empty.
-Result ours(const Model& m, std::optional<double> tau, bool sigmoid, double* chosen_tau = nullptr)
+// Ours with the model's I; τ given, or automatic when `tau` is empty; ρ the model's, or
+// `rho`, or automatic with `automatic_rho`.
+Result ours(const Model& m, std::optional<double> tau, bool sigmoid, double* chosen_tau = nullptr,
+            std::optional<double> rho = std::nullopt, bool automatic_rho = false, double* chosen_rho = nullptr)
 {
   Point_set set = with_normals(m.noisy, m.noisy_normals);
-  auto np = psx::parameters::normal_map(set.normal_map())
-              .nvt_rho(m.thesis.rho)
-              .number_of_iterations(m.thesis.iterations)
-              .shape_aware(sigmoid);
+  const auto np = psx::parameters::normal_map(set.normal_map())
+                    .number_of_iterations(m.thesis.iterations)
+                    .shape_aware(sigmoid);
+  const auto run = [&](auto with_rho) {
+    return tau ? psx::nvt_denoise_point_set<CGAL::Parallel_tag>(set, with_rho.nvt_tau(*tau))
+               : psx::nvt_denoise_point_set<CGAL::Parallel_tag>(set, with_rho.nvt_automatic_tau(true));
+  };
   const psx::Nvt_denoising_summary summary =
-    tau ? psx::nvt_denoise_point_set<CGAL::Parallel_tag>(set, np.nvt_tau(*tau))
-        : psx::nvt_denoise_point_set<CGAL::Parallel_tag>(set, np.nvt_automatic_tau(true));
+    automatic_rho ? run(np.nvt_automatic_rho(true)) : run(np.nvt_rho(rho ? *rho : m.thesis.rho));
   if(chosen_tau)
     *chosen_tau = summary.tau;
+  if(chosen_rho)
+    *chosen_rho = summary.rho;
   Result r;
   r.points.assign(set.points().begin(), set.points().end());
   r.normals.assign(set.normals().begin(), set.normals().end());
@@ -380,6 +387,10 @@ void table_8_1(const std::vector<Model>& models, const std::filesystem::path& ou
     double automatic_tau = 0.;
     results.push_back(timed("ours, automatic tau", [&] { return ours(m, std::nullopt, false, &automatic_tau); }));
     results.back().method += " (" + format(automatic_tau) + ")";
+    double automatic_rho = 0.;
+    results.push_back(timed("ours, automatic tau and rho",
+                            [&] { return ours(m, std::nullopt, false, &automatic_tau, std::nullopt, true, &automatic_rho); }));
+    results.back().method += " (" + format(automatic_tau) + ", " + format(automatic_rho) + ")";
     results.push_back(timed("ours, sigmoid a = rho, b = 1", [&] { return ours(m, m.thesis.tau, true); }));
     results.push_back(timed("CGAL bilateral (k 16, 3 passes)", [&] { return bilateral(m); }));
     results.push_back(timed("CGAL jet smoothing (k 24)", [&] { return jet(m); }));
@@ -392,6 +403,15 @@ void table_8_1(const std::vector<Model>& models, const std::filesystem::path& ou
           results.push_back(std::move(*r));
         }
     const double diagonal = psx::distances_to_surface(m.clean, m.reference).reference_diagonal;
+    // Before/after renderings: the noisy input and our result, colored by the distance to the
+    // clean surface (relative to the diagonal), for scripts/plot_point_values.py.
+    const psx::internal::Face_tree<Mesh> surface(m.reference);
+    for(std::size_t k : {std::size_t(0), std::size_t(1)}) {
+      std::ofstream xyz(out / (m.name + (k == 0 ? "_noisy" : "_denoised") + ".xyz"));
+      xyz << "# x y z distance_to_surface\n" << std::setprecision(9);
+      for(const Point& p : results[k].points)
+        xyz << p.x() << " " << p.y() << " " << p.z() << " " << surface.distance(p) / diagonal << "\n";
+    }
     for(const Result& r : results) {
       const bool same_points = r.keeps_order && r.points.size() == m.clean.size();
       const std::string mad =
@@ -432,6 +452,31 @@ void tau_sweep(const std::vector<Model>& models, std::ostream& md)
     const double mad =
       psx::mean_angular_deviation(vertex_normals(ours(m, std::nullopt, false, &chosen).points, m.triangles), m.clean_normals);
     md << " | " << format(chosen) << " | " << format(mad) << " | " << format(best) << " |\n";
+  }
+  md << "\n## ρ against MAD (mesh vertex normals, degrees; automatic τ, I as in Table 8.1)\n\n"
+     << "| model | median angle of neighbor normals (°) | ρ = 0.8 | 0.85 | 0.9 | 0.95 | 0.975 | 0.99 | the thesis's ρ "
+        "| automatic ρ | its MAD |\n"
+     << "|---|---|---|---|---|---|---|---|---|---|---|\n";
+  for(const Model& m : models) {
+    // The input normals' spread within ε = 2 ℓ_a, the statistic an automatic ρ would start from.
+    const psx::Kd_tree_search<Kernel> search(m.noisy);
+    const psx::Neighborhoods neighborhoods =
+      psx::compute_neighborhoods<CGAL::Parallel_tag>(search, psx::Neighborhood::radius(2. * m.spacing));
+    std::vector<double> angles;
+    for(std::size_t i = 0; i < m.noisy.size(); ++i)
+      for(std::uint32_t j : neighborhoods.neighbors(i))
+        angles.push_back(psx::angular_deviations(std::vector<Vector>{m.noisy_normals[i]},
+                                                 std::vector<Vector>{m.noisy_normals[j]})[0]);
+    std::nth_element(angles.begin(), angles.begin() + std::ptrdiff_t(angles.size() / 2), angles.end());
+    md << "| " << m.name << " | " << format(angles[angles.size() / 2]);
+    for(double rho : {0.8, 0.85, 0.9, 0.95, 0.975, 0.99})
+      md << " | "
+         << format(psx::mean_angular_deviation(vertex_normals(ours(m, std::nullopt, false, nullptr, rho).points, m.triangles),
+                                               m.clean_normals));
+    double chosen = 0.;
+    const double mad = psx::mean_angular_deviation(
+      vertex_normals(ours(m, std::nullopt, false, nullptr, std::nullopt, true, &chosen).points, m.triangles), m.clean_normals);
+    md << " | " << m.thesis.rho << " | " << format(chosen) << " | " << format(mad) << " |\n";
   }
   md << "\n";
 }

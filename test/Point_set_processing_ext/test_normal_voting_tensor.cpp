@@ -115,6 +115,26 @@ TEST_CASE("The automatic tau is the log-middle of the noise eigenvalue and the s
   CHECK(psx::internal::automatic_tau({{1., 0., 0.}, {0.9, 0., 0.}}, 0.3) == Approx(0.45));
 }
 
+TEST_CASE("The automatic rho is the cosine of 1.6 median neighbor-normal angles", "[nvt]")
+{
+  const double degree = M_PI / 180.;
+  CHECK(psx::internal::automatic_rho(10. * degree) == Approx(std::cos(16. * degree)).epsilon(1e-14));
+  CHECK(psx::internal::automatic_rho(0.) == Approx(std::cos(degree)).epsilon(1e-14)); // at least 1 degree
+  CHECK(psx::internal::automatic_rho(80. * degree) == Approx(0.).margin(1e-15));      // at most 90 degrees
+  // Three pairs at 10, 20 and 30 degrees: the median is 20 (to half a 0.01-degree bin).
+  const std::vector<Vec3> normals{{0., 0., 1.}, {std::sin(10. * degree), 0., std::cos(10. * degree)},
+                                  {std::sin(20. * degree), 0., std::cos(20. * degree)},
+                                  {std::sin(30. * degree), 0., std::cos(30. * degree)}};
+  const std::vector<std::vector<std::size_t>> neighbors{{1, 2, 3}, {}, {}, {}};
+  const double median = psx::internal::median_neighbor_normal_angle(
+    normals.size(), [&](std::size_t i) { return neighbors[i].size(); }, [&](std::size_t i) { return normals[i]; },
+    [&](std::size_t i, std::size_t j) { return normals[neighbors[i][j]]; });
+  CHECK(median / degree == Approx(20.).margin(0.006));
+  CHECK(psx::internal::median_neighbor_normal_angle(
+          1, [](std::size_t) { return std::size_t(0); }, [&](std::size_t) { return normals[0]; },
+          [&](std::size_t, std::size_t) { return normals[0]; }) == 0.); // no pair
+}
+
 // Stage 3 kernels: the restricted quadric updates of §8.2.3 on exact configurations.
 #include <CGAL/Point_set_processing_ext/internal/restricted_quadric_updates.h>
 

@@ -107,6 +107,30 @@ TEST_CASE("NVT denoising of a noisy cube: closer to the surface, better normals 
   CHECK_THROWS_WITH(psx::nvt_denoise_point_set<CGAL::Parallel_tag>(
                       automatic, psx::parameters::normal_map(automatic.normal_map()).nvt_automatic_tau(true).nvt_tau(0.2)),
                     Contains("`nvt_tau`"));
+
+  // The automatic ρ: PCA normals spread by a few degrees here, so ρ comes out high (the CAD end
+  // of §8.3.1), and the floors hold.
+  Point_set both = with_normals(noisy, pca);
+  const auto chosen_both = psx::nvt_denoise_point_set<CGAL::Parallel_tag>(
+    both, psx::parameters::normal_map(both.normal_map()).nvt_automatic_tau(true).nvt_automatic_rho(true));
+  double after_both = 0., mad_both = 0.;
+  for(std::size_t i = 0; i < noisy.size(); ++i) {
+    const Point_set::Index index(static_cast<Point_set::Index::size_type>(i));
+    after_both += std::abs(distance_to_cube(both.point(index)));
+    std::array<double, 3> a{std::abs(cube.points[i].x()), std::abs(cube.points[i].y()), std::abs(cube.points[i].z())};
+    std::sort(a.begin(), a.end());
+    if(0.5 - a[1] > 2. * spacing)
+      mad_both += angle_degrees(both.normal(index), cube.normals[i]) / double(far_from_edges);
+  }
+  INFO("automatic rho " << chosen_both.rho << ", tau " << chosen_both.tau << ": mean distance " << after_both / noisy.size()
+                        << ", MAD away from edges " << mad_both << " deg");
+  CHECK(chosen_both.rho > 0.9);
+  CHECK(chosen_both.rho < 1.);
+  CHECK(after_both <= 0.6 * before);
+  CHECK(mad_both <= 0.7 * mad_pca);
+  CHECK_THROWS_WITH(psx::nvt_denoise_point_set<CGAL::Parallel_tag>(
+                      both, psx::parameters::normal_map(both.normal_map()).nvt_automatic_rho(true).nvt_rho(0.9)),
+                    Contains("`nvt_rho`"));
 }
 
 TEST_CASE("NVT denoising of a cube with two sparse sides keeps its edges sharp", "[nvt_denoise]")

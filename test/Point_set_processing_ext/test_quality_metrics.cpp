@@ -93,6 +93,7 @@ TEST_CASE("distances to a cube mesh equal the analytic distances", "[metrics]")
   CHECK(s.mean == Approx(mean).epsilon(1e-12));
   CHECK(s.rms == Approx(std::sqrt(squares)).epsilon(1e-12));
   CHECK(s.max == Approx(0.5).epsilon(1e-12));
+  CHECK(s.min == 0.);
   CHECK(s.reference_diagonal == Approx(std::sqrt(3.)));
   CHECK(s.relative_mean() == Approx(mean / std::sqrt(3.)).epsilon(1e-12));
   CHECK_THROWS_WITH(psx::distances_to_surface(std::vector<Point>{}, cube), Contains("`points`"));

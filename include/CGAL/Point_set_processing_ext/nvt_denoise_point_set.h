@@ -63,6 +63,7 @@ struct Nvt_options
   double tau, rho, feature_threshold, alpha, damping;
   long iterations;
   bool automatic_tau;         // τ from the tensors' eigenvalues at the input normals (§8.3.1)
+  bool automatic_rho;         // ρ from the spread of the input normals
   bool shape_aware;           // §1.5.1: sigmoid votes in stage 1
   double sigmoid_a, sigmoid_b; // (1.13); a defaults to ρ, as the thesis set it (a = 0.95 with ρ = 0.95)
 };
@@ -80,6 +81,9 @@ Nvt_options nvt_options(const NamedParameters& np)
   o.automatic_tau = bool(parameter_or(np, internal_np::nvt_automatic_tau, false));
   if(o.automatic_tau)
     require(!has_parameter(np, internal_np::nvt_tau), "nvt_tau", "left out with nvt_automatic_tau(true)", o.tau);
+  o.automatic_rho = bool(parameter_or(np, internal_np::nvt_automatic_rho, false));
+  if(o.automatic_rho)
+    require(!has_parameter(np, internal_np::nvt_rho), "nvt_rho", "left out with nvt_automatic_rho(true)", o.rho);
   o.shape_aware = bool(parameter_or(np, internal_np::shape_aware, false));
   o.sigmoid_a = double(parameter_or(np, internal_np::sigmoid_a, o.rho));
   o.sigmoid_b = double(parameter_or(np, internal_np::sigmoid_b, defaults::sigmoid_b));
@@ -114,7 +118,7 @@ struct Nvt_denoising_summary
   double epsilon = 0.;        ///< ε, the neighborhood radius
   double nu = 0.;             ///< ν, the bound on the distance to the input position
   double tau = 0.;            ///< τ of the BEO (the automatic choice, if asked)
-  double rho = 0.;            ///< ρ, the cosine threshold of (8.3)/(8.9)
+  double rho = 0.;            ///< ρ, the cosine threshold of (8.3)/(8.9) (the automatic choice, if asked)
   bool shape_aware = false;   ///< stage 1 voted with the sigmoid weights of §1.5.1
   double sigmoid_a = 0., sigmoid_b = 0.; ///< their (a, b) (1.13), when `shape_aware`
   std::size_t corners = 0, edges = 0, flats = 0; ///< classes of the last iteration
@@ -146,7 +150,9 @@ struct Nvt_denoising_summary
 ///        one, PCA normals with k = 16 oriented by MST are estimated and nothing is written
 ///        back); `number_of_iterations` (I, 20); `nvt_tau` (τ, 0.3); `nvt_automatic_tau` (false;
 ///        true chooses τ from the tensors' eigenvalues at the input normals, see
-///        `internal::automatic_tau()`, and excludes `nvt_tau`); `nvt_rho` (ρ, 0.95, a cosine
+///        `internal::automatic_tau()`, and excludes `nvt_tau`); `nvt_automatic_rho` (false; true
+///        sets ρ to the cosine of 1.6 median angles between neighbors' input normals, see
+///        `internal::automatic_rho()`, and excludes `nvt_rho`); `nvt_rho` (ρ, 0.95, a cosine
 ///        in [-1, 1]); `feature_threshold` (0.05); `neighbor_radius` (ε, default 2 ℓ_a with ℓ_a
 ///        the mean distance to the 6 nearest neighbors); `nvt_nu` (ν, default 2ε); `nvt_alpha`
 ///        (α, 0.1); `nvt_damping` (D, 3); `shape_aware` (false: the sigmoid votes of §1.5.1
@@ -226,7 +232,11 @@ Nvt_denoising_summary nvt_denoise_point_set(PointRange& points, const NamedParam
   summary.epsilon = epsilon;
   summary.nu = nu;
 
-  double tau = o.tau; // replaced by the automatic choice in the first iteration, if asked
+  // Replaced by the automatic choices in the first iteration, if asked; a follows an automatic ρ
+  // unless given.
+  double tau = o.tau, rho = o.rho;
+  const bool a_follows_rho = !internal::has_parameter(np, internal_np::sigmoid_a);
+  double sigmoid_a = o.sigmoid_a;
   std::vector<Point_3> positions = input;
   std::vector<Vec3> filtered(n), moves(n);
   std::vector<internal::Feature_class> classes(n);
@@ -238,6 +248,17 @@ Nvt_denoising_summary nvt_denoise_point_set(PointRange& points, const NamedParam
     const auto offset_of_neighbor = [&](std::size_t i, const Neighborhoods::Range& nbrs) {
       return [&, i](std::size_t j) { return internal::offset_of(positions[i], positions[nbrs.index(j)]); };
     };
+    // The automatic ρ, from the spread of the input normals over the first neighborhoods.
+    if(iteration == 0 && o.automatic_rho) {
+      rho = internal::automatic_rho(internal::median_neighbor_normal_angle(
+        n, [&](std::size_t i) { return neighborhoods.neighbors(i).size(); }, [&](std::size_t i) { return normals[i]; },
+        [&](std::size_t i, std::size_t j) { return normals[neighborhoods.neighbors(i).index(j)]; }));
+      summary.rho = rho;
+      if(a_follows_rho) {
+        sigmoid_a = rho; // in [0, cos 1°]: a valid a of (1.13)
+        summary.sigmoid_a = sigmoid_a;
+      }
+    }
     // Stage 1 (8.1)-(8.7), with the binary votes of (8.3) or the sigmoid ones of §1.5.1. With the
     // automatic τ, a first pass of the first iteration collects the tensors' eigenvalues.
     const auto filter_normals = [&](auto vote) {
@@ -272,9 +293,9 @@ Nvt_denoising_summary nvt_denoise_point_set(PointRange& points, const NamedParam
       });
     };
     if(o.shape_aware)
-      filter_normals(internal::Sigmoid_vote{o.sigmoid_a, o.sigmoid_b});
+      filter_normals(internal::Sigmoid_vote{sigmoid_a, o.sigmoid_b});
     else
-      filter_normals(internal::Binary_vote{o.rho});
+      filter_normals(internal::Binary_vote{rho});
     summary.tau = tau;
     // Stage 2 (8.8)-(8.10).
     internal::for_each_chunk<ConcurrencyTag>(n, [&](std::size_t begin, std::size_t end) {
@@ -282,7 +303,7 @@ Nvt_denoising_summary nvt_denoise_point_set(PointRange& points, const NamedParam
         const std::size_t i = order[row];
         const auto nbrs = neighborhoods.neighbors(i);
         classes[i] = internal::classify_point(filtered[i], nbrs.size(), offset_of_neighbor(i, nbrs),
-                                              [&](std::size_t j) { return filtered[nbrs.index(j)]; }, o.rho,
+                                              [&](std::size_t j) { return filtered[nbrs.index(j)]; }, rho,
                                               o.feature_threshold, epsilon);
       }
     });

@@ -114,10 +114,12 @@ double sphere_shrinkage_measure(const PointRange& points, const Point_3& center,
 struct Distance_statistics
 {
   std::size_t count = 0;           ///< number of distances
+  double min = 0.;                 ///< smallest distance
   double mean = 0.;                ///< mean distance
   double rms = 0.;                 ///< root mean square distance
   double max = 0.;                 ///< largest distance
   double reference_diagonal = 0.;  ///< diagonal of the reference's axis-aligned bounding box
+  double relative_min() const { return min / reference_diagonal; }   ///< min / diagonal
   double relative_mean() const { return mean / reference_diagonal; } ///< mean / diagonal
   double relative_rms() const { return rms / reference_diagonal; }   ///< RMS / diagonal
   double relative_max() const { return max / reference_diagonal; }   ///< max / diagonal
@@ -130,10 +132,12 @@ inline Distance_statistics distance_statistics(const std::vector<double>& distan
 {
   Distance_statistics s;
   s.count = distances.size();
+  s.min = distances.empty() ? 0. : distances.front();
   double squares = 0.;
   for(double d : distances) {
     s.mean += d;
     squares += d * d;
+    s.min = (std::min)(s.min, d);
     s.max = (std::max)(s.max, d);
   }
   s.mean /= double(s.count);

@@ -139,6 +139,57 @@ inline double automatic_tau(const std::vector<std::array<double, 3>>& eigenvalue
   return noise > 0. ? std::sqrt(noise * smallest_dominant) : 0.5 * smallest_dominant;
 }
 
+/// The factor of `automatic_rho()`: the cut-off angle in units of the median angle between
+/// neighbors' input normals.
+constexpr double automatic_rho_angle_factor = 1.6;
+
+/// The automatic ρ (§8.3.1 tunes it by hand, high on CAD models, lower on smooth ones): the
+/// cosine of 1.6 times the median angle between the input normals of neighbors within ε
+/// (`median_angle` in radians), the angle kept between 1° (noise-free normals: ρ < 1, so that
+/// equal normals still vote despite rounding) and 90°. The median measures the spread of normals on one
+/// smooth piece (noise and curvature at the scale ε; the pairs across features are a minority),
+/// and the cut-off admits the bulk of that spread, for a Rayleigh-like spread about 80 %, while
+/// keeping out neighbors across an edge. The factor was chosen on the studies of
+/// `nvt_studies` (three models with noisy mesh normals, the cube with PCA normals at three
+/// noise levels): there the best ρ of a sweep lay at 1.5 to 1.8 median angles.
+inline double automatic_rho(double median_angle)
+{
+  constexpr double right_angle = 1.57079632679489661923, one_degree = right_angle / 90.;
+  return std::cos(std::clamp(automatic_rho_angle_factor * median_angle, one_degree, right_angle));
+}
+
+/// The median of the angles (radians) between each point's normal and its neighbors' normals,
+/// over all neighbor pairs: `count(i)` neighbors of point i, `normal_of(i)` and
+/// `neighbor_normal(i, j)` unit normals. A histogram of 0.01° bins keeps it in constant memory
+/// (10^6 points have about 10^7 pairs); the median is exact to half a bin.
+template <typename Count, typename NormalOf, typename NeighborNormal>
+double median_neighbor_normal_angle(std::size_t n, Count count, NormalOf normal_of, NeighborNormal neighbor_normal)
+{
+  constexpr double pi = 3.14159265358979323846;
+  constexpr std::size_t bins = 18000; // 0.01° over [0°, 180°]
+  std::vector<std::size_t> histogram(bins, 0);
+  std::size_t total = 0;
+  for(std::size_t i = 0; i < n; ++i) {
+    const Vec3 a = normal_of(i);
+    for(std::size_t j = 0; j < count(i); ++j) {
+      const Vec3 b = neighbor_normal(i, j);
+      const Vec3 c = cross3(a, b);
+      const double angle = std::atan2(std::sqrt(dot3(c, c)), dot3(a, b));
+      ++histogram[(std::min)(bins - 1, std::size_t(angle / pi * double(bins)))];
+      ++total;
+    }
+  }
+  if(total == 0)
+    return 0.;
+  std::size_t seen = 0;
+  for(std::size_t b = 0; b < bins; ++b) {
+    seen += histogram[b];
+    if(2 * seen >= total)
+      return (double(b) + 0.5) * pi / double(bins);
+  }
+  return pi;
+}
+
 /// Stage 2 at one point (§8.2.2): the class of p_i and, for an edge, its direction.
 struct Feature_class
 {
