@@ -73,7 +73,7 @@ if(PSX_BUILD_TESTS)
   add_test(NAME psx_denoise_json
            COMMAND psx denoise ${PSX_DATA_DIR}/meshes/fandisk.off ${bad}/fandisk_denoised.ply --auto --iterations 5 --json)
   set_tests_properties(psx_denoise_json PROPERTIES FIXTURES_SETUP psx_denoised
-    PASS_REGULAR_EXPRESSION "\"points\": 6475, \"iterations\": 5, \"tau\": 0\\.[0-9]+, \"rho\": 0\\.95, \"epsilon\": [0-9.]+, \"moved_mean\": [0-9.e-]+, \"corners\": [0-9]+, \"edges\": [1-9][0-9]*}")
+    PASS_REGULAR_EXPRESSION "\"points\": 6475, \"iterations\": 5, \"tau\": 0\\.[0-9]+, \"rho\": 0\\.[0-9]+, \"epsilon\": [0-9.]+, \"moved_mean\": [0-9.e-]+, \"corners\": [0-9]+, \"edges\": [1-9][0-9]*}")
   # The denoised fandisk against the fandisk mesh: within a thousandth of the diagonal on average.
   add_test(NAME psx_compare_with_mesh COMMAND psx compare ${bad}/fandisk_denoised.ply ${PSX_DATA_DIR}/meshes/fandisk.off --json)
   set_tests_properties(psx_compare_with_mesh PROPERTIES FIXTURES_REQUIRED psx_denoised

@@ -560,7 +560,7 @@ int run_denoise(int argc, char** argv)
   const double tau = args.number("tau", psx::internal::defaults::nvt_tau);
   const double rho = args.number("rho", psx::internal::defaults::nvt_rho);
   const bool shape_aware = args.has("sigmoid-a") || args.has("sigmoid-b");
-  const double a = args.number("sigmoid-a", rho);
+  const double a = args.number("sigmoid-a", rho); // checked here, passed on only when given
   const double b = args.number("sigmoid-b", psx::internal::defaults::sigmoid_b);
   if(shape_aware)
     psx::internal::check_sigmoid(a, b); // a usage error before the input is read
@@ -575,16 +575,21 @@ int run_denoise(int argc, char** argv)
   const auto np = psx::parameters::normal_map(points.normal_map())
                     .feature_map(feature)
                     .number_of_iterations(iterations)
-                    .nvt_rho(rho)
                     .shape_aware(shape_aware)
-                    .sigmoid_a(a)
                     .sigmoid_b(b)
                     .callback(progress_bar("denoising"));
   progress(std::string(shape_aware ? "shape-aware " : "") + "NVT denoising, " + std::to_string(iterations) +
            " iterations");
-  const psx::Nvt_denoising_summary summary =
-    args.has("auto") ? psx::nvt_denoise_point_set<CGAL::Parallel_tag>(points, np.nvt_automatic_tau(true))
-                     : psx::nvt_denoise_point_set<CGAL::Parallel_tag>(points, np.nvt_tau(tau));
+  // --auto chooses τ, and ρ unless --rho gives it; the sigmoid's a follows ρ unless given.
+  const auto run = [&](auto with_rho) {
+    const auto with_tau = [&](auto p) {
+      return args.has("auto") ? psx::nvt_denoise_point_set<CGAL::Parallel_tag>(points, p.nvt_automatic_tau(true))
+                              : psx::nvt_denoise_point_set<CGAL::Parallel_tag>(points, p.nvt_tau(tau));
+    };
+    return args.has("sigmoid-a") ? with_tau(with_rho.sigmoid_a(a)) : with_tau(with_rho);
+  };
+  const psx::Nvt_denoising_summary summary = args.has("auto") && !args.has("rho") ? run(np.nvt_automatic_rho(true))
+                                                                                   : run(np.nvt_rho(rho));
   write_points(args.positional[1], points);
   std::ostringstream json;
   json << std::setprecision(6) << "{\"points\": " << points.size() << ", \"iterations\": " << summary.iterations
