@@ -1,8 +1,9 @@
 #!/usr/bin/python3
-"""Plots the sphere figures of `nvt_studies` (thesis Figs. 8.6, 8.7, 8.9b) from its CSV files.
+"""Plots the figures of `nvt_studies` (thesis Figs. 8.6, 8.7, 8.9a, 8.9b) from its CSV files.
 
 usage: /usr/bin/python3 scripts/plot_nvt_studies.py DIR     (DIR: the --out of nvt_studies)
-Writes figure_8_6.png, figure_8_7.png and figure_8_9b.png into DIR.
+Writes figure_8_6.png, figure_8_7.png, figure_8_9b.png and, when its CSV is there, figure_8_9a.png
+into DIR.
 """
 import csv
 import os
@@ -21,6 +22,12 @@ def columns(path):
 
 
 def main(directory):
+    if os.path.exists(os.path.join(directory, "figure_8_7.csv")):
+        sphere_figures(directory)
+    convergence_figure(directory)
+
+
+def sphere_figures(directory):
     fig7 = columns(os.path.join(directory, "figure_8_7.csv"))
     plt.figure(figsize=(5, 3.6))
     plt.plot(fig7["sigma"], fig7["e_v_noisy"], "o--", label="noisy")
@@ -53,6 +60,25 @@ def main(directory):
     plt.title("Fig. 8.6: the effect of ν (100 iterations)")
     plt.tight_layout()
     plt.savefig(os.path.join(directory, "figure_8_6.png"), dpi=120)
+
+
+def convergence_figure(directory):
+    path = os.path.join(directory, "figure_8_9a.csv")
+    if not os.path.exists(path):
+        return
+    with open(path) as f:
+        rows = list(csv.DictReader(f))
+    plt.figure(figsize=(5, 3.6))
+    plt.semilogx([float(r["iterations"]) for r in rows], [float(r["ours"]) for r in rows], "o-", label="ours")
+    rimls = [(float(r["iterations"]), float(r["rimls"])) for r in rows if r["rimls"]]
+    if rimls:
+        plt.semilogx([x for x, _ in rimls], [y for _, y in rimls], "s--", label="RIMLS (MeshLab), repeated")
+    plt.xlabel("iterations")
+    plt.ylabel("MAD (8.20), degrees")
+    plt.title("Fig. 8.9a: MAD over the iterations (cube, σ = 0.13 ℓ_a)")
+    plt.legend()
+    plt.tight_layout()
+    plt.savefig(os.path.join(directory, "figure_8_9a.png"), dpi=120)
 
 
 if __name__ == "__main__":

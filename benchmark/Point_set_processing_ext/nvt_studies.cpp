@@ -1,6 +1,6 @@
 // Studies of the denoising chapter (thesis ch. 8), printed beside the thesis's numbers.
 //
-//   nvt_studies [--data DIR] [--out DIR] [--peers DIR] [--study table8.1|sphere|all] [--model NAME]
+//   nvt_studies [--data DIR] [--out DIR] [--peers DIR] [--study table8.1|convergence|sphere|all] [--model NAME]
 //
 // table8.1: Table 8.1 on the thesis's models, each a mesh whose vertices are the points:
 //   - cube: the package's grid cube, 21 points per edge, two opposite sides coarser (1,842
@@ -27,6 +27,8 @@
 //   - D_v (8.19) on the advancing-front reconstruction of the output, relative to the bounding
 //     box diagonal, x 10^-3 as in the thesis's table;
 //   - mean and RMS distance to the clean surface relative to the diagonal, and the run time.
+// convergence: Figure 8.9a, MAD over the iterations on the cube (σ = 0.13 ℓ_a), ours against
+//   MeshLab's RIMLS applied as many times (scripts/run_rimls_passes).
 // sphere: Figure 8.7 (E_v of the denoised unit sphere for four noise levels in random
 //   directions), Figure 8.9b (E_v over the iterations) and Figure 8.6 (the effect of ν), as CSV
 //   for scripts/plot_nvt_studies.py.
@@ -188,19 +190,23 @@ Mesh cube_mesh()
   return mesh;
 }
 
+// The thesis's cube (Fig. 8.10): a grid, two opposite sides coarser, as a mesh.
+Model cube_model(const std::string& name)
+{
+  Model cube;
+  cube.name = name;
+  cube.reference = cube_mesh();
+  cube.clean = psx::generate_cube(21, 1., true).points;
+  for(const auto& t : psx::advancing_front_triangles(cube.clean))
+    cube.triangles.push_back({t[0], t[1], t[2]});
+  cube.thesis = {0.3, 0.95, 150};
+  return cube;
+}
+
 std::vector<Model> table_models(const std::string& data)
 {
   std::vector<Model> models;
-  {
-    Model cube;
-    cube.name = "cube";
-    cube.reference = cube_mesh();
-    cube.clean = psx::generate_cube(21, 1., true).points;
-    for(const auto& t : psx::advancing_front_triangles(cube.clean))
-      cube.triangles.push_back({t[0], t[1], t[2]});
-    cube.thesis = {0.3, 0.95, 150};
-    models.push_back(std::move(cube));
-  }
+  models.push_back(cube_model("cube"));
   if(auto fandisk = read_mesh(data + "/meshes/fandisk.off")) {
     Model m;
     m.name = "fandisk";
@@ -481,6 +487,37 @@ void tau_sweep(const std::vector<Model>& models, std::ostream& md)
   md << "\n";
 }
 
+// Figure 8.9a: MAD over the iterations on the cube (σ = 0.13 ℓ_a), ours against RIMLS passes.
+void convergence_figure(const std::filesystem::path& out, const std::optional<std::string>& peers, std::ostream& md)
+{
+  Model m = cube_model("cube_convergence");
+  add_noise(m, 0.13, 913);
+  Point_set input = with_normals(m.noisy, m.noisy_normals);
+  CGAL::IO::write_point_set((out / (m.name + "_input.ply")).string(), input, CGAL::parameters::stream_precision(17));
+  md << "## Figure 8.9a: MAD over the iterations (cube, σ = 0.13 ℓ_a)\n\n"
+     << "Ours: (0.3, 0.95, I). RIMLS: MeshLab's filter with Table 8.1's parameters applied I times in a row "
+        "(scripts/run_rimls_passes). MAD of the mesh vertex normals, degrees; noisy input "
+     << format(psx::mean_angular_deviation(m.noisy_normals, m.clean_normals)) << ".\n\n"
+     << "| iterations | ours | RIMLS |\n|---|---|---|\n";
+  std::ofstream csv(out / "figure_8_9a.csv");
+  csv << "iterations,ours,rimls\n";
+  for(long iterations : {1L, 2L, 5L, 10L, 20L, 50L, 100L, 150L}) {
+    m.thesis.iterations = iterations;
+    const double ours_mad =
+      psx::mean_angular_deviation(vertex_normals(ours(m, 0.3, false).points, m.triangles), m.clean_normals);
+    std::string rimls = "", rimls_md = "-";
+    if(peers)
+      if(auto r = peer(std::filesystem::path(*peers) / (m.name + "_rimls_passes_" + std::to_string(iterations) + ".ply")))
+        if(r->points.size() == m.clean.size()) {
+          rimls = format(psx::mean_angular_deviation(vertex_normals(r->points, m.triangles), m.clean_normals));
+          rimls_md = rimls;
+        }
+    md << "| " << iterations << " | " << format(ours_mad) << " | " << rimls_md << " |\n";
+    csv << iterations << "," << ours_mad << "," << rimls << "\n";
+  }
+  md << "\n";
+}
+
 // Figures 8.6, 8.7 and 8.9b on a unit sphere with noise in random directions.
 void sphere_figures(const std::filesystem::path& out, std::ostream& md)
 {
@@ -572,7 +609,7 @@ int main(int argc, char** argv)
     else if(a == "--model" && i + 1 < argc)
       only = argv[++i];
     else {
-      std::cerr << "usage: nvt_studies [--data DIR] [--out DIR] [--peers DIR] [--study table8.1|sphere|all] "
+      std::cerr << "usage: nvt_studies [--data DIR] [--out DIR] [--peers DIR] [--study table8.1|convergence|sphere|all] "
                    "[--model cube|fandisk|octahedron]\n";
       return 2;
     }
@@ -588,6 +625,8 @@ int main(int argc, char** argv)
     table_8_1(models, out, peers, md);
     tau_sweep(models, md);
   }
+  if(study == "convergence" || study == "all")
+    convergence_figure(out, peers, md);
   if(study == "sphere" || study == "all")
     sphere_figures(out, md);
   std::cout << md.str();
