@@ -213,10 +213,28 @@ TEST_CASE("NVT denoising of the thesis's noisy cube mesh pulls edge points onto 
           nearest = std::min(nearest, std::sqrt(CGAL::squared_distance(denoised(i), Point(x, y, z))));
         corner_mean += nearest / spacing / 8.;
       }
+  // MAD over all points with both reference conventions: the exact normals of the generator
+  // (the face's, the diagonal at edges) and the clean mesh's vertex normals (blended at edges,
+  // the thesis's).
+  Mesh clean_mesh;
+  CGAL::Polygon_mesh_processing::polygon_soup_to_polygon_mesh(clean, polygons, clean_mesh);
+  std::vector<Vector> mesh_normals = psx::compute_mean_face_normals_at_vertices(clean_mesh);
+  if(mesh_normals.front() * cube.normals.front() < 0.)
+    for(Vector& v : mesh_normals)
+      v = -v;
+  const double mad_exact_before = psx::mean_angular_deviation(normals, cube.normals);
+  const double mad_exact_after = psx::mean_angular_deviation(set.normals(), cube.normals);
+  const double mad_mesh_before = psx::mean_angular_deviation(normals, mesh_normals);
+  const double mad_mesh_after = psx::mean_angular_deviation(set.normals(), mesh_normals);
   INFO("edge points to their lines " << before / nb_edge << " -> " << after / nb_edge
-                                     << "; mean distance of the corners to their nearest point " << corner_mean << " l");
+                                     << "; mean distance of the corners to their nearest point " << corner_mean << " l"
+                                     << "; MAD over all points against the exact normals " << mad_exact_before << " -> "
+                                     << mad_exact_after << " deg, against the mesh vertex normals " << mad_mesh_before
+                                     << " -> " << mad_mesh_after << " deg");
   CHECK(after < 0.75 * before); // measured 0.66x
   CHECK(corner_mean < 0.35);    // measured 0.24 l (one corner of eight at 0.60 l)
+  CHECK(mad_exact_after < 0.4 * mad_exact_before);
+  CHECK(mad_mesh_after < 0.4 * mad_mesh_before);
 }
 
 TEST_CASE("NVT denoising of a noisy sphere shrinks it little (E_v of (8.18))", "[nvt_denoise]")
