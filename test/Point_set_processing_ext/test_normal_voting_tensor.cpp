@@ -196,6 +196,21 @@ TEST_CASE("Restricted quadric updates: corners, edges and flats go where the pla
   CHECK(move[1] == 0.);
   CHECK(move[2] == 0.);
   CHECK(in::flat_move(n, 0, offset_at, normal_at, 0.1, 0.2)[0] == 0.);
+
+  // The bandwidths of (8.17): two neighbors at heights 0.1 and 0.3 above p_i, one with p_i's
+  // normal, one tilted. Without bandwidths both weigh 1; with the normal bandwidth the tilted
+  // one weighs exp(-16 |dn|^2 / delta^2).
+  const Vec3 up{0., 0., 1.}, tilted = in::normalized3({0.1, 0., 1.});
+  const std::vector<Vec3> two_offsets{{0., 0., 0.1}, {0., 0., 0.3}}, two_normals{up, tilted};
+  const auto two_offset_at = [&](std::size_t j) { return two_offsets[j]; };
+  const auto two_normal_at = [&](std::size_t j) { return two_normals[j]; };
+  const double h_tilted = in::dot3(tilted, two_offsets[1]);
+  const Vec3 plain = in::flat_move(up, 2, two_offset_at, two_normal_at, 1., 0.5, in::Flat_update_bandwidths{0., 0.});
+  CHECK(plain[2] == Approx((0.1 + h_tilted) / 2.).epsilon(1e-12));
+  const Vec3 dn{up[0] - tilted[0], up[1] - tilted[1], up[2] - tilted[2]};
+  const double w = std::exp(-16. * in::dot3(dn, dn) / 0.25);
+  const Vec3 weighted = in::flat_move(up, 2, two_offset_at, two_normal_at, 1., 0.5, in::Flat_update_bandwidths{16., 0.});
+  CHECK(weighted[2] == Approx((0.1 + w * h_tilted) / (1. + w)).epsilon(1e-12));
 }
 
 // Stage 2: the classification of §8.2.2 on a clean cube with its exact (edge-blended) normals.

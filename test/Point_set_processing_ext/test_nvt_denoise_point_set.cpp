@@ -309,6 +309,10 @@ TEST_CASE("NVT denoising rejects bad input and leaves it untouched, also when ca
   CHECK_THROWS_WITH(psx::nvt_denoise_point_set<CGAL::Sequential_tag>(set, np::normal_map(nm).nvt_alpha(0.)), Contains("`nvt_alpha`"));
   CHECK_THROWS_WITH(psx::nvt_denoise_point_set<CGAL::Sequential_tag>(set, np::normal_map(nm).number_of_iterations(0)),
                     Contains("`number_of_iterations`"));
+  CHECK_THROWS_WITH(psx::nvt_denoise_point_set<CGAL::Sequential_tag>(set, np::normal_map(nm).nvt_normal_bandwidth(-1.)),
+                    Contains("`nvt_normal_bandwidth`"));
+  CHECK_THROWS_WITH(psx::nvt_denoise_point_set<CGAL::Sequential_tag>(set, np::normal_map(nm).nvt_distance_bandwidth(NAN)),
+                    Contains("`nvt_distance_bandwidth`"));
   Point_set few;
   few.insert(Point(0, 0, 0));
   few.insert(Point(1, 0, 0));

@@ -64,6 +64,7 @@ struct Nvt_options
   long iterations;
   bool automatic_tau;         // τ from the tensors' eigenvalues at the input normals (§8.3.1)
   bool automatic_rho;         // ρ from the spread of the input normals
+  Flat_update_bandwidths bandwidths; // the factors of (8.17)
   bool shape_aware;           // §1.5.1: sigmoid votes in stage 1
   double sigmoid_a, sigmoid_b; // (1.13); a defaults to ρ, as the thesis set it (a = 0.95 with ρ = 0.95)
 };
@@ -84,6 +85,14 @@ Nvt_options nvt_options(const NamedParameters& np)
   o.automatic_rho = bool(parameter_or(np, internal_np::nvt_automatic_rho, false));
   if(o.automatic_rho)
     require(!has_parameter(np, internal_np::nvt_rho), "nvt_rho", "left out with nvt_automatic_rho(true)", o.rho);
+  o.bandwidths.normal =
+    double(parameter_or(np, internal_np::nvt_normal_bandwidth, Flat_update_bandwidths::defaults_normal));
+  o.bandwidths.distance =
+    double(parameter_or(np, internal_np::nvt_distance_bandwidth, Flat_update_bandwidths::defaults_distance));
+  require(o.bandwidths.normal >= 0. && std::isfinite(o.bandwidths.normal), "nvt_normal_bandwidth",
+          "non-negative and finite", o.bandwidths.normal);
+  require(o.bandwidths.distance >= 0. && std::isfinite(o.bandwidths.distance), "nvt_distance_bandwidth",
+          "non-negative and finite", o.bandwidths.distance);
   o.shape_aware = bool(parameter_or(np, internal_np::shape_aware, false));
   o.sigmoid_a = double(parameter_or(np, internal_np::sigmoid_a, o.rho));
   o.sigmoid_b = double(parameter_or(np, internal_np::sigmoid_b, defaults::sigmoid_b));
@@ -155,7 +164,11 @@ struct Nvt_denoising_summary
 ///        `internal::automatic_rho()`, and excludes `nvt_rho`); `nvt_rho` (ρ, 0.95, a cosine
 ///        in [-1, 1]); `feature_threshold` (0.05); `neighbor_radius` (ε, default 2 ℓ_a with ℓ_a
 ///        the mean distance to the 6 nearest neighbors); `nvt_nu` (ν, default 2ε); `nvt_alpha`
-///        (α, 0.1); `nvt_damping` (D, 3); `shape_aware` (false: the sigmoid votes of §1.5.1
+///        (α, 0.1); `nvt_damping` (D, 3); `nvt_normal_bandwidth` and `nvt_distance_bandwidth`
+///        (the factors 16 and 4 of (8.17), W_ij = exp(-16 |ñ_i - ñ_j|²/δ²) exp(-4 |p_j - p_i|²/δ²);
+///        the first divides a dimensionless difference by a squared length, as printed, so it
+///        is not scale invariant: scaling the input by s acts as dividing it by s²);
+///        `shape_aware` (false: the sigmoid votes of §1.5.1
 ///        in stage 1), `sigmoid_a` (a, default ρ as in §1.5.1; (1.13) starts at the cosine
 ///        2a - 1) and `sigmoid_b` (b, 1); `feature_map` (optional output, `int`:
 ///        `Denoising_feature`); `callback` (called after each iteration with the fraction done;
@@ -163,7 +176,8 @@ struct Nvt_denoising_summary
 /// \returns the resolved parameters and counts.
 /// \throws std::invalid_argument (input untouched) for fewer than 4 points, non-finite
 ///         coordinates, zero input normals, or a parameter out of range: τ not in (0, 1),
-///         ρ not in [-1, 1], ε, ν or D not positive and finite, α not in (0, 1], I = 0,
+///         ρ not in [-1, 1], ε, ν or D not positive and finite, α not in (0, 1], I = 0, a
+///         bandwidth negative or not finite,
 ///         `feature_threshold` not in (0, 1), and with `shape_aware` a not in [0, 1) or b < 1.
 ///
 /// The point count never changes.
@@ -325,7 +339,7 @@ Nvt_denoising_summary nvt_denoise_point_set(PointRange& points, const NamedParam
         case internal::Nvt_kind::flat: {
           // δ of (8.17): half the diameter of N_ε(p_i), taken as its farthest member's distance.
           const double delta = nbrs.empty() ? 0. : std::sqrt(nbrs.squared_distance(nbrs.size() - 1));
-          target = internal::flat_move(filtered[i], nbrs.size(), offset_at, normal_at, o.alpha, delta);
+          target = internal::flat_move(filtered[i], nbrs.size(), offset_at, normal_at, o.alpha, delta, o.bandwidths);
           break;
         }
         }

@@ -28,8 +28,10 @@ namespace internal {
 /// as printed: it is kept in that form, with the factor a parameter.
 struct Flat_update_bandwidths
 {
-  double normal = 16.;
-  double distance = 4.;
+  double normal = defaults_normal;
+  double distance = defaults_distance;
+  static constexpr double defaults_normal = 16.;   ///< the printed 16 of (8.17)
+  static constexpr double defaults_distance = 4.;  ///< the printed 4 of (8.17)
 };
 
 /// The minimizer of x^T A x - 2 b^T x with A = `base` + Σ_j v_j v_j^T and b = Σ_j v_j v_j^T d_j
