@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstddef>
 #include <cstring>
 #include <functional>
@@ -31,6 +32,19 @@ inline std::vector<double> best_seconds_taking_turns(const std::vector<std::func
       best[c] = std::min(best[c], std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
     }
   return best;
+}
+
+// The RMS distance of points (anything with x(), y(), z()) to the unit sphere at the origin:
+// the quality check printed beside the timings of the sphere benchmarks.
+template <typename Point>
+double rms_to_unit_sphere(const std::vector<Point>& points)
+{
+  double sum = 0.;
+  for(const Point& p : points) {
+    const double r = std::sqrt(double(p.x()) * double(p.x()) + double(p.y()) * double(p.y()) + double(p.z()) * double(p.z()));
+    sum += (r - 1.) * (r - 1.);
+  }
+  return std::sqrt(sum / double(points.size()));
 }
 
 struct Options

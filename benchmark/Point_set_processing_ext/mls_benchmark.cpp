@@ -44,14 +44,6 @@ using Point_set = CGAL::Point_set_3<Point>;
 
 namespace {
 
-double rms_to_unit_sphere(const std::vector<Point>& points)
-{
-  double sum = 0.;
-  for(const Point& p : points)
-    sum += std::pow(std::sqrt((p - CGAL::ORIGIN).squared_length()) - 1., 2);
-  return std::sqrt(sum / double(points.size()));
-}
-
 template <typename ConcurrencyTag>
 std::vector<Point> ours(const std::vector<Point>& input, double radius)
 {
@@ -133,7 +125,7 @@ int main(int argc, char** argv)
         // TBB takes the minimum over all live controls: this one lives in the run only.
         tbb::global_control limit(tbb::global_control::max_allowed_parallelism, std::size_t(threads));
         const std::vector<Point> result = run();
-        rms[name + T] = rms_to_unit_sphere(result);
+        rms[name + T] = psx_benchmark::rms_to_unit_sphere(result);
         sizes[name + T] = result.size();
       });
     const std::vector<double> best = psx_benchmark::best_seconds_taking_turns(contenders, repeats);
@@ -141,7 +133,7 @@ int main(int argc, char** argv)
       t[runs[c].first + T] = best[c];
   }
 
-  const double input_rms = rms_to_unit_sphere(input);
+  const double input_rms = psx_benchmark::rms_to_unit_sphere(input);
 #ifdef PSX_WITH_PCL
   const std::string pcl_version = ", PCL " PCL_VERSION_PRETTY;
 #else

@@ -38,14 +38,6 @@ using Point_with_normal = std::pair<Point, Vector>;
 
 namespace {
 
-double rms_to_unit_sphere(const std::vector<Point>& points)
-{
-  double sum = 0.;
-  for(const Point& p : points)
-    sum += std::pow(std::sqrt((p - CGAL::ORIGIN).squared_length()) - 1., 2);
-  return std::sqrt(sum / double(points.size()));
-}
-
 template <typename ConcurrencyTag>
 std::vector<Point> ours(const psx::Synthetic_point_set<Kernel>& input)
 {
@@ -103,7 +95,7 @@ int main(int argc, char** argv)
       contenders.push_back([&, name = name, run = run] {
         // TBB takes the minimum over all live controls: this one lives in the run only.
         tbb::global_control limit(tbb::global_control::max_allowed_parallelism, std::size_t(threads));
-        rms[name + T] = rms_to_unit_sphere(run());
+        rms[name + T] = psx_benchmark::rms_to_unit_sphere(run());
       });
     const std::vector<double> best = psx_benchmark::best_seconds_taking_turns(contenders, repeats);
     for(std::size_t c = 0; c < runs.size(); ++c)
@@ -117,7 +109,7 @@ int main(int argc, char** argv)
     return 0;
   }
   std::cout << "nvt_benchmark: one iteration, " << n << " points on a noisy unit sphere (RMS distance "
-            << std::setprecision(3) << rms_to_unit_sphere(sphere.points) << "), best of " << repeats << ", CGAL "
+            << std::setprecision(3) << psx_benchmark::rms_to_unit_sphere(sphere.points) << "), best of " << repeats << ", CGAL "
             << CGAL_VERSION_STR << "\n\n"
             << "| contender | threads | seconds | ours / it | RMS after |\n|---|---|---|---|---|\n";
   const std::map<std::string, std::string> titles{{"ours", "ours (nvt_denoise_point_set, 1 iteration)"},

@@ -32,6 +32,8 @@
 // sphere: Figure 8.7 (E_v of the denoised unit sphere for four noise levels in random
 //   directions), Figure 8.9b (E_v over the iterations) and Figure 8.6 (the effect of ν), as CSV
 //   for scripts/plot_nvt_studies.py.
+#include "benchmark_support.h"
+
 #include <CGAL/Point_set_processing_ext/mesh_vertex_normals.h>
 #include <CGAL/Point_set_processing_ext/mls_projection.h>
 #include <CGAL/Point_set_processing_ext/neighborhoods.h>
@@ -545,12 +547,6 @@ void sphere_figures(const std::filesystem::path& out, std::ostream& md)
     psx::nvt_denoise_point_set<CGAL::Parallel_tag>(set, np);
     return std::vector<Point>(set.points().begin(), set.points().end());
   };
-  const auto rms_to_sphere = [](const std::vector<Point>& points) {
-    double sum = 0.;
-    for(const Point& p : points)
-      sum += std::pow(std::sqrt((p - CGAL::ORIGIN).squared_length()) - 1., 2);
-    return std::sqrt(sum / double(points.size()));
-  };
   const Point center(0., 0., 0.);
   md << "## Figure 8.7: shrinkage E_v (8.18) of the unit sphere (10,000 points, noise in random directions)\n\n"
      << "Defaults (τ 0.3, ρ 0.95, 20 iterations, ν = 2ε). The thesis: 0.984, 0.983, 0.982, 0.9811.\n\n"
@@ -561,8 +557,8 @@ void sphere_figures(const std::filesystem::path& out, std::ostream& md)
     const auto noisy = noisy_sphere(sigma, 7);
     const auto result = denoise(noisy, psx::parameters::default_values());
     const double before = psx::sphere_shrinkage_measure(noisy, center), after = psx::sphere_shrinkage_measure(result, center);
-    md << "| " << sigma << " | " << format(before, 5) << " | " << format(after, 5) << " | " << format(rms_to_sphere(noisy))
-       << " | " << format(rms_to_sphere(result)) << " |\n";
+    md << "| " << sigma << " | " << format(before, 5) << " | " << format(after, 5) << " | " << format(psx_benchmark::rms_to_unit_sphere(noisy))
+       << " | " << format(psx_benchmark::rms_to_unit_sphere(result)) << " |\n";
     fig87 << sigma << "," << before << "," << after << "\n";
   }
   md << "\n## Figure 8.9b: E_v over the iterations (σ = 0.25 ℓ_a)\n\n| iterations | E_v |\n|---|---|\n";
@@ -582,11 +578,11 @@ void sphere_figures(const std::filesystem::path& out, std::ostream& md)
   fig86 << "nu,e_v,rms\n";
   for(double nu : {0.25, 0.5, 1., 2., 4., 8.}) {
     const auto result = denoise(noisy, psx::parameters::number_of_iterations(100).nvt_nu(nu * spacing));
-    const double e_v = psx::sphere_shrinkage_measure(result, center), rms = rms_to_sphere(result);
+    const double e_v = psx::sphere_shrinkage_measure(result, center), rms = psx_benchmark::rms_to_unit_sphere(result);
     md << "| " << nu << " | " << format(e_v, 5) << " | " << format(rms) << " |\n";
     fig86 << nu << "," << e_v << "," << rms << "\n";
   }
-  md << "\nnoisy input: RMS " << format(rms_to_sphere(noisy)) << ", E_v " << format(psx::sphere_shrinkage_measure(noisy, center), 5)
+  md << "\nnoisy input: RMS " << format(psx_benchmark::rms_to_unit_sphere(noisy)) << ", E_v " << format(psx::sphere_shrinkage_measure(noisy, center), 5)
      << "\n\n";
 }
 

@@ -31,10 +31,6 @@ double distance_to_cube(const Point& p)
                                    std::pow(std::max(a[2], 0.), 2));
   return outside > 0. ? outside : -std::max({a[0], a[1], a[2]});
 }
-double angle_degrees(const Vector& a, const Vector& b)
-{
-  return std::acos(std::clamp(a * b / std::sqrt(a.squared_length() * b.squared_length()), -1., 1.)) * 180. / M_PI;
-}
 Point_set with_normals(const std::vector<Point>& points, const std::vector<Vector>& normals)
 {
   Point_set set;
@@ -57,29 +53,46 @@ TEST_CASE("NVT denoising of a noisy cube: closer to the surface, better normals 
     set, psx::parameters::normal_map(set.normal_map()).feature_map(feature));
   REQUIRE(summary.completed);
   CHECK(set.size() == noisy.size());
-  double before = 0., after = 0., mad_pca = 0., mad_ours = 0.;
-  std::size_t far_from_edges = 0;
+  // Away from the edges (2 l from every edge) the exact normal is the face's.
+  std::vector<bool> far_from_edges(noisy.size());
   for(std::size_t i = 0; i < noisy.size(); ++i) {
-    const Point_set::Index index(static_cast<Point_set::Index::size_type>(i));
-    before += std::abs(distance_to_cube(noisy[i]));
-    after += std::abs(distance_to_cube(set.point(index)));
-    CHECK(feature[index] >= 0);
-    // Away from the edges (2 l from every edge) the exact normal is the face's.
     std::array<double, 3> a{std::abs(cube.points[i].x()), std::abs(cube.points[i].y()), std::abs(cube.points[i].z())};
     std::sort(a.begin(), a.end());
-    if(0.5 - a[1] > 2. * spacing) {
-      mad_pca += angle_degrees(pca[i], cube.normals[i]);
-      mad_ours += angle_degrees(set.normal(index), cube.normals[i]);
-      ++far_from_edges;
-    }
+    far_from_edges[i] = 0.5 - a[1] > 2. * spacing;
+  }
+  // The mean absolute distance to the cube, and the MAD (8.20) away from the edges.
+  const auto mad_far_from_edges = [&](const std::vector<double>& degrees) {
+    double sum = 0.;
+    std::size_t count = 0;
+    for(std::size_t i = 0; i < degrees.size(); ++i)
+      if(far_from_edges[i]) {
+        sum += degrees[i];
+        ++count;
+      }
+    return sum / double(count);
+  };
+  const auto mean_distance = [](const auto& points) {
+    double sum = 0.;
+    for(const Point& p : points)
+      sum += std::abs(distance_to_cube(p));
+    return sum / double(points.size());
+  };
+  const auto score = [&](const Point_set& result) {
+    return std::make_pair(mean_distance(result.points()),
+                          mad_far_from_edges(psx::angular_deviations(result.normals(), cube.normals)));
+  };
+  const double before = mean_distance(noisy);
+  const double mad_pca = mad_far_from_edges(psx::angular_deviations(pca, cube.normals));
+  const auto [after, mad_ours] = score(set);
+  for(std::size_t i = 0; i < noisy.size(); ++i) {
+    const Point_set::Index index(static_cast<Point_set::Index::size_type>(i));
+    CHECK(feature[index] >= 0);
     // ν holds: no point ends farther than ν from its input position.
     CHECK(std::sqrt(CGAL::squared_distance(noisy[i], set.point(index))) <= summary.nu * (1. + 1e-12));
   }
-  mad_pca /= double(far_from_edges);
-  mad_ours /= double(far_from_edges);
-  INFO("mean distance " << before / noisy.size() << " -> " << after / noisy.size() << "; MAD away from edges: PCA "
-                        << mad_pca << " deg, ours " << mad_ours << " deg; eps " << summary.epsilon << ", corners "
-                        << summary.corners << ", edges " << summary.edges);
+  INFO("mean distance " << before << " -> " << after << "; MAD away from edges: PCA " << mad_pca << " deg, ours "
+                        << mad_ours << " deg; eps " << summary.epsilon << ", corners " << summary.corners << ", edges "
+                        << summary.edges);
   CHECK(after <= 0.6 * before);
   CHECK(mad_ours <= 0.7 * mad_pca);
   CHECK(summary.edges > 0);
@@ -89,16 +102,8 @@ TEST_CASE("NVT denoising of a noisy cube: closer to the surface, better normals 
   Point_set automatic = with_normals(noisy, pca);
   const auto chosen = psx::nvt_denoise_point_set<CGAL::Parallel_tag>(
     automatic, psx::parameters::normal_map(automatic.normal_map()).nvt_automatic_tau(true));
-  double after_automatic = 0., mad_automatic = 0.;
-  for(std::size_t i = 0; i < noisy.size(); ++i) {
-    const Point_set::Index index(static_cast<Point_set::Index::size_type>(i));
-    after_automatic += std::abs(distance_to_cube(automatic.point(index)));
-    std::array<double, 3> a{std::abs(cube.points[i].x()), std::abs(cube.points[i].y()), std::abs(cube.points[i].z())};
-    std::sort(a.begin(), a.end());
-    if(0.5 - a[1] > 2. * spacing)
-      mad_automatic += angle_degrees(automatic.normal(index), cube.normals[i]) / double(far_from_edges);
-  }
-  INFO("automatic tau " << chosen.tau << ": mean distance " << after_automatic / noisy.size() << ", MAD away from edges "
+  const auto [after_automatic, mad_automatic] = score(automatic);
+  INFO("automatic tau " << chosen.tau << ": mean distance " << after_automatic << ", MAD away from edges "
                         << mad_automatic << " deg");
   CHECK(chosen.tau > 0.1);
   CHECK(chosen.tau < 0.4);
@@ -113,16 +118,8 @@ TEST_CASE("NVT denoising of a noisy cube: closer to the surface, better normals 
   Point_set both = with_normals(noisy, pca);
   const auto chosen_both = psx::nvt_denoise_point_set<CGAL::Parallel_tag>(
     both, psx::parameters::normal_map(both.normal_map()).nvt_automatic_tau(true).nvt_automatic_rho(true));
-  double after_both = 0., mad_both = 0.;
-  for(std::size_t i = 0; i < noisy.size(); ++i) {
-    const Point_set::Index index(static_cast<Point_set::Index::size_type>(i));
-    after_both += std::abs(distance_to_cube(both.point(index)));
-    std::array<double, 3> a{std::abs(cube.points[i].x()), std::abs(cube.points[i].y()), std::abs(cube.points[i].z())};
-    std::sort(a.begin(), a.end());
-    if(0.5 - a[1] > 2. * spacing)
-      mad_both += angle_degrees(both.normal(index), cube.normals[i]) / double(far_from_edges);
-  }
-  INFO("automatic rho " << chosen_both.rho << ", tau " << chosen_both.tau << ": mean distance " << after_both / noisy.size()
+  const auto [after_both, mad_both] = score(both);
+  INFO("automatic rho " << chosen_both.rho << ", tau " << chosen_both.tau << ": mean distance " << after_both
                         << ", MAD away from edges " << mad_both << " deg");
   CHECK(chosen_both.rho > 0.9);
   CHECK(chosen_both.rho < 1.);
