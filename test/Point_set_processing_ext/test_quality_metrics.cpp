@@ -10,6 +10,7 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <random>
 #include <vector>
 
 namespace psx = CGAL::Point_set_processing_ext;
@@ -146,8 +147,22 @@ TEST_CASE("D_v (8.19) of a scaled cube is its vertex distance, of a sampled cube
                     Contains("`triangles`"));
 
   // The advancing front through exact samples of the cube: a closed surface (2n - 4 triangles
-  // for n vertices) whose vertices lie on the reference, so D_v vanishes.
-  const auto sampled = psx::generate_cube(9);
+  // for n vertices) whose vertices lie on the reference, so D_v vanishes. The face samples are
+  // moved within their faces by a seeded jitter: on the regular grid many candidate triangles
+  // tie, and CGAL's advancing front breaks such ties differently from one call to the next in
+  // one process (the count depended on which tests ran before).
+  auto sampled = psx::generate_cube(9);
+  std::mt19937 random(3);
+  std::uniform_real_distribution<double> jitter(-0.01, 0.01);
+  for(std::size_t i = 0; i < sampled.size(); ++i) {
+    if(sampled.labels[i] != psx::Feature_label::face)
+      continue;
+    double c[3] = {sampled.points[i].x(), sampled.points[i].y(), sampled.points[i].z()};
+    for(double& x : c)
+      if(std::abs(x) != 0.5)
+        x += jitter(random);
+    sampled.points[i] = Point(c[0], c[1], c[2]);
+  }
   CGAL::Point_set_3<Point> set;
   for(const Point& p : sampled.points)
     set.insert(p);

@@ -248,12 +248,9 @@ Distance_statistics distances_to_points(const PointRange& points, const Referenc
 template <typename PointRange, typename TriangleRange, typename TriangleMesh>
 double vertex_distance_error(const PointRange& points, const TriangleRange& triangles, const TriangleMesh& reference)
 {
-  const std::vector<internal::Vec3> p = [&] {
-    std::vector<internal::Vec3> v;
-    for(const auto& q : points)
-      v.push_back(internal::to_vec3(q));
-    return v;
-  }();
+  std::vector<internal::Vec3> p;
+  for(const auto& q : points)
+    p.push_back(internal::to_vec3(q));
   std::vector<double> incident_area(p.size(), 0.);
   double total = 0.;
   for(const auto& t : triangles) {
@@ -285,6 +282,9 @@ double vertex_distance_error(const PointRange& points, const TriangleRange& tria
 /// Steiner and Da, with CGAL's defaults: radius ratio bound 5, β = 0.52), for
 /// `vertex_distance_error()`. The thesis reconstructed with ball pivoting (MeshLab); the
 /// advancing front needs no radius and is part of CGAL, which makes D_v reproducible in-package.
+/// On degenerate input (many cospherical points, e.g. a regular grid) many candidate triangles
+/// tie, and the reconstruction may break the ties differently from one call to the next within
+/// one process: the triangles can then differ between calls, though each is a valid result.
 /// \returns index triples into the point range (in its order), consistently oriented.
 /// \throws std::invalid_argument for fewer than 3 points.
 template <typename PointRange, typename NamedParameters = parameters::Default_named_parameters>
