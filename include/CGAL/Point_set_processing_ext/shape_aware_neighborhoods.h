@@ -21,6 +21,8 @@
 #include <cstdint>
 #include <functional>
 #include <limits>
+#include <tuple>
+#include <utility>
 #include <vector>
 
 namespace CGAL {
@@ -110,11 +112,26 @@ struct Eigen_entropy
 
 /// \cond SKIP_IN_MANUAL
 namespace internal {
-// x ln x with the thesis's convention that a vanishing term is dropped (§1.3): 0 ln 0 = 0.
-inline double x_log_x(double x) { return x > 0. ? x * std::log(x) : 0.; }
+// -Σ_l (x_l / t) ln(x_l / t) for x_l >= 0 with Σ x_l = t > 0, written as -(1/t) Σ x_l (ln x_l -
+// ln t): one division, and a term with x_l = t is exactly 0 (a flat ring, λ1 = λ2 and λ3 = 0,
+// gives E^dim = 0 exactly, which the smallest-k rule needs to see the tie). A vanishing x_l is
+// dropped (§1.3: 0 ln 0 = 0). `log_t` is ln t, shared by the callers.
+inline double entropy_of_parts(double x1, double x2, double x3, double total, double log_t)
+{
+  const auto term = [log_t](double x) { return x > 0. ? x * (std::log(x) - log_t) : 0.; };
+  return -(term(x1) + term(x2) + term(x3)) / total;
+}
 
-// (1.10)-(1.12) from eigenvalues already sorted decreasingly: the form the size selection's
-// inner loop calls, 15 times per point. Negative rounding is clamped to 0 here.
+// E^dim (1.11) and E^λ (1.12) from eigenvalues sorted decreasingly, λ1 > 0 and λ3 >= 0: the form
+// the size selection's inner loop calls, 15 times per point (6 logarithms, 2 divisions).
+// E^dim's parts are L, P, S of (1.10) times λ1: λ1 - λ2, λ2 - λ3, λ3.
+inline std::pair<double, double> entropies_of_sorted(double l1, double l2, double l3)
+{
+  const double log_l1 = std::log(l1), sum = l1 + l2 + l3;
+  return {entropy_of_parts(l1 - l2, l2 - l3, l3, l1, log_l1), entropy_of_parts(l1, l2, l3, sum, std::log(sum))};
+}
+
+// (1.10)-(1.12) from eigenvalues already sorted decreasingly. Negative rounding is clamped to 0.
 inline Eigen_entropy entropy_measures_of_sorted(double l1, double l2, double l3)
 {
   l1 = (std::max)(0., l1);
@@ -125,14 +142,10 @@ inline Eigen_entropy entropy_measures_of_sorted(double l1, double l2, double l3)
   if(!(l1 > 0.))
     return e;
   e.degenerate = false;
-  // Divisions, not products with a reciprocal: x * (1/x) may round to 1 - ulp, and a flat ring
-  // (λ1 = λ2, λ3 = 0) must give E^dim = 0 exactly for the smallest-k rule to see the tie.
   e.linearity = (l1 - l2) / l1;  // (1.10)
   e.planarity = (l2 - l3) / l1;  // (1.10)
   e.scattering = l3 / l1;        // (1.10)
-  e.e_dim = -(x_log_x(e.linearity) + x_log_x(e.planarity) + x_log_x(e.scattering)); // (1.11)
-  const double sum = l1 + l2 + l3;
-  e.e_lambda = -(x_log_x(l1 / sum) + x_log_x(l2 / sum) + x_log_x(l3 / sum)); // (1.12)
+  std::tie(e.e_dim, e.e_lambda) = entropies_of_sorted(l1, l2, l3); // (1.11), (1.12)
   return e;
 }
 } // namespace internal
@@ -332,15 +345,16 @@ Size_choice choose_neighborhood_size(std::size_t nb_neighbors, PointAt point_at,
     if(k < k_min || !(sums.weight > 0.))
       continue;
     const std::array<double, 3> l = symmetric_eigenvalues(sums.covariance()); // sorted
-    const Eigen_entropy e = entropy_measures_of_sorted(l[0], l[1], l[2]);
-    if(e.degenerate)
+    const double l1 = (std::max)(0., l[0]);
+    if(!(l1 > 0.)) // degenerate: no spread at this k
       continue;
-    if(!(e.e_dim >= choice.e_dim)) { // also true while choice.e_dim is NaN
-      choice.e_dim = e.e_dim;
+    const auto [e_dim, e_lambda] = entropies_of_sorted(l1, (std::max)(0., l[1]), (std::max)(0., l[2]));
+    if(!(e_dim >= choice.e_dim)) { // also true while choice.e_dim is NaN
+      choice.e_dim = e_dim;
       choice.k_dim = std::uint32_t(k);
     }
-    if(!(e.e_lambda >= choice.e_lambda)) {
-      choice.e_lambda = e.e_lambda;
+    if(!(e_lambda >= choice.e_lambda)) {
+      choice.e_lambda = e_lambda;
       choice.k_lambda = std::uint32_t(k);
     }
   }
@@ -392,16 +406,14 @@ select_shape_aware_neighborhood_sizes(const NeighborSearch& search,
   for(std::size_t s = 0; s < n; ++s)
     unit_normals[s] = internal::unit_normal(normals[order[s]], order[s]);
 
-  Shape_aware_neighborhood_sizes result;
-  result.k_dim.assign(n, 0);
-  result.k_lambda.assign(n, 0);
-  result.e_dim.assign(n, std::numeric_limits<double>::quiet_NaN());
-  result.e_lambda.assign(n, std::numeric_limits<double>::quiet_NaN());
+  // Choices are stored by position in spatial order, where the loop is, and scattered to input
+  // order afterwards in one pass: four scattered writes per point inside the loop cost 15 %.
+  std::vector<internal::Size_choice> choices(n);
   const bool complete = internal::for_each_neighborhood_in_spatial_order<ConcurrencyTag>(
     search, Neighborhood::k_nearest(params.k_max),
-    [&](std::size_t s, std::size_t i, const std::vector<Neighbor>& neighbors) {
+    [&](std::size_t s, std::size_t, const std::vector<Neighbor>& neighbors) {
       const auto& ni = unit_normals[s];
-      const internal::Size_choice choice = internal::choose_neighborhood_size(
+      choices[s] = internal::choose_neighborhood_size(
         neighbors.size(),
         [&](std::size_t j) { return internal::offset_in_spatial_order(search, s, neighbors[j].position); },
         [&](std::size_t j) {
@@ -409,14 +421,22 @@ select_shape_aware_neighborhood_sizes(const NeighborSearch& search,
           return internal::shape_aware_weight_of_dot(ni[0] * nj[0] + ni[1] * nj[1] + ni[2] * nj[2], params.a, params.b);
         },
         params.k_min, params.k_max);
-      result.k_dim[i] = choice.k_dim;
-      result.k_lambda[i] = choice.k_lambda;
-      result.e_dim[i] = choice.e_dim;
-      result.e_lambda[i] = choice.e_lambda;
     },
     params.callback);
   if(!complete)
     return Shape_aware_neighborhood_sizes();
+  Shape_aware_neighborhood_sizes result;
+  result.k_dim.resize(n);
+  result.k_lambda.resize(n);
+  result.e_dim.resize(n);
+  result.e_lambda.resize(n);
+  for(std::size_t s = 0; s < n; ++s) {
+    const std::size_t i = order[s];
+    result.k_dim[i] = choices[s].k_dim;
+    result.k_lambda[i] = choices[s].k_lambda;
+    result.e_dim[i] = choices[s].e_dim;
+    result.e_lambda[i] = choices[s].e_lambda;
+  }
   for(std::size_t i = 0; i < n; ++i)
     if(result.k_dim[i] == 0)
       result.failed_points.push_back(i);
