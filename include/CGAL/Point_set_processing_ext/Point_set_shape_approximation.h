@@ -1,0 +1,796 @@
+// Copyright (c) 2026 Point_set_processing_ext contributors.
+// SPDX-License-Identifier: LGPL-3.0-or-later
+
+#ifndef CGAL_POINT_SET_PROCESSING_EXT_POINT_SET_SHAPE_APPROXIMATION_H
+#define CGAL_POINT_SET_PROCESSING_EXT_POINT_SET_SHAPE_APPROXIMATION_H
+
+/// \file Point_set_shape_approximation.h
+/// Variational shape approximation on point sets (thesis ch. 5, §5.2): the segmentation of a
+/// point set into flat proxies by flooding the neighborhood graph, proxy update, re-seeding, and
+/// the split and merge steps of §5.2.4 driven by the threshold κ.
+
+#include <CGAL/Point_set_processing_ext/Kd_tree_search.h>
+#include <CGAL/Point_set_processing_ext/internal/named_parameters.h>
+#include <CGAL/Point_set_processing_ext/internal/validation.h>
+#include <CGAL/Point_set_processing_ext/internal/vector3.h>
+#include <CGAL/Point_set_processing_ext/neighborhoods.h>
+#include <CGAL/Point_set_processing_ext/shape_aware_neighborhoods.h>
+
+#include <CGAL/boost/graph/named_params_helper.h>
+
+#include <Eigen/Dense>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <functional>
+#include <limits>
+#include <numeric>
+#include <optional>
+#include <queue>
+#include <random>
+#include <tuple>
+#include <utility>
+#include <vector>
+
+namespace CGAL {
+namespace Point_set_processing_ext {
+
+/// \ingroup PkgPointSetProcessingExtVsa
+/// How a proxy whose region deviates more than κ is split (§5.2.4).
+enum class Vsa_split_rule
+{
+  /// Two-means of the region's normals, started from the proxy normal and the normal of the
+  /// worst-fitting point: the halves are the two normal clusters, wherever their points lie.
+  /// The default: a region that covers parts of two faces is cut between the faces.
+  normal_two_means,
+  /// The thesis's rule: the weighted principal direction of the region's positions, cut at the
+  /// weighted center. Halves cut across the most spread direction can still straddle the same
+  /// two faces, so on polyhedra the count of proxies may cycle instead of settling.
+  principal_direction
+};
+
+/// \ingroup PkgPointSetProcessingExtVsa
+/// What κ is compared with (§5.2.4).
+enum class Vsa_kappa_measure
+{
+  /// L^{2,1}(R_i, P_i) / Σ_{p_j ∈ R_i} ω_j: the mean squared normal deviation of the region,
+  /// about θ² for a spread of θ radians. The default: it does not grow with the sampling
+  /// density or the region's size, so one κ means the same on every model.
+  mean,
+  /// L^{2,1}(R_i, P_i) itself (5.3), as the thesis writes it: a sum over the region's points.
+  sum
+};
+
+/// \ingroup PkgPointSetProcessingExtVsa
+/// The point weights ω_j of (5.3)-(5.5).
+enum class Vsa_weighting
+{
+  uniform, ///< ω_j = 1, as in the thesis's experiments
+  /// ω_j = the mean squared distance from p_j to its neighbors: an area estimate of the point
+  /// (the thesis's ω_j = ||p_i - p_j||², averaged over p_j's neighbors). A point without
+  /// neighbors gets the mean weight of the others.
+  area
+};
+
+/// \ingroup PkgPointSetProcessingExtVsa
+/// Why a run stopped.
+enum class Vsa_stop
+{
+  converged,      ///< a flood reproduced the previous partition and no split or merge happened
+  max_iterations, ///< the iteration limit was reached first
+  cancelled       ///< the callback returned false
+};
+
+/// \ingroup PkgPointSetProcessingExtVsa
+/// A proxy P_i = (C_i, N_i) with its region's statistics.
+struct Vsa_proxy
+{
+  std::size_t seed = 0;          ///< C_i: the index of its seed point
+  std::array<double, 3> normal{}; ///< N_i, unit unless `unit_proxy_normals` is false
+  double energy = 0.;            ///< L^{2,1}(R_i, P_i) of (5.3)
+  double weight = 0.;            ///< Σ ω_j over the region
+  std::size_t size = 0;          ///< number of points of the region
+};
+
+/// \ingroup PkgPointSetProcessingExtVsa
+/// Variational shape approximation of a point set with normals (thesis §5.2.2-§5.2.4), step by
+/// step, in the manner of CGAL's `Variational_shape_approximation` for meshes.
+///
+/// The neighborhood graph is the symmetric closure of a `Neighborhoods` (p and q are neighbors if
+/// either lists the other): k-nearest lists are not symmetric, and the flood must be able to
+/// cross a region's boundary in both directions. Each connected component of the graph is
+/// segmented on its own: seeding adds a seed to every component that has none (documented in
+/// `initialize_random_seeds()`), so an isolated point becomes a proxy of its own.
+///
+/// The loop of `run()`: flood, proxy update, then, until the partition is stable, split and merge
+/// (if κ is finite), re-seed, flood, update.
+class Point_set_shape_approximation
+{
+public:
+  /// The settings of the split and merge steps and of the proxy update.
+  struct Options
+  {
+    /// κ of §5.2.4 (>= 0); infinity (the default) disables split and merge, and the number of
+    /// proxies stays the number of seeds.
+    double kappa = std::numeric_limits<double>::infinity();
+    Vsa_kappa_measure kappa_measure = Vsa_kappa_measure::mean; ///< what κ is compared with
+    Vsa_split_rule split_rule = Vsa_split_rule::normal_two_means; ///< how regions are split
+    /// true: N_i = Σ ω_j n_j / ||Σ ω_j n_j||, the minimizer of (5.3) over unit vectors; false:
+    /// (5.5) as printed, Σ ω_j n_j / Σ ω_j, the minimizer over all vectors (Theorem 14).
+    bool unit_proxy_normals = true;
+  };
+
+  /// Sets up the approximation of `points` with `normals` (any non-zero length; they are used as
+  /// given, so pass unit normals for (5.3) to mean what it says) over the graph of
+  /// `neighborhoods` (built on the same points, in the same order). `weights` are the ω_j (one
+  /// per point, finite, >= 0; empty means all 1). No proxy exists until a seeding call.
+  ///
+  /// Throws `std::invalid_argument` if the sizes differ, there are no points, a normal is zero
+  /// or not finite, a coordinate is not finite, a weight is negative or not finite, or κ is
+  /// negative or NaN.
+  template <typename Point_3, typename Vector_3>
+  Point_set_shape_approximation(const std::vector<Point_3>& points, const std::vector<Vector_3>& normals,
+                                const Neighborhoods& neighborhoods, std::vector<double> weights = {},
+                                const Options& options = Options())
+    : m_options(options)
+  {
+    const std::size_t n = points.size();
+    internal::require(n > 0, "points", "non-empty", "an empty range");
+    internal::require(normals.size() == n, "normals", "one per point", normals.size());
+    internal::require(neighborhoods.size() == n, "neighborhoods", "built on the same points", neighborhoods.size());
+    internal::require(options.kappa >= 0., "kappa", ">= 0", options.kappa);
+    if(weights.empty())
+      weights.assign(n, 1.);
+    internal::require(weights.size() == n, "weights", "one per point or none", weights.size());
+    m_points.resize(n);
+    m_normals.resize(n);
+    for(std::size_t i = 0; i < n; ++i) {
+      internal::require_finite_point(points[i], i);
+      m_points[i] = internal::to_vec3(points[i]);
+      m_normals[i] = internal::to_vec3(normals[i]);
+      const double length2 = internal::dot3(m_normals[i], m_normals[i]);
+      if(!(length2 > 0.) || !std::isfinite(length2))
+        internal::throw_invalid_parameter("normals", "non-zero and finite at every index", i);
+      internal::require(weights[i] >= 0. && std::isfinite(weights[i]), "weights", "finite and >= 0", weights[i]);
+    }
+    m_weights = std::move(weights);
+    build_graph(neighborhoods);
+    m_labels.assign(n, unassigned);
+  }
+
+  /// Number of points.
+  std::size_t size() const { return m_points.size(); }
+  /// Number of connected components of the neighborhood graph.
+  std::size_t number_of_components() const { return m_nb_components; }
+
+  /// Chooses min(m, n) distinct seed points uniformly at random (a `std::mt19937_64` seeded with
+  /// `seed`, so the choice is the same on every platform), then adds one random seed in every
+  /// connected component that got none. The proxies start with their seeds' normals, as in
+  /// §5.2.1. Throws `std::invalid_argument` if `m == 0`.
+  void initialize_random_seeds(std::size_t m, std::uint64_t seed)
+  {
+    internal::require(m >= 1, "initial_proxies", ">= 1", m);
+    std::mt19937_64 random(seed);
+    const std::size_t n = size();
+    std::vector<std::uint32_t> pool(n);
+    std::iota(pool.begin(), pool.end(), 0u);
+    const std::size_t count = (std::min)(m, n);
+    std::vector<std::size_t> seeds;
+    for(std::size_t s = 0; s < count; ++s) { // partial Fisher-Yates shuffle
+      const std::size_t pick = s + std::size_t(random() % (n - s));
+      std::swap(pool[s], pool[pick]);
+      seeds.push_back(pool[s]);
+    }
+    cover_components(seeds, &random);
+    set_seeds(seeds);
+  }
+
+  /// Uses the given seed points (distinct indices), adding the smallest index of every
+  /// component without one. Throws `std::invalid_argument` if `seeds` is empty, holds an
+  /// index out of range, or a repeated index.
+  void initialize_seeds(std::vector<std::size_t> seeds)
+  {
+    internal::require(!seeds.empty(), "seeds", "non-empty", "none");
+    std::vector<char> taken(size(), 0);
+    for(std::size_t s : seeds) {
+      internal::require(s < size(), "seeds", "indices of points", s);
+      internal::require(!taken[s], "seeds", "distinct", s);
+      taken[s] = 1;
+    }
+    cover_components(seeds, nullptr);
+    set_seeds(seeds);
+  }
+
+  /// The flood of §5.2.2: every seed takes its point, then points are taken in increasing order
+  /// of ||n_j - N_i||² through a priority queue over the graph, each by the proxy that pushed
+  /// it. Ties are broken by point index, then proxy index, so the result is deterministic.
+  /// Proxies become neighbors when one reaches a point the other holds (end of §5.2.4).
+  void flood()
+  {
+    require_proxies();
+    using Entry = std::tuple<double, std::uint32_t, std::uint32_t>; // error, point, proxy
+    std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> queue;
+    std::fill(m_labels.begin(), m_labels.end(), unassigned);
+    m_adjacent.clear();
+    const auto push_neighbors = [&](std::uint32_t p, std::uint32_t proxy) {
+      for(std::size_t e = m_graph_offsets[p]; e < m_graph_offsets[p + 1]; ++e) {
+        const std::uint32_t q = m_graph[e];
+        if(m_labels[q] == proxy)
+          continue;
+        if(m_labels[q] != unassigned) // held by another proxy: popping it would be a conflict
+          note_adjacent(proxy, m_labels[q]);
+        else
+          queue.emplace(squared_deviation(q, m_proxies[proxy].normal), q, proxy);
+      }
+    };
+    for(std::uint32_t i = 0; i < m_proxies.size(); ++i)
+      m_labels[m_proxies[i].seed] = i;
+    for(std::uint32_t i = 0; i < m_proxies.size(); ++i)
+      push_neighbors(std::uint32_t(m_proxies[i].seed), i);
+    while(!queue.empty()) {
+      const auto [error, p, proxy] = queue.top();
+      queue.pop();
+      if(m_labels[p] != unassigned) {
+        if(m_labels[p] != proxy)
+          note_adjacent(proxy, m_labels[p]);
+        continue;
+      }
+      m_labels[p] = proxy;
+      push_neighbors(p, proxy);
+    }
+    std::sort(m_adjacent.begin(), m_adjacent.end());
+    m_adjacent.erase(std::unique(m_adjacent.begin(), m_adjacent.end()), m_adjacent.end());
+  }
+
+  /// The proxy update (5.5) for the current partition, then each region's energy (5.3). A
+  /// region whose normals sum to zero keeps its normal (no direction is better than another).
+  void update_proxies()
+  {
+    require_proxies();
+    std::vector<Region_sums> sums(m_proxies.size());
+    for(std::size_t j = 0; j < size(); ++j)
+      sums[m_labels[j]].add(m_normals[j], m_weights[j]);
+    for(std::size_t i = 0; i < m_proxies.size(); ++i) {
+      Vsa_proxy& proxy = m_proxies[i];
+      if(const auto fitted = fitted_normal(sums[i]))
+        proxy.normal = *fitted;
+      proxy.weight = sums[i].weight;
+      proxy.size = sums[i].count;
+      proxy.energy = 0.;
+    }
+    for(std::size_t j = 0; j < size(); ++j) {
+      Vsa_proxy& proxy = m_proxies[m_labels[j]];
+      proxy.energy += m_weights[j] * squared_deviation(j, proxy.normal); // (5.3)
+    }
+  }
+
+  /// The seeding step of §5.2.2: each proxy's seed becomes the point of its region whose normal
+  /// deviates least from N_i (the smallest index among equals).
+  void reseed()
+  {
+    require_proxies();
+    std::vector<double> best(m_proxies.size(), std::numeric_limits<double>::infinity());
+    for(std::size_t j = 0; j < size(); ++j) {
+      const std::uint32_t i = m_labels[j];
+      const double d = squared_deviation(j, m_proxies[i].normal);
+      if(d < best[i]) {
+        best[i] = d;
+        m_proxies[i].seed = j;
+      }
+    }
+  }
+
+  /// Split and merge of §5.2.4 on the current partition (call after `flood()` and
+  /// `update_proxies()`): every region with more than one point whose measure exceeds κ is cut
+  /// in two by the split rule; then pairs of neighboring, unsplit proxies whose union's measure
+  /// is below κ are merged, the smallest union measure first, each proxy at most once. The union
+  /// gets its own fitted normal (the minimizer of its energy), not the mean of the two normals
+  /// the thesis writes, so a merge never costs more energy than needed. Proxies are then
+  /// renumbered, updated and re-seeded. Returns whether anything changed. With κ infinite,
+  /// nothing does.
+  bool split_and_merge()
+  {
+    require_proxies();
+    if(!std::isfinite(m_options.kappa))
+      return false;
+    const std::size_t m = m_proxies.size();
+    std::vector<std::vector<std::uint32_t>> members(m);
+    for(std::uint32_t j = 0; j < size(); ++j)
+      members[m_labels[j]].push_back(j);
+
+    // Split: the second half gets a new label.
+    std::vector<char> split(m, 0);
+    std::uint32_t next_label = std::uint32_t(m);
+    std::vector<std::uint32_t> parent; // of the labels from m on
+    for(std::size_t i = 0; i < m; ++i) {
+      if(members[i].size() < 2 || !(measure(m_proxies[i].energy, m_proxies[i].weight) > m_options.kappa))
+        continue;
+      const std::vector<char> second = m_options.split_rule == Vsa_split_rule::normal_two_means
+                                         ? split_by_normals(members[i])
+                                         : split_by_principal_direction(members[i]);
+      const std::size_t nb_second = std::size_t(std::count(second.begin(), second.end(), char(1)));
+      if(nb_second == 0 || nb_second == second.size())
+        continue;
+      for(std::size_t k = 0; k < members[i].size(); ++k)
+        if(second[k])
+          m_labels[members[i][k]] = next_label;
+      ++next_label;
+      parent.push_back(std::uint32_t(i));
+      split[i] = 1;
+    }
+
+    // Merge: candidates among the flood's neighbors, both unsplit.
+    std::vector<Region_sums> sums(m);
+    for(std::size_t i = 0; i < m; ++i)
+      for(std::uint32_t j : members[i])
+        sums[i].add(m_normals[j], m_weights[j]);
+    std::vector<std::tuple<double, std::uint32_t, std::uint32_t>> candidates;
+    for(const auto& [a, b] : m_adjacent) {
+      if(split[a] || split[b])
+        continue;
+      Region_sums both = sums[a];
+      both.merge(sums[b]);
+      const auto normal = fitted_normal(both);
+      if(!normal)
+        continue;
+      double energy = 0.;
+      for(std::uint32_t r : {a, b})
+        for(std::uint32_t j : members[r])
+          energy += m_weights[j] * squared_deviation(j, *normal);
+      const double union_measure = measure(energy, both.weight);
+      if(union_measure < m_options.kappa)
+        candidates.emplace_back(union_measure, a, b);
+    }
+    std::sort(candidates.begin(), candidates.end());
+    std::vector<char> merged(m, 0);
+    std::vector<std::uint32_t> merged_into(m);
+    std::iota(merged_into.begin(), merged_into.end(), 0u);
+    bool any_merge = false;
+    for(const auto& [union_measure, a, b] : candidates) {
+      if(merged[a] || merged[b])
+        continue;
+      merged[a] = merged[b] = 1;
+      merged_into[b] = a;
+      any_merge = true;
+    }
+    const bool any_split = next_label > m;
+    if(!any_split && !any_merge)
+      return false;
+
+    // Renumber the labels densely, in order of first use by the old proxies, and rebuild.
+    std::vector<std::uint32_t> renumber(next_label, unassigned);
+    std::uint32_t count = 0;
+    for(std::uint32_t label = 0; label < next_label; ++label) {
+      const std::uint32_t target = label < m ? merged_into[label] : label;
+      if(renumber[target] == unassigned)
+        renumber[target] = count++;
+      renumber[label] = renumber[target];
+    }
+    for(std::uint32_t& label : m_labels)
+      label = renumber[label];
+    std::vector<Vsa_proxy> proxies(count);
+    for(std::uint32_t label = 0; label < next_label; ++label) // replaced by the update, unless degenerate
+      proxies[renumber[label]].normal = m_proxies[label < m ? label : parent[label - m]].normal;
+    m_proxies = std::move(proxies);
+    update_proxies();
+    reseed();
+    return true;
+  }
+
+  /// The whole procedure: flood and update, then rounds of split and merge, re-seeding, flood
+  /// and update until a flood reproduces the previous partition with no split or merge in
+  /// between (`Vsa_stop::converged`), or `max_floods` floods were done. `callback(fraction)`
+  /// is called before each round; returning false stops with `Vsa_stop::cancelled`, the last
+  /// partition kept. Needs seeds (a seeding call first). Throws `std::invalid_argument` if
+  /// `max_floods == 0`.
+  Vsa_stop run(std::size_t max_floods, const std::function<bool(double)>& callback = {})
+  {
+    internal::require(max_floods >= 1, "number_of_iterations", ">= 1", max_floods);
+    require_proxies();
+    flood();
+    update_proxies();
+    m_floods = 1;
+    std::vector<std::uint32_t> previous;
+    bool topology_changed = true;
+    while(true) {
+      if(!topology_changed && previous == m_labels)
+        return Vsa_stop::converged;
+      if(m_floods == max_floods)
+        return Vsa_stop::max_iterations;
+      if(callback && !callback(double(m_floods) / double(max_floods)))
+        return Vsa_stop::cancelled;
+      previous = m_labels;
+      topology_changed = split_and_merge();
+      reseed();
+      flood();
+      update_proxies();
+      ++m_floods;
+    }
+  }
+
+  /// The proxy index of every point (after a flood).
+  const std::vector<std::uint32_t>& labels() const { return m_labels; }
+  /// The proxies.
+  const std::vector<Vsa_proxy>& proxies() const { return m_proxies; }
+  /// Pairs (i, j), i < j, of proxies found neighbors by the last flood, sorted.
+  const std::vector<std::pair<std::uint32_t, std::uint32_t>>& adjacency() const { return m_adjacent; }
+  /// Floods done by the last `run()`.
+  std::size_t floods() const { return m_floods; }
+  /// The total energy (5.4): the sum of the regions' energies.
+  double energy() const
+  {
+    double e = 0.;
+    for(const Vsa_proxy& proxy : m_proxies)
+      e += proxy.energy;
+    return e;
+  }
+  /// The energy (5.4) of the current partition with the given proxy normals (one per proxy):
+  /// what `update_proxies()` minimizes (Theorem 14).
+  double energy_with_normals(const std::vector<std::array<double, 3>>& normals) const
+  {
+    internal::require(normals.size() == m_proxies.size(), "normals", "one per proxy", normals.size());
+    double e = 0.;
+    for(std::size_t j = 0; j < size(); ++j)
+      e += m_weights[j] * squared_deviation(j, normals[m_labels[j]]);
+    return e;
+  }
+  /// κ's measure of a region with this energy and weight (see `Vsa_kappa_measure`).
+  double measure(double energy, double weight) const
+  {
+    if(m_options.kappa_measure == Vsa_kappa_measure::sum)
+      return energy;
+    return weight > 0. ? energy / weight : 0.;
+  }
+
+  /// \cond SKIP_IN_MANUAL
+private:
+  static constexpr std::uint32_t unassigned = std::numeric_limits<std::uint32_t>::max();
+
+  struct Region_sums
+  {
+    std::array<double, 3> weighted_normal{}; // Σ ω n
+    double weight = 0.;                      // Σ ω
+    std::size_t count = 0;
+    void add(const std::array<double, 3>& n, double w)
+    {
+      for(int c = 0; c < 3; ++c)
+        weighted_normal[c] += w * n[c];
+      weight += w;
+      ++count;
+    }
+    void merge(const Region_sums& other)
+    {
+      for(int c = 0; c < 3; ++c)
+        weighted_normal[c] += other.weighted_normal[c];
+      weight += other.weight;
+      count += other.count;
+    }
+  };
+
+  // (5.5), normalized to unit length or divided by Σ ω; empty when it is undefined.
+  std::optional<std::array<double, 3>> fitted_normal(const Region_sums& s) const
+  {
+    const auto& v = s.weighted_normal;
+    const double length = std::sqrt(internal::dot3(v, v));
+    if(!(length > 0.) || !(s.weight > 0.))
+      return std::nullopt;
+    const double scale = m_options.unit_proxy_normals ? 1. / length : 1. / s.weight;
+    return std::array<double, 3>{v[0] * scale, v[1] * scale, v[2] * scale};
+  }
+
+  double squared_deviation(std::size_t j, const std::array<double, 3>& normal) const
+  {
+    const auto& n = m_normals[j];
+    const double d0 = n[0] - normal[0], d1 = n[1] - normal[1], d2 = n[2] - normal[2];
+    return d0 * d0 + d1 * d1 + d2 * d2; // ||n_j - N_i||²
+  }
+
+  void note_adjacent(std::uint32_t a, std::uint32_t b)
+  {
+    m_adjacent.emplace_back((std::min)(a, b), (std::max)(a, b));
+  }
+
+  void require_proxies() const
+  {
+    internal::require(!m_proxies.empty(), "seeds", "set by a seeding call first", "none");
+  }
+
+  // Symmetric closure of the lists, as offsets + targets, and its connected components.
+  void build_graph(const Neighborhoods& neighborhoods)
+  {
+    const std::size_t n = size();
+    std::vector<std::pair<std::uint32_t, std::uint32_t>> edges;
+    edges.reserve(2 * neighborhoods.total_size());
+    for(std::uint32_t i = 0; i < n; ++i) {
+      const auto nbrs = neighborhoods.neighbors(i);
+      for(std::size_t j = 0; j < nbrs.size(); ++j) {
+        const std::uint32_t q = nbrs.index(j);
+        if(q == i)
+          continue;
+        edges.emplace_back(i, q);
+        edges.emplace_back(q, i);
+      }
+    }
+    std::sort(edges.begin(), edges.end());
+    edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
+    m_graph_offsets.assign(n + 1, 0);
+    for(const auto& e : edges)
+      ++m_graph_offsets[e.first + 1];
+    for(std::size_t i = 0; i < n; ++i)
+      m_graph_offsets[i + 1] += m_graph_offsets[i];
+    m_graph.resize(edges.size());
+    for(std::size_t e = 0; e < edges.size(); ++e)
+      m_graph[e] = edges[e].second; // edges are sorted by source: targets land in place
+    m_component.assign(n, unassigned);
+    m_nb_components = 0;
+    std::vector<std::uint32_t> stack;
+    for(std::uint32_t start = 0; start < n; ++start) {
+      if(m_component[start] != unassigned)
+        continue;
+      const std::uint32_t c = std::uint32_t(m_nb_components++);
+      m_component[start] = c;
+      stack.push_back(start);
+      while(!stack.empty()) {
+        const std::uint32_t p = stack.back();
+        stack.pop_back();
+        for(std::size_t e = m_graph_offsets[p]; e < m_graph_offsets[p + 1]; ++e)
+          if(m_component[m_graph[e]] == unassigned) {
+            m_component[m_graph[e]] = c;
+            stack.push_back(m_graph[e]);
+          }
+      }
+    }
+  }
+
+  // Adds a seed to every component without one: a random member (with `random`) or the first.
+  void cover_components(std::vector<std::size_t>& seeds, std::mt19937_64* random) const
+  {
+    std::vector<char> covered(m_nb_components, 0);
+    for(std::size_t s : seeds)
+      covered[m_component[s]] = 1;
+    std::vector<std::vector<std::uint32_t>> uncovered(m_nb_components);
+    for(std::uint32_t p = 0; p < size(); ++p)
+      if(!covered[m_component[p]])
+        uncovered[m_component[p]].push_back(p);
+    for(const auto& members : uncovered)
+      if(!members.empty())
+        seeds.push_back(random ? members[std::size_t((*random)() % members.size())] : members.front());
+  }
+
+  void set_seeds(const std::vector<std::size_t>& seeds)
+  {
+    m_proxies.assign(seeds.size(), Vsa_proxy());
+    for(std::size_t i = 0; i < seeds.size(); ++i) {
+      m_proxies[i].seed = seeds[i];
+      m_proxies[i].normal = m_normals[seeds[i]]; // N_i = n(C_i), §5.2.1
+    }
+    std::fill(m_labels.begin(), m_labels.end(), unassigned);
+    m_adjacent.clear();
+  }
+
+  // Normal two-means of a region: 1 marks the second cluster. Started one standard deviation on
+  // either side of the mean normal along the normals' principal axis: the worst-fitting normal
+  // as a start (tried first) is often a lone corner point, and the split then cuts off that
+  // point alone, which the next merge undoes, round after round.
+  std::vector<char> split_by_normals(const std::vector<std::uint32_t>& members) const
+  {
+    Region_sums all;
+    for(std::uint32_t j : members)
+      all.add(m_normals[j], m_weights[j]);
+    std::vector<char> side(members.size(), 0);
+    if(!(all.weight > 0.))
+      return side;
+    const Eigen::Vector3d mean =
+      Eigen::Vector3d(all.weighted_normal[0], all.weighted_normal[1], all.weighted_normal[2]) / all.weight;
+    Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
+    for(std::uint32_t j : members) {
+      const Eigen::Vector3d d = Eigen::Vector3d(m_normals[j][0], m_normals[j][1], m_normals[j][2]) - mean;
+      covariance += m_weights[j] * d * d.transpose();
+    }
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(covariance / all.weight);
+    const Eigen::Vector3d offset = std::sqrt((std::max)(0., solver.eigenvalues()(2))) * solver.eigenvectors().col(2);
+    std::array<std::array<double, 3>, 2> centers;
+    for(int c = 0; c < 2; ++c) {
+      const Eigen::Vector3d v = c == 0 ? Eigen::Vector3d(mean + offset) : Eigen::Vector3d(mean - offset);
+      centers[std::size_t(c)] = {v.x(), v.y(), v.z()};
+    }
+    constexpr int max_rounds = 32; // Lloyd on normals: settles in a few rounds in practice
+    for(int round = 0; round < max_rounds; ++round) {
+      bool changed = false;
+      std::array<Region_sums, 2> sums;
+      for(std::size_t k = 0; k < members.size(); ++k) {
+        const char s =
+          squared_deviation(members[k], centers[1]) < squared_deviation(members[k], centers[0]) ? 1 : 0;
+        changed = changed || s != side[k];
+        side[k] = s;
+        sums[std::size_t(s)].add(m_normals[members[k]], m_weights[members[k]]);
+      }
+      if(round > 0 && !changed)
+        break;
+      for(int c = 0; c < 2; ++c)
+        if(const auto fitted = fitted_normal(sums[std::size_t(c)]))
+          centers[std::size_t(c)] = *fitted;
+    }
+    return side;
+  }
+
+  // The thesis's split: weighted principal direction of the positions, cut at the weighted center.
+  std::vector<char> split_by_principal_direction(const std::vector<std::uint32_t>& members) const
+  {
+    Eigen::Vector3d center = Eigen::Vector3d::Zero();
+    double total = 0.;
+    for(std::uint32_t j : members) {
+      const double w = m_weights[j] > 0. ? m_weights[j] : 0.;
+      center += w * Eigen::Vector3d(m_points[j][0], m_points[j][1], m_points[j][2]);
+      total += w;
+    }
+    std::vector<char> side(members.size(), 0);
+    if(!(total > 0.))
+      return side;
+    center /= total;
+    Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
+    for(std::uint32_t j : members) {
+      const Eigen::Vector3d d = Eigen::Vector3d(m_points[j][0], m_points[j][1], m_points[j][2]) - center;
+      covariance += m_weights[j] * d * d.transpose();
+    }
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(covariance);
+    const Eigen::Vector3d direction = solver.eigenvectors().col(2); // the most spread direction
+    for(std::size_t k = 0; k < members.size(); ++k) {
+      const auto& p = m_points[members[k]];
+      side[k] = (Eigen::Vector3d(p[0], p[1], p[2]) - center).dot(direction) > 0. ? 1 : 0;
+    }
+    return side;
+  }
+
+  Options m_options;
+  std::vector<std::array<double, 3>> m_points, m_normals;
+  std::vector<double> m_weights;
+  std::vector<std::size_t> m_graph_offsets;
+  std::vector<std::uint32_t> m_graph, m_component;
+  std::size_t m_nb_components = 0;
+  std::vector<std::uint32_t> m_labels;
+  std::vector<Vsa_proxy> m_proxies;
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> m_adjacent;
+  std::size_t m_floods = 0;
+  /// \endcond
+};
+
+/// \cond SKIP_IN_MANUAL
+namespace internal {
+namespace defaults {
+/// κ on the mean measure: 0.1 keeps the faces of all five regular polyhedra apart (the closest
+/// pair, the icosahedron's, has a union measure of 0.13) while tolerating the blended normals
+/// along sampled edges (up to 0.08 on the tetrahedron's faces). See the manual.
+constexpr double vsa_kappa = 0.1;
+constexpr std::size_t vsa_initial_proxies = 1;
+constexpr std::size_t vsa_max_floods = 100;
+constexpr std::size_t vsa_k = 10;
+} // namespace defaults
+} // namespace internal
+/// \endcond
+
+/// \ingroup PkgPointSetProcessingExtVsa
+/// The result of `vsa_segment_point_set()`.
+struct Vsa_segmentation
+{
+  std::vector<std::uint32_t> labels; ///< proxy index per point, in the input's order
+  std::vector<Vsa_proxy> proxies;    ///< the proxies; `seed` indexes the input
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> adjacency; ///< neighboring proxies (i < j)
+  double energy = 0.;                ///< (5.4)
+  std::size_t floods = 0;            ///< floods done (iterations)
+  Vsa_stop stop = Vsa_stop::converged; ///< why the loop ended
+  std::size_t components = 0;        ///< connected components of the neighborhood graph
+};
+
+/// \ingroup PkgPointSetProcessingExtVsa
+/// Segments a point set with normals into flat proxies: variational shape approximation on
+/// point sets with split and merge (thesis §5.2.2-§5.2.4), seeded at random.
+///
+/// \tparam ConcurrencyTag `CGAL::Sequential_tag` or `CGAL::Parallel_tag` (the neighborhood
+///         queries; the flood itself is sequential)
+/// \param points the input, read only
+/// \param np `point_map`; `normal_map` (required; normals are normalized); `neighborhood` (the
+///        graph, default `Neighborhood::k_nearest(10)`, symmetrized); `vsa_kappa` (κ, 0.1;
+///        infinity disables split and merge); `vsa_kappa_measure` (`Vsa_kappa_measure::mean`);
+///        `vsa_split_rule` (`Vsa_split_rule::normal_two_means`); `vsa_weighting`
+///        (`Vsa_weighting::uniform`); `initial_proxies` (m, 1); `random_seed` (0);
+///        `number_of_iterations` (the most floods, 100); `proxy_map` (optional output, per item,
+///        an integer property map receiving the proxy index); `callback` (see
+///        `Point_set_shape_approximation::run()`).
+/// \returns the partition, proxies, adjacency, energy and stopping reason.
+/// \throws std::invalid_argument (nothing written) for an empty range, a missing normal map,
+///         zero or non-finite normals, non-finite coordinates, κ negative or NaN, m = 0, or
+///         `number_of_iterations` = 0.
+///
+/// Complexity: per flood O(E log E) for the E edges of the graph.
+template <typename ConcurrencyTag, typename PointRange,
+          typename NamedParameters = parameters::Default_named_parameters>
+Vsa_segmentation vsa_segment_point_set(const PointRange& points, const NamedParameters& np = parameters::default_values())
+{
+  using NP_helper = CGAL::Point_set_processing_3_np_helper<PointRange, NamedParameters>;
+  using Kernel = typename NP_helper::Geom_traits;
+  using Point_3 = typename Kernel::Point_3;
+  using Vector_3 = typename Kernel::Vector_3;
+  namespace defaults = internal::defaults;
+  static_assert(NP_helper::has_normal_map(), "vsa_segment_point_set requires a normal_map");
+  internal::require(internal::has_normals(points, np), "normal_map", "present", "none");
+
+  Point_set_shape_approximation::Options options;
+  options.kappa = double(internal::parameter_or(np, internal_np::vsa_kappa, defaults::vsa_kappa));
+  internal::require(options.kappa >= 0., "vsa_kappa", ">= 0", options.kappa);
+  options.kappa_measure = internal::parameter_or(np, internal_np::vsa_kappa_measure, Vsa_kappa_measure::mean);
+  options.split_rule = internal::parameter_or(np, internal_np::vsa_split_rule, Vsa_split_rule::normal_two_means);
+  const Vsa_weighting weighting = internal::parameter_or(np, internal_np::vsa_weighting, Vsa_weighting::uniform);
+  const std::size_t m = std::size_t(internal::parameter_or(np, internal_np::initial_proxies, defaults::vsa_initial_proxies));
+  internal::require(m >= 1, "initial_proxies", ">= 1", m);
+  const std::uint64_t seed = std::uint64_t(internal::parameter_or(np, CGAL::internal_np::random_seed, 0u));
+  const long max_floods =
+    long(internal::parameter_or(np, CGAL::internal_np::number_of_iterations, long(defaults::vsa_max_floods)));
+  internal::require(max_floods >= 1, "number_of_iterations", ">= 1", max_floods);
+  const Neighborhood definition =
+    internal::parameter_or(np, internal_np::neighborhood, Neighborhood::k_nearest(defaults::vsa_k));
+  const std::function<bool(double)> callback =
+    internal::parameter_or(np, CGAL::internal_np::callback, std::function<bool(double)>());
+
+  const auto point_map = NP_helper::get_const_point_map(points, np);
+  const auto normal_map = NP_helper::get_normal_map(points, np);
+  std::vector<Point_3> positions;
+  std::vector<Vector_3> normals;
+  for(const auto& item : points) {
+    positions.push_back(get(point_map, item));
+    const std::array<double, 3> unit = internal::unit_normal(get(normal_map, item), normals.size());
+    normals.emplace_back(unit[0], unit[1], unit[2]);
+  }
+  internal::require(!positions.empty(), "points", "non-empty", "an empty range");
+  for(std::size_t i = 0; i < positions.size(); ++i)
+    internal::require_finite_point(positions[i], i);
+
+  const Kd_tree_search<Kernel> search(positions, internal::defaults::bucket_size, ConcurrencyTag());
+  const Neighborhoods neighborhoods = compute_neighborhoods<ConcurrencyTag>(search, definition);
+  std::vector<double> weights;
+  if(weighting == Vsa_weighting::area) {
+    weights.assign(positions.size(), 0.);
+    double total = 0.;
+    std::size_t with_neighbors = 0;
+    for(std::size_t i = 0; i < positions.size(); ++i) {
+      const auto nbrs = neighborhoods.neighbors(i);
+      if(nbrs.size() == 0)
+        continue;
+      double sum = 0.;
+      for(std::size_t j = 0; j < nbrs.size(); ++j)
+        sum += nbrs.squared_distance(j);
+      weights[i] = sum / double(nbrs.size());
+      total += weights[i];
+      ++with_neighbors;
+    }
+    const double fallback = with_neighbors > 0 ? total / double(with_neighbors) : 1.;
+    for(std::size_t i = 0; i < positions.size(); ++i)
+      if(neighborhoods.neighbors(i).size() == 0 || !(weights[i] > 0.))
+        weights[i] = fallback > 0. ? fallback : 1.;
+  }
+
+  Point_set_shape_approximation approximation(positions, normals, neighborhoods, weights, options);
+  approximation.initialize_random_seeds(m, seed);
+  Vsa_segmentation result;
+  result.stop = approximation.run(std::size_t(max_floods), callback);
+  result.labels = approximation.labels();
+  result.proxies = approximation.proxies();
+  result.adjacency = approximation.adjacency();
+  result.energy = approximation.energy();
+  result.floods = approximation.floods();
+  result.components = approximation.number_of_components();
+  if constexpr(!CGAL::parameters::is_default_parameter<NamedParameters, internal_np::proxy_map_t>::value) {
+    const auto proxy_map = CGAL::parameters::get_parameter(np, internal_np::proxy_map);
+    std::size_t i = 0;
+    for(const auto& item : points)
+      put(proxy_map, item, result.labels[i++]);
+  }
+  return result;
+}
+
+} // namespace Point_set_processing_ext
+} // namespace CGAL
+
+#endif // CGAL_POINT_SET_PROCESSING_EXT_POINT_SET_SHAPE_APPROXIMATION_H

@@ -1,0 +1,289 @@
+// Variational shape approximation on point sets (thesis §5.2): Theorem 14, the counterexample
+// of Fig. 5.1, the regular polyhedra, split and merge, components and the input contract.
+#include <CGAL/Point_set_processing_ext/Point_set_shape_approximation.h>
+#include <CGAL/Point_set_processing_ext/synthetic_point_sets.h>
+
+#include <CGAL/Point_set_3.h>
+
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <random>
+#include <set>
+
+namespace psx = CGAL::Point_set_processing_ext;
+using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
+using Point = Kernel::Point_3;
+using Vector = Kernel::Vector_3;
+using Point_set = CGAL::Point_set_3<Point>;
+using Catch::Matchers::Contains;
+
+namespace {
+psx::Neighborhoods graph_of(const std::vector<Point>& points, const psx::Neighborhood& definition)
+{
+  const psx::Kd_tree_search<Kernel> search(points);
+  return psx::compute_neighborhoods<CGAL::Sequential_tag>(search, definition);
+}
+
+// The set-up of Fig. 5.1 on the x axis (spacing 1, the path graph from radius 1.5): n points with
+// normal (-1, 1), n with (0, 1), one with (-1, 0), and one with the N solving
+// N = (n (0, 1) + (-1, 0) + N) / (n + 2), that is N = (-1, n) / (n + 1). Normals not unit and
+// proxies updated by (5.5) as printed, as in the thesis.
+struct Figure_5_1
+{
+  std::vector<Point> points;
+  std::vector<Vector> normals;
+  explicit Figure_5_1(int n)
+  {
+    for(int i = 0; i < 2 * n + 2; ++i)
+      points.emplace_back(i, 0., 0.);
+    for(int i = 0; i < n; ++i)
+      normals.emplace_back(-1., 1., 0.);
+    for(int i = 0; i < n; ++i)
+      normals.emplace_back(0., 1., 0.);
+    normals.emplace_back(-1., 0., 0.);
+    normals.emplace_back(-1. / (n + 1), double(n) / (n + 1), 0.);
+  }
+};
+} // namespace
+
+TEST_CASE("VSA proxy update minimizes the energy of a fixed partition (Theorem 14)", "[vsa]")
+{
+  auto sphere = psx::generate_sphere(400, 1., 5);
+  const psx::Neighborhoods graph = graph_of(sphere.points, psx::Neighborhood::k_nearest(8));
+  std::mt19937 random(3);
+  std::uniform_real_distribution<double> weight(0.2, 2.);
+  std::vector<double> weights(sphere.size());
+  for(double& w : weights)
+    w = weight(random);
+  for(bool unit : {true, false}) {
+    psx::Point_set_shape_approximation::Options options;
+    options.unit_proxy_normals = unit;
+    psx::Point_set_shape_approximation vsa(sphere.points, sphere.normals, graph, weights, options);
+    vsa.initialize_random_seeds(6, 11);
+    vsa.flood();
+    vsa.update_proxies();
+    const double optimum = vsa.energy();
+    std::vector<std::array<double, 3>> normals;
+    for(const auto& proxy : vsa.proxies())
+      normals.push_back(proxy.normal);
+    REQUIRE(vsa.energy_with_normals(normals) == Approx(optimum).epsilon(1e-12));
+    // Any perturbation of any proxy normal (renormalized when unit) costs energy.
+    std::normal_distribution<double> step(0., 0.05);
+    for(int trial = 0; trial < 200; ++trial) {
+      auto perturbed = normals;
+      auto& v = perturbed[std::size_t(trial) % perturbed.size()];
+      for(double& c : v)
+        c += step(random);
+      if(unit) {
+        const double length = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+        for(double& c : v)
+          c /= length;
+      }
+      CHECK(vsa.energy_with_normals(perturbed) > optimum);
+    }
+    for(const auto& proxy : vsa.proxies())
+      if(unit)
+        CHECK(std::hypot(proxy.normal[0], proxy.normal[1], proxy.normal[2]) == Approx(1.).epsilon(1e-12));
+  }
+}
+
+TEST_CASE("VSA energy is not monotone: the counterexample of Fig. 5.1 with n = 100", "[vsa]")
+{
+  const int n = 100;
+  const Figure_5_1 setup(n);
+  const psx::Neighborhoods path = graph_of(setup.points, psx::Neighborhood::radius(1.5));
+  psx::Point_set_shape_approximation::Options options;
+  options.unit_proxy_normals = false; // (5.5) as printed
+  psx::Point_set_shape_approximation vsa(setup.points, setup.normals, path, {}, options);
+  vsa.initialize_seeds({std::size_t(n / 2), std::size_t(n + n / 2)}); // one seed on each line
+  vsa.flood();
+  // Fig. 5.1b: each line goes to its seed's proxy, the two single points to the (0, 1) proxy.
+  for(int i = 0; i < 2 * n + 2; ++i)
+    CHECK(vsa.labels()[std::size_t(i)] == (i < n ? 0u : 1u));
+  vsa.update_proxies();
+  // E1 = n ||(0,1) - N||² + ||(-1,0) - N||² with N = (-1, n)/(n+1): exactly 2n/(n+1)² + 2n²/(n+1)²
+  // = 2n/(n+1) = 1.980198...; the thesis prints 1.9802.
+  const double e1 = vsa.energy();
+  CHECK(e1 == Approx(2. * n / (n + 1)).epsilon(1e-12));
+  CHECK(std::round(e1 * 1e4) / 1e4 == 1.9802);
+  const auto& blue = vsa.proxies()[1];
+  CHECK(blue.normal[0] == Approx(-1. / (n + 1)).epsilon(1e-12));
+  CHECK(blue.normal[1] == Approx(double(n) / (n + 1)).epsilon(1e-12));
+  vsa.reseed();
+  CHECK(vsa.proxies()[1].seed == std::size_t(2 * n + 1)); // the rightmost point fits N exactly
+  vsa.flood();
+  // Fig. 5.1c: all but the rightmost point go to the (-1, 1) proxy.
+  for(int i = 0; i < 2 * n + 2; ++i)
+    CHECK(vsa.labels()[std::size_t(i)] == (i < 2 * n + 1 ? 0u : 1u));
+  vsa.update_proxies();
+  // N' = (n (-1,1) + n (0,1) + (-1,0)) / (2n+1) = (-(n+1), 2n)/(2n+1); E2 with the squared norms
+  // of (5.3) is n ||(-1,1) - N'||² + n ||(0,1) - N'||² + ||(-1,0) - N'||² = 51.24 for n = 100.
+  // The thesis prints E2 = 39.395 for a formula without squares, which gives 101.1: neither
+  // reading reproduces its number; the point of the example, E2 > E1, holds for both.
+  const double a = -(n + 1.) / (2. * n + 1.), b = 2. * n / (2. * n + 1.);
+  const double e2_expected = n * ((-1. - a) * (-1. - a) + (1. - b) * (1. - b)) + n * (a * a + (1. - b) * (1. - b)) +
+                             ((-1. - a) * (-1. - a) + b * b);
+  const double e2 = vsa.energy();
+  CHECK(e2 == Approx(e2_expected).epsilon(1e-12));
+  CHECK(e2 == Approx(51.24).margin(0.01));
+  CHECK(e2 > e1);
+}
+
+TEST_CASE("VSA finds one proxy per face of each regular polyhedron, from any seeding", "[vsa]")
+{
+  const std::vector<std::pair<psx::Regular_polyhedron, std::size_t>> solids{
+    {psx::Regular_polyhedron::tetrahedron, 4}, {psx::Regular_polyhedron::cube, 6},
+    {psx::Regular_polyhedron::octahedron, 8},  {psx::Regular_polyhedron::dodecahedron, 12},
+    {psx::Regular_polyhedron::icosahedron, 20}};
+  for(const auto& [shape, faces] : solids) {
+    // Random samples of the faces with their exact normals. The generator's edge lines carry
+    // the mean of two face normals, which belongs to no face: on the tetrahedron (54.7° off
+    // either face) the points of one edge can hold a proxy of their own, because merging them
+    // into a face would raise its mean deviation above κ (measured: 1 run of 30 ends with 5).
+    const auto solid = psx::generate_regular_polyhedron(shape, 0.04, 7);
+    Point_set set;
+    set.add_normal_map();
+    std::vector<Vector> face_normals;
+    std::vector<std::size_t> face_of; // the face of each point of `set`
+    for(std::size_t i = 0; i < solid.size(); ++i)
+      if(solid.labels[i] == psx::Feature_label::face) {
+        set.insert(solid.points[i], solid.normals[i]);
+        std::size_t f = 0;
+        while(f < face_normals.size() && face_normals[f] * solid.normals[i] < 1. - 1e-9)
+          ++f;
+        if(f == face_normals.size())
+          face_normals.push_back(solid.normals[i]);
+        face_of.push_back(f);
+      }
+    REQUIRE(face_normals.size() == faces);
+    for(std::size_t m : {1u, 5u, 50u})
+      for(unsigned seed = 0; seed < 10; ++seed) {
+        const psx::Vsa_segmentation result = psx::vsa_segment_point_set<CGAL::Sequential_tag>(
+          set, psx::parameters::normal_map(set.normal_map()).initial_proxies(m).random_seed(seed));
+        INFO("faces " << faces << ", m " << m << ", seed " << seed << ": " << result.proxies.size()
+                      << " proxies after " << result.floods << " floods, energy " << result.energy);
+        CHECK(result.proxies.size() == faces);
+        CHECK(result.stop == psx::Vsa_stop::converged);
+        // Every face point lies in the proxy of its face: its normal is the proxy's.
+        // Each proxy is one face: the faces of its points by majority are all different, and
+        // almost every point is in its face's proxy. The exceptions (measured: 0 to 3 points per
+        // solid, the same for every seeding) are small clusters near a face's corner whose
+        // neighbors, apart from each other, all lie on the next faces: inside their face the
+        // k-nearest graph does not join them to the rest, so only the next face's flood gets them.
+        std::vector<std::map<std::size_t, std::size_t>> faces_of_proxy(result.proxies.size());
+        for(std::size_t i = 0; i < set.size(); ++i)
+          ++faces_of_proxy[result.labels[i]][face_of[i]];
+        std::set<std::size_t> majority_faces;
+        std::size_t in_majority = 0;
+        for(const auto& counts : faces_of_proxy) {
+          const auto best = std::max_element(counts.begin(), counts.end(),
+                                             [](const auto& a, const auto& b) { return a.second < b.second; });
+          majority_faces.insert(best->first);
+          in_majority += best->second;
+        }
+        CHECK(majority_faces.size() == faces);
+        CHECK(double(in_majority) >= 0.999 * double(set.size()));
+      }
+  }
+}
+
+TEST_CASE("VSA split and merge: κ sets the number of proxies; the thesis's split rule is kept", "[vsa]")
+{
+  const auto cube = psx::generate_regular_polyhedron(psx::Regular_polyhedron::cube, 0.04, 3);
+  Point_set set;
+  set.add_normal_map();
+  for(std::size_t i = 0; i < cube.size(); ++i)
+    set.insert(cube.points[i], cube.normals[i]);
+  auto proxy = set.add_property_map<std::size_t>("proxy", 0).first;
+  // Without split and merge the number of proxies is the number of seeds.
+  const auto fixed = psx::vsa_segment_point_set<CGAL::Sequential_tag>(
+    set, psx::parameters::normal_map(set.normal_map()).initial_proxies(3).vsa_kappa(
+           std::numeric_limits<double>::infinity()));
+  CHECK(fixed.proxies.size() == 3);
+  // A κ above the union measure of two faces merges everything that touches: fewer than 6.
+  const auto coarse = psx::vsa_segment_point_set<CGAL::Sequential_tag>(
+    set, psx::parameters::normal_map(set.normal_map()).initial_proxies(50).vsa_kappa(0.7).proxy_map(proxy));
+  CHECK(coarse.proxies.size() < 6);
+  for(std::size_t i = 0; i < cube.size(); ++i)
+    CHECK(proxy[Point_set::Index(static_cast<Point_set::Index::size_type>(i))] == coarse.labels[i]);
+  // The sum measure on the same data: κ scales with the region's size.
+  const auto summed = psx::vsa_segment_point_set<CGAL::Sequential_tag>(
+    set, psx::parameters::normal_map(set.normal_map()).initial_proxies(1).vsa_kappa(5.).vsa_kappa_measure(
+           psx::Vsa_kappa_measure::sum));
+  CHECK(summed.proxies.size() >= 6);
+  // The thesis's split by the principal direction of the positions also separates the faces.
+  const auto thesis_rule = psx::vsa_segment_point_set<CGAL::Sequential_tag>(
+    set, psx::parameters::normal_map(set.normal_map()).initial_proxies(1).vsa_split_rule(
+           psx::Vsa_split_rule::principal_direction));
+  INFO("principal-direction split: " << thesis_rule.proxies.size() << " proxies, " << thesis_rule.floods << " floods");
+  CHECK(thesis_rule.proxies.size() >= 6);
+  // Area weights on uniform samples change little.
+  const auto area = psx::vsa_segment_point_set<CGAL::Sequential_tag>(
+    set, psx::parameters::normal_map(set.normal_map()).vsa_weighting(psx::Vsa_weighting::area));
+  CHECK(area.proxies.size() == 6);
+  // Adjacency: every face of a cube touches four others.
+  const auto faces = psx::vsa_segment_point_set<CGAL::Sequential_tag>(set, psx::parameters::normal_map(set.normal_map()));
+  REQUIRE(faces.proxies.size() == 6);
+  CHECK(faces.adjacency.size() == 12);
+}
+
+TEST_CASE("VSA segments each connected component on its own", "[vsa]")
+{
+  // Two parallel squares far apart under a radius graph: two components, each flat.
+  const auto planes = psx::generate_parallel_planes(12, 5.);
+  Point_set set;
+  set.add_normal_map();
+  for(std::size_t i = 0; i < planes.size(); ++i)
+    set.insert(planes.points[i], planes.normals[i]);
+  const auto result = psx::vsa_segment_point_set<CGAL::Sequential_tag>(
+    set, psx::parameters::normal_map(set.normal_map()).neighborhood(psx::Neighborhood::radius(0.2)));
+  CHECK(result.components == 2);
+  CHECK(result.proxies.size() == 2);
+  CHECK(result.labels.front() != result.labels.back());
+  // An isolated point is a proxy of its own, with zero energy.
+  set.insert(Point(100., 100., 100.), Vector(0., 0., 1.));
+  const auto with_outlier = psx::vsa_segment_point_set<CGAL::Sequential_tag>(
+    set, psx::parameters::normal_map(set.normal_map()).neighborhood(psx::Neighborhood::radius(0.2)));
+  CHECK(with_outlier.components == 3);
+  CHECK(with_outlier.proxies.size() == 3);
+  CHECK(with_outlier.proxies[with_outlier.labels.back()].size == 1);
+}
+
+TEST_CASE("VSA rejects bad input", "[vsa]")
+{
+  Point_set set;
+  set.add_normal_map();
+  CHECK_THROWS_WITH(psx::vsa_segment_point_set<CGAL::Sequential_tag>(set, psx::parameters::normal_map(set.normal_map())),
+                    Contains("`points`"));
+  const auto cube = psx::generate_regular_polyhedron(psx::Regular_polyhedron::cube, 0.1, 3);
+  for(std::size_t i = 0; i < cube.size(); ++i)
+    set.insert(cube.points[i], cube.normals[i]);
+  const auto nm = set.normal_map();
+  CHECK_THROWS_WITH(psx::vsa_segment_point_set<CGAL::Sequential_tag>(set, psx::parameters::normal_map(nm).vsa_kappa(-1.)),
+                    Contains("`vsa_kappa`"));
+  CHECK_THROWS_WITH(psx::vsa_segment_point_set<CGAL::Sequential_tag>(set, psx::parameters::normal_map(nm).vsa_kappa(NAN)),
+                    Contains("`vsa_kappa`"));
+  CHECK_THROWS_WITH(psx::vsa_segment_point_set<CGAL::Sequential_tag>(set, psx::parameters::normal_map(nm).initial_proxies(0)),
+                    Contains("`initial_proxies`"));
+  CHECK_THROWS_WITH(
+    psx::vsa_segment_point_set<CGAL::Sequential_tag>(set, psx::parameters::normal_map(nm).number_of_iterations(0)),
+    Contains("`number_of_iterations`"));
+  Point_set without_normals;
+  without_normals.insert(Point(0., 0., 0.));
+  CHECK_THROWS_WITH(psx::vsa_segment_point_set<CGAL::Sequential_tag>(without_normals), Contains("`normal_map`"));
+  set.normal(*set.begin()) = Vector(0., 0., 0.);
+  CHECK_THROWS_WITH(psx::vsa_segment_point_set<CGAL::Sequential_tag>(set, psx::parameters::normal_map(nm)),
+                    Contains("`normal_map`"));
+  // The class: seeds must exist, be in range and distinct.
+  const psx::Neighborhoods graph = graph_of(cube.points, psx::Neighborhood::k_nearest(6));
+  psx::Point_set_shape_approximation vsa(cube.points, cube.normals, graph);
+  CHECK_THROWS_WITH(vsa.flood(), Contains("`seeds`"));
+  CHECK_THROWS_WITH(vsa.initialize_seeds({0, 0}), Contains("`seeds`"));
+  CHECK_THROWS_WITH(vsa.initialize_seeds({cube.size()}), Contains("`seeds`"));
+  std::vector<double> negative(cube.size(), 1.);
+  negative[3] = -1.;
+  CHECK_THROWS_WITH(psx::Point_set_shape_approximation(cube.points, cube.normals, graph, negative), Contains("`weights`"));
+}
