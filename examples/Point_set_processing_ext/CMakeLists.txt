@@ -11,7 +11,8 @@ set(psx_examples
   mls_projection_example
   mls_feature_measures_example
   nvt_denoise_point_set_example
-  quality_metrics_example)
+  quality_metrics_example
+  Point_set_shape_approximation_example)
 foreach(example IN LISTS psx_examples)
   psx_add_executable(${example} ${example}.cpp)
   if(PSX_BUILD_TESTS)

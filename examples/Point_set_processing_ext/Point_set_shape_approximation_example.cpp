@@ -1,0 +1,45 @@
+// Segments a sampled dodecahedron into flat proxies (thesis §5.2), first with the free function
+// and κ, then step by step with the class, as for CGAL's mesh VSA.
+#include <CGAL/Point_set_processing_ext/Point_set_shape_approximation.h>
+#include <CGAL/Point_set_processing_ext/synthetic_point_sets.h>
+
+#include <CGAL/Point_set_3.h>
+
+#include <iostream>
+
+namespace psx = CGAL::Point_set_processing_ext;
+using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
+using Point_set = CGAL::Point_set_3<Kernel::Point_3>;
+
+int main()
+{
+  const auto solid = psx::generate_regular_polyhedron(psx::Regular_polyhedron::dodecahedron, 0.05, 1);
+  Point_set points;
+  points.add_normal_map();
+  for(std::size_t i = 0; i < solid.size(); ++i)
+    if(solid.labels[i] == psx::Feature_label::face)
+      points.insert(solid.points[i], solid.normals[i]);
+  auto proxy = points.add_property_map<std::size_t>("proxy", 0).first;
+
+  // One random seed; split and merge with κ = 0.1 find the faces.
+  const psx::Vsa_segmentation result = psx::vsa_segment_point_set<CGAL::Sequential_tag>(
+    points, psx::parameters::normal_map(points.normal_map()).vsa_kappa(0.1).random_seed(42).proxy_map(proxy));
+  std::cout << result.proxies.size() << " proxies after " << result.floods << " floods ("
+            << (result.stop == psx::Vsa_stop::converged ? "converged" : "not converged") << "), energy "
+            << result.energy << ", " << result.adjacency.size() << " neighboring pairs\n";
+
+  // The same by steps: 12 seeds, no split or merge, a few rounds.
+  std::vector<Kernel::Point_3> positions(points.points().begin(), points.points().end());
+  std::vector<Kernel::Vector_3> normals(points.normals().begin(), points.normals().end());
+  const psx::Kd_tree_search<Kernel> search(positions);
+  const psx::Neighborhoods graph = psx::compute_neighborhoods<CGAL::Sequential_tag>(search, psx::Neighborhood::k_nearest(10));
+  psx::Point_set_shape_approximation vsa(positions, normals, graph);
+  vsa.initialize_random_seeds(12, 7);
+  for(int round = 0; round < 5; ++round) {
+    vsa.flood();
+    vsa.update_proxies();
+    std::cout << "round " << round << ": energy " << vsa.energy() << "\n";
+    vsa.reseed();
+  }
+  return result.proxies.size() == 12 ? 0 : 1;
+}
