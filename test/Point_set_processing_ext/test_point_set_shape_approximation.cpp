@@ -133,7 +133,9 @@ TEST_CASE("VSA energy is not monotone: the counterexample of Fig. 5.1 with n = 1
   CHECK(e2 > e1);
 }
 
-TEST_CASE("VSA finds one proxy per face of each regular polyhedron, from any seeding", "[vsa]")
+TEST_CASE("VSA finds one proxy per face of each regular polyhedron from any seeding, and its reconstruction is the "
+          "polyhedron",
+          "[vsa]")
 {
   const std::vector<std::pair<psx::Regular_polyhedron, std::size_t>> solids{
     {psx::Regular_polyhedron::tetrahedron, 4}, {psx::Regular_polyhedron::cube, 6},
@@ -160,6 +162,19 @@ TEST_CASE("VSA finds one proxy per face of each regular polyhedron, from any see
         face_of.push_back(f);
       }
     REQUIRE(face_normals.size() == faces);
+    std::vector<Point> corners;
+    for(std::size_t i = 0; i < solid.size(); ++i)
+      if(solid.labels[i] == psx::Feature_label::corner)
+        corners.push_back(solid.points[i]);
+    const CGAL::Bbox_3 box = CGAL::bbox_3(corners.begin(), corners.end());
+    const double diagonal =
+      std::sqrt(CGAL::squared_distance(Point(box.xmin(), box.ymin(), box.zmin()), Point(box.xmax(), box.ymax(), box.zmax())));
+    const auto distance_to_nearest = [](const Point& p, const std::vector<Point>& candidates) {
+      double nearest = std::numeric_limits<double>::infinity();
+      for(const Point& c : candidates)
+        nearest = std::min(nearest, std::sqrt(CGAL::squared_distance(p, c)));
+      return nearest;
+    };
     for(std::size_t m : {1u, 5u, 50u})
       for(unsigned seed = 0; seed < 10; ++seed) {
         const psx::Vsa_segmentation result = psx::vsa_segment_point_set<CGAL::Sequential_tag>(
@@ -187,6 +202,28 @@ TEST_CASE("VSA finds one proxy per face of each regular polyhedron, from any see
         }
         CHECK(majority_faces.size() == faces);
         CHECK(double(in_majority) >= 0.999 * double(set.size()));
+
+        // The reconstruction (§5.3): a closed manifold with one face per proxy whose vertices
+        // and the true corners are within 0.5 % of the diagonal of each other.
+        const psx::Vsa_reconstruction mesh = psx::vsa_reconstruct_surface(set, result);
+        INFO(mesh.triples.size() << " triples, " << mesh.dropped_proxies.size() << " dropped, "
+                                 << mesh.far_vertex_triples.size() << " far");
+        CHECK(mesh.is_polygon_mesh);
+        CHECK(mesh.valid);
+        CHECK(mesh.closed);
+        CHECK_FALSE(mesh.self_intersecting);
+        CHECK(mesh.dropped_proxies.empty());
+        CHECK(mesh.far_vertex_triples.empty());
+        CHECK(mesh.polygon_mesh.number_of_faces() == faces);
+        CHECK(mesh.polygon_mesh.number_of_vertices() == corners.size());
+        std::vector<Point> vertices(mesh.polygon_mesh.points().begin(), mesh.polygon_mesh.points().end());
+        double worst = 0.;
+        for(const Point& v : vertices)
+          worst = std::max(worst, distance_to_nearest(v, corners));
+        for(const Point& c : corners)
+          worst = std::max(worst, distance_to_nearest(c, vertices));
+        INFO("worst vertex-corner distance " << worst / diagonal << " of the diagonal");
+        CHECK(worst <= 0.005 * diagonal);
       }
   }
 }
@@ -289,56 +326,3 @@ TEST_CASE("VSA rejects bad input", "[vsa]")
   CHECK_THROWS_WITH(psx::Point_set_shape_approximation(cube.points, cube.normals, graph, negative), Contains("`weights`"));
 }
 
-TEST_CASE("VSA reconstruction of the regular polyhedra: closed manifolds through the true corners", "[vsa]")
-{
-  const std::vector<std::pair<psx::Regular_polyhedron, std::size_t>> solids{
-    {psx::Regular_polyhedron::tetrahedron, 4}, {psx::Regular_polyhedron::cube, 6},
-    {psx::Regular_polyhedron::octahedron, 8},  {psx::Regular_polyhedron::dodecahedron, 12},
-    {psx::Regular_polyhedron::icosahedron, 20}};
-  for(const auto& [shape, faces] : solids) {
-    const auto solid = psx::generate_regular_polyhedron(shape, 0.04, 7);
-    Point_set set;
-    set.add_normal_map();
-    std::vector<Point> corners;
-    for(std::size_t i = 0; i < solid.size(); ++i) {
-      if(solid.labels[i] == psx::Feature_label::face)
-        set.insert(solid.points[i], solid.normals[i]);
-      if(solid.labels[i] == psx::Feature_label::corner)
-        corners.push_back(solid.points[i]);
-    }
-    const CGAL::Bbox_3 box = CGAL::bbox_3(corners.begin(), corners.end());
-    const double diagonal =
-      std::sqrt(CGAL::squared_distance(Point(box.xmin(), box.ymin(), box.zmin()), Point(box.xmax(), box.ymax(), box.zmax())));
-    for(unsigned seed = 0; seed < 3; ++seed) {
-      const auto segmentation = psx::vsa_segment_point_set<CGAL::Sequential_tag>(
-        set, psx::parameters::normal_map(set.normal_map()).random_seed(seed));
-      REQUIRE(segmentation.proxies.size() == faces);
-      const psx::Vsa_reconstruction mesh = psx::vsa_reconstruct_surface(set, segmentation);
-      INFO("faces " << faces << ", seed " << seed << ": " << mesh.triples.size() << " triples, "
-                    << mesh.dropped_proxies.size() << " dropped, " << mesh.far_vertex_triples.size() << " far");
-      CHECK(mesh.is_polygon_mesh);
-      CHECK(mesh.valid);
-      CHECK(mesh.closed);
-      CHECK_FALSE(mesh.self_intersecting);
-      CHECK(mesh.dropped_proxies.empty());
-      CHECK(mesh.far_vertex_triples.empty());
-      CHECK(mesh.polygon_mesh.number_of_faces() == faces);
-      // Every vertex near a true corner, every corner near a vertex: 0.5 % of the diagonal.
-      double worst = 0.;
-      for(const auto& v : mesh.vertices) {
-        double nearest = 1e300;
-        for(const Point& c : corners)
-          nearest = std::min(nearest, std::sqrt(CGAL::squared_distance(Point(v[0], v[1], v[2]), c)));
-        worst = std::max(worst, nearest);
-      }
-      for(const Point& c : corners) {
-        double nearest = 1e300;
-        for(const auto& v : mesh.vertices)
-          nearest = std::min(nearest, std::sqrt(CGAL::squared_distance(Point(v[0], v[1], v[2]), c)));
-        worst = std::max(worst, nearest);
-      }
-      INFO("worst vertex-corner distance " << worst / diagonal << " of the diagonal");
-      CHECK(worst <= 0.005 * diagonal);
-    }
-  }
-}
