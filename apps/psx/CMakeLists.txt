@@ -87,6 +87,17 @@ if(PSX_BUILD_TESTS)
   add_test(NAME psx_denoise_garbage_input COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:psx> -DEXPECTED=3
            "-DARGS=denoise;${bad}/garbage.ply;${bad}/out.ply"
            -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit_code.cmake)
+  # VSA on the fandisk (PCA normals): the summary's shape; the quality is tested in [vsa].
+  add_test(NAME psx_vsa_json COMMAND psx vsa ${PSX_DATA_DIR}/meshes/fandisk.off ${bad}/fandisk_vsa.off
+                                     --labels ${bad}/fandisk_vsa_labels.ply --max-iterations 20 --json)
+  set_tests_properties(psx_vsa_json PROPERTIES
+    PASS_REGULAR_EXPRESSION "\"proxies\": [1-9][0-9]*, \"energy\": [0-9.e+-]+, \"iterations\": [0-9]+, \"converged\": (true|false), \"faces\": [0-9]+, \"closed\": (true|false), \"manifold\": (true|false), \"self_intersecting\": (true|false), \"dropped_proxies\": \\[[0-9, ]*\\]}")
+  add_test(NAME psx_vsa_bad_kappa COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:psx> -DEXPECTED=2
+           "-DARGS=vsa;${bad}/ok.xyz;${bad}/out.off;--kappa;-1"
+           -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit_code.cmake)
+  add_test(NAME psx_vsa_garbage_input COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:psx> -DEXPECTED=3
+           "-DARGS=vsa;${bad}/garbage.ply;${bad}/out.off"
+           -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit_code.cmake)
   add_test(NAME psx_normals_jet COMMAND psx normals ${bad}/ok.xyz ${bad}/ok_normals.ply --method jet --k 6)
   add_test(NAME psx_pipeline COMMAND psx pipeline --out ${CMAKE_CURRENT_BINARY_DIR}/pipeline_out)
   set_tests_properties(psx_pipeline PROPERTIES PASS_REGULAR_EXPRESSION "wrote .*pipeline.ply")

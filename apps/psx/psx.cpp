@@ -21,6 +21,7 @@
 #include <CGAL/Point_set_processing_ext/shape_aware_neighborhoods.h>
 #include <CGAL/Point_set_processing_ext/synthetic_point_sets.h>
 #include <CGAL/Point_set_processing_ext/version.h>
+#include <CGAL/Point_set_processing_ext/vsa_reconstruct_surface.h>
 
 #include <CGAL/Point_set_3.h>
 #include <CGAL/Point_set_3/IO.h>
@@ -772,6 +773,63 @@ int run_pipeline(int argc, char** argv)
   return ok;
 }
 
+// psx vsa: segmentation into flat proxies (§5.2) and the polygonal reconstruction (§5.3).
+int run_vsa(int argc, char** argv)
+{
+  const Arguments args(argc, argv, 2, {"kappa", "initial-proxies", "seed", "max-iterations", "labels", "json"}, {"json"});
+  if(args.positional.size() != 2)
+    throw Failure(usage_error, "usage: psx vsa IN OUT.off [--kappa 0.1] [--initial-proxies 1] [--seed 0] "
+                               "[--max-iterations 100] [--labels LABELS.ply] [--json]");
+  const double kappa = args.number("kappa", psx::internal::defaults::vsa_kappa);
+  if(!(kappa >= 0.))
+    throw Failure(usage_error, "--kappa must be >= 0 (inf: no split or merge)");
+  const unsigned m = args.count("initial-proxies", unsigned(psx::internal::defaults::vsa_initial_proxies));
+  const unsigned seed = args.count("seed", 0);
+  const unsigned iterations = args.count("max-iterations", unsigned(psx::internal::defaults::vsa_max_floods));
+  if(m == 0 || iterations == 0)
+    throw Failure(usage_error, "--initial-proxies and --max-iterations must be >= 1");
+  Point_set points = read_points(args.positional[0]);
+  if(!points.has_normal_map()) {
+    std::cerr << "psx: the input has no normals: estimating them (PCA, k = 16, MST)\n";
+    estimate_normals(points, "pca", 16, true);
+  }
+  progress("VSA segmentation, kappa " + args.text("kappa", "0.1") + " (mean squared normal deviation)");
+  auto proxy = points.add_property_map<int>("proxy", 0).first;
+  const psx::Vsa_segmentation segmentation = psx::vsa_segment_point_set<CGAL::Parallel_tag>(
+    points, psx::parameters::normal_map(points.normal_map())
+              .vsa_kappa(kappa)
+              .initial_proxies(m)
+              .random_seed(seed)
+              .number_of_iterations(iterations)
+              .proxy_map(proxy)
+              .callback(progress_bar("flooding")));
+  progress("reconstruction from " + std::to_string(segmentation.proxies.size()) + " proxies");
+  const psx::Vsa_reconstruction reconstruction = psx::vsa_reconstruct_surface(points, segmentation);
+  if(args.has("labels"))
+    write_points(args.text("labels", ""), points);
+  if(reconstruction.is_polygon_mesh &&
+     !CGAL::IO::write_polygon_mesh(args.positional[1], reconstruction.polygon_mesh, CGAL::parameters::stream_precision(17)))
+    throw Failure(computation_error, "psx: cannot write " + args.positional[1]);
+  std::ostringstream json;
+  json << std::setprecision(6) << "{\"proxies\": " << segmentation.proxies.size() << ", \"energy\": " << segmentation.energy
+       << ", \"iterations\": " << segmentation.floods
+       << ", \"converged\": " << (segmentation.stop == psx::Vsa_stop::converged ? "true" : "false")
+       << ", \"faces\": " << reconstruction.polygon_mesh.number_of_faces()
+       << ", \"closed\": " << (reconstruction.closed ? "true" : "false")
+       << ", \"manifold\": " << (reconstruction.is_polygon_mesh ? "true" : "false")
+       << ", \"self_intersecting\": " << (reconstruction.self_intersecting ? "true" : "false") << ", \"dropped_proxies\": [";
+  for(std::size_t i = 0; i < reconstruction.dropped_proxies.size(); ++i)
+    json << (i ? ", " : "") << reconstruction.dropped_proxies[i];
+  json << "]}";
+  if(args.has("json"))
+    std::cout << json.str() << "\n";
+  else
+    std::cout << (reconstruction.is_polygon_mesh ? "wrote " + args.positional[1] + " (one polygon per proxy): "
+                                                 : std::string("the faces do not form a polygon mesh, nothing written: "))
+              << json.str() << "\n";
+  return reconstruction.is_polygon_mesh ? ok : computation_error;
+}
+
 void print_usage()
 {
   std::cerr << "usage: psx <command> [options]\n"
@@ -783,6 +841,8 @@ void print_usage()
                "  features IN OUT [--measure 2rad|double|dist|func|all] [--radius R | --auto] [--degree 2] [--json]\n"
                "  denoise IN OUT [--iterations 20] [--tau 0.3 | --auto] [--rho 0.95] [--sigmoid-a A --sigmoid-b B] [--json]\n"
                "  compare IN REFERENCE [--sphere] [--json]\n"
+               "  vsa IN OUT.off [--kappa 0.1] [--initial-proxies 1] [--seed 0] [--max-iterations 100]\n"
+               "                 [--labels LABELS.ply] [--json]\n"
                "  pipeline [IN] [--out DIR]\n";
 }
 
@@ -810,6 +870,8 @@ int main(int argc, char** argv)
       return run_denoise(argc, argv);
     if(command == "compare")
       return run_compare(argc, argv);
+    if(command == "vsa")
+      return run_vsa(argc, argv);
     if(command == "pipeline")
       return run_pipeline(argc, argv);
     if(command == "--help" || command == "help") {

@@ -55,7 +55,7 @@ struct Vsa_reconstruction
   std::vector<std::uint32_t> far_vertex_triples;
   bool is_polygon_mesh = false; ///< the faces form a (oriented) polygon mesh
   bool valid = false;           ///< `CGAL::is_valid_polygon_mesh(polygon_mesh)`
-  bool closed = false;          ///< no border edge
+  bool closed = false;          ///< at least one face and no border edge
   bool self_intersecting = false; ///< `does_self_intersect(triangle_mesh)`
 };
 
@@ -430,7 +430,7 @@ Vsa_reconstruction vsa_reconstruct_surface(const PointRange& points, const Vsa_s
   if(result.is_polygon_mesh) {
     PMP::polygon_soup_to_polygon_mesh(soup_points, polygons, result.polygon_mesh);
     result.valid = CGAL::is_valid_polygon_mesh(result.polygon_mesh);
-    result.closed = CGAL::is_closed(result.polygon_mesh);
+    result.closed = result.polygon_mesh.number_of_faces() > 0 && CGAL::is_closed(result.polygon_mesh);
     result.triangle_mesh = result.polygon_mesh;
     PMP::triangulate_faces(result.triangle_mesh);
     result.self_intersecting = PMP::does_self_intersect(result.triangle_mesh);
