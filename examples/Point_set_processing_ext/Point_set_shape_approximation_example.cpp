@@ -1,6 +1,8 @@
-// Segments a sampled dodecahedron into flat proxies (thesis §5.2), first with the free function
-// and κ, then step by step with the class, as for CGAL's mesh VSA.
+// Segments a sampled dodecahedron into flat proxies (thesis §5.2) with the free function and κ,
+// rebuilds the polyhedron from them (§5.3), then runs the segmentation step by step with the
+// class, as for CGAL's mesh VSA.
 #include <CGAL/Point_set_processing_ext/Point_set_shape_approximation.h>
+#include <CGAL/Point_set_processing_ext/vsa_reconstruct_surface.h>
 #include <CGAL/Point_set_processing_ext/synthetic_point_sets.h>
 
 #include <CGAL/Point_set_3.h>
@@ -28,6 +30,11 @@ int main()
             << (result.stop == psx::Vsa_stop::converged ? "converged" : "not converged") << "), energy "
             << result.energy << ", " << result.adjacency.size() << " neighboring pairs\n";
 
+  const psx::Vsa_reconstruction mesh = psx::vsa_reconstruct_surface(points, result);
+  std::cout << "reconstruction: " << mesh.polygon_mesh.number_of_faces() << " faces, "
+            << mesh.polygon_mesh.number_of_vertices() << " vertices, " << (mesh.closed ? "closed" : "open") << ", "
+            << (mesh.self_intersecting ? "self-intersecting" : "no self-intersection") << "\n";
+
   // The same by steps: 12 seeds, no split or merge, a few rounds.
   std::vector<Kernel::Point_3> positions(points.points().begin(), points.points().end());
   std::vector<Kernel::Vector_3> normals(points.normals().begin(), points.normals().end());
@@ -41,5 +48,5 @@ int main()
     std::cout << "round " << round << ": energy " << vsa.energy() << "\n";
     vsa.reseed();
   }
-  return result.proxies.size() == 12 ? 0 : 1;
+  return result.proxies.size() == 12 && mesh.closed && mesh.polygon_mesh.number_of_vertices() == 20 ? 0 : 1;
 }
