@@ -679,7 +679,7 @@ int run_pipeline(int argc, char** argv)
   if(k < 2)
     throw Failure(usage_error, "--k must be >= 2");
 
-  progress("stage 1/5: normals (PCA k = " + std::to_string(k) + " + MST orientation)");
+  progress("stage 1/6: normals (PCA k = " + std::to_string(k) + " + MST orientation)");
   if(points.has_normal_map())
     points.remove_normal_map();
   const std::size_t unoriented = estimate_normals(points, "pca", k, true);
@@ -700,7 +700,7 @@ int run_pipeline(int argc, char** argv)
                   << " deg, max " << worst << " deg; " << flipped << " normals oriented inward\n";
   }
 
-  progress("stage 2/5: NVT denoising (Algorithm 5, automatic tau)");
+  progress("stage 2/6: NVT denoising (Algorithm 5, automatic tau)");
   std::ostringstream denoise_report;
   {
     Mesh cube; // the generated model's surface, for the distances
@@ -724,10 +724,29 @@ int run_pipeline(int argc, char** argv)
     denoise_report << "\n";
   }
 
-  progress("stage 3/5: shape-aware neighborhood sizes");
+  progress("stage 3/6: VSA segmentation and polygonal reconstruction (§5.2, §5.3)");
+  std::ostringstream vsa_report;
+  const std::string vsa_off = (out_dir / "vsa.off").string();
+  {
+    auto proxy = points.add_property_map<int>("proxy", 0).first;
+    const psx::Vsa_segmentation segmentation = psx::vsa_segment_point_set<CGAL::Parallel_tag>(
+      points, psx::parameters::normal_map(points.normal_map()).proxy_map(proxy));
+    const psx::Vsa_reconstruction reconstruction = psx::vsa_reconstruct_surface(points, segmentation);
+    vsa_report << "VSA: " << segmentation.proxies.size() << " proxies after " << segmentation.floods << " floods ("
+               << (segmentation.stop == psx::Vsa_stop::converged ? "converged" : "iteration limit") << "), "
+               << reconstruction.polygon_mesh.number_of_faces() << " faces, "
+               << (reconstruction.closed ? "closed" : "not closed") << ", "
+               << (reconstruction.self_intersecting ? "self-intersecting" : "no self-intersection");
+    if(reconstruction.is_polygon_mesh && CGAL::IO::write_polygon_mesh(vsa_off, reconstruction.polygon_mesh,
+                                                                      CGAL::parameters::stream_precision(17)))
+      vsa_report << "; wrote " << vsa_off;
+    vsa_report << "\n";
+  }
+
+  progress("stage 4/6: shape-aware neighborhood sizes");
   const Sizes_summary summary = add_shape_aware_sizes(points, args);
 
-  progress("stage 4/5: MLS feature measures (automatic radius, degree 2)");
+  progress("stage 5/6: MLS feature measures (automatic radius, degree 2)");
   const psx::Mls_feature_measures features = psx::compute_mls_feature_measures<CGAL::Parallel_tag>(
     points, psx::parameters::callback(progress_bar("features")));
   const std::vector<std::pair<std::string, const std::vector<double>*>> measures{
@@ -754,7 +773,7 @@ int run_pipeline(int argc, char** argv)
   }
   feature_report << "\n";
 
-  progress("stage 5/5: writing results");
+  progress("stage 6/6: writing results");
   const std::string ply = (out_dir / "pipeline.ply").string();
   write_points(ply, points);
   std::ofstream(out_dir / "summary.json") << summary.json << "\n";
@@ -764,10 +783,10 @@ int run_pipeline(int argc, char** argv)
             << CGAL_POINT_SET_PROCESSING_EXT_VERSION_MINOR << "." << CGAL_POINT_SET_PROCESSING_EXT_VERSION_PATCH << ")\n"
             << "input: " << input_name << ", " << points.size() << " points\n"
             << "normals: PCA k = " << k << ", MST orientation (" << unoriented << " not oriented)\n"
-            << normal_report.str() << denoise_report.str()
+            << normal_report.str() << denoise_report.str() << vsa_report.str()
             << "shape-aware sizes: " << summary.json << "\n"
             << feature_report.str()
-            << "wrote " << ply << " (properties nx ny nz feature k_dim k_lambda e_dim e_lambda mu_2rad mu_double mu_dist mu_func"
+            << "wrote " << ply << " (properties nx ny nz feature proxy k_dim k_lambda e_dim e_lambda mu_2rad mu_double mu_dist mu_func"
             << (true_normals.empty() ? "" : " true_label") << ") and " << (out_dir / "summary.json").string()
             << " in " << std::setprecision(2) << seconds << " s\n";
   return ok;
