@@ -8,6 +8,7 @@ psx_add_executable(mls_benchmark mls_benchmark.cpp)
 psx_add_executable(mls_studies mls_studies.cpp)
 psx_add_executable(nvt_benchmark nvt_benchmark.cpp)
 psx_add_executable(nvt_studies nvt_studies.cpp)
+psx_add_executable(vsa_studies vsa_studies.cpp)
 # PCL is the MLS reference of the benchmark only (libpcl-dev); without it the benchmark compares
 # with CGAL's jet smoothing alone.
 # Found by hand: PCL's CMake package configures VTK, whose targets fail on this system.
@@ -51,6 +52,10 @@ if(PSX_BUILD_TESTS)
   set_tests_properties(study_mls_features PROPERTIES PASS_REGULAR_EXPRESSION "cube_clean \\| 0\\.29[0-9]+ \\| 0\\.09[0-9]+ \\| mu_2rad \\| 1 ")
   add_test(NAME benchmark_nvt_smoke COMMAND nvt_benchmark --points 20000 --json)
   set_tests_properties(benchmark_nvt_smoke PROPERTIES PASS_REGULAR_EXPRESSION "\"vs_bilateral_1_thread\": [0-9.]+")
+  # Table 5.1 on few samples: our reconstruction of the octahedron is the octahedron.
+  add_test(NAME study_vsa_table_5_1 COMMAND vsa_studies --data ${PSX_DATA_DIR} --samples 2000)
+  set_tests_properties(study_vsa_table_5_1 PROPERTIES
+    PASS_REGULAR_EXPRESSION "\\| octahedron \\| ours \\(point-set VSA\\) \\| 8 \\| 8 \\| [0-9.e+-]+ \\| [0-9.]+e-1[0-9] \\|")
   add_test(NAME study_nvt_table_8_1_cube
            COMMAND nvt_studies --study table8.1 --model cube --data ${PSX_DATA_DIR} --out ${CMAKE_CURRENT_BINARY_DIR}/study_nvt)
   set_tests_properties(study_nvt_table_8_1_cube PROPERTIES

@@ -47,7 +47,7 @@ struct Vsa_reconstruction
   std::vector<std::array<std::uint32_t, 3>> triples; ///< the triples of K, one per vertex
   std::vector<std::array<double, 3>> vertices;       ///< one per triple, in the same order (before merging)
   /// Proxies without a face: fewer than three vertices (fewer than three neighboring proxies,
-  /// e.g. a proxy enclosed by another, Fig. 5.9b).
+  /// e.g. a proxy enclosed by another, Fig. 5.9b), or a boundary that visits a vertex twice.
   std::vector<std::uint32_t> dropped_proxies;
   /// Triples whose planes do not meet in one point, or meet farther than `max_vertex_offset`
   /// from the points that witnessed them (near-parallel planes, Fig. 5.9a): their vertex is the
@@ -224,8 +224,8 @@ inline bool is_counterclockwise(const std::vector<std::uint32_t>& face, const Ex
 ///    share (consecutive vertices of a face share a second proxy) and turned counterclockwise
 ///    around N_i by the exact sign of the polygon's area. Where the triples do not chain (a
 ///    neighbor in other than two of them), they are ordered by angle around the centroid, as the
-///    thesis does, which assumes a star-shaped face. Proxies with fewer than three vertices get
-///    no face.
+///    thesis does, which assumes a star-shaped face. Proxies with fewer than three vertices, or
+///    whose boundary visits a vertex twice, get no face.
 ///
 /// The faces are then oriented and assembled into `polygon_mesh` when they form a polygon
 /// mesh; the result reports validity, closedness and self-intersection. The ordering around the
@@ -414,7 +414,11 @@ Vsa_reconstruction vsa_reconstruct_surface(const PointRange& points, const Vsa_s
         polygon.push_back(merged_id[v]);
     while(polygon.size() > 1 && polygon.back() == polygon.front())
       polygon.pop_back();
-    if(polygon.size() < 3) {
+    std::vector<std::size_t> sorted = polygon;
+    std::sort(sorted.begin(), sorted.end());
+    // Fewer than three vertices, or a vertex twice (the face touches itself after merging or
+    // when its triples do not chain): no face. CGAL's soup orientation needs simple polygons.
+    if(polygon.size() < 3 || std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end()) {
       result.dropped_proxies.push_back(i);
       continue;
     }
