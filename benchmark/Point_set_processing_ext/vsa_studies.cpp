@@ -102,9 +102,7 @@ Two_sided compare(const Mesh& reference, const Mesh& simplified, std::size_t sam
                             CGAL::parameters::number_of_points_on_faces(samples).do_sample_edges(false).do_sample_vertices(false));
   const psx::Distance_statistics a = psx::distances_to_surface(on_reference, simplified);
   const psx::Distance_statistics b = psx::distances_to_surface(on_simplified, reference);
-  const CGAL::Bbox_3 box = PMP::bbox(reference);
-  const double diagonal = std::sqrt(CGAL::square(box.xmax() - box.xmin()) + CGAL::square(box.ymax() - box.ymin()) +
-                                    CGAL::square(box.zmax() - box.zmin()));
+  const double diagonal = psx::internal::bbox_diagonal(PMP::bbox(reference));
   Two_sided d;
   d.min = std::min(a.min, b.min) / diagonal;
   d.max = std::max(a.max, b.max) / diagonal;

@@ -321,6 +321,21 @@ TEST_CASE("VSA rejects bad input", "[vsa]")
   CHECK_THROWS_WITH(vsa.flood(), Contains("`seeds`"));
   CHECK_THROWS_WITH(vsa.initialize_seeds({0, 0}), Contains("`seeds`"));
   CHECK_THROWS_WITH(vsa.initialize_seeds({cube.size()}), Contains("`seeds`"));
+  // The reconstruction: the segmentation must be of these points, the bounds valid.
+  Point_set faces_only;
+  faces_only.add_normal_map();
+  for(std::size_t i = 0; i < cube.size(); ++i)
+    faces_only.insert(cube.points[i], cube.normals[i]);
+  const auto segmentation =
+    psx::vsa_segment_point_set<CGAL::Sequential_tag>(faces_only, psx::parameters::normal_map(faces_only.normal_map()));
+  Point_set fewer = faces_only;
+  fewer.remove(*fewer.begin());
+  fewer.collect_garbage();
+  CHECK_THROWS_WITH(psx::vsa_reconstruct_surface(fewer, segmentation), Contains("`segmentation`"));
+  CHECK_THROWS_WITH(psx::vsa_reconstruct_surface(faces_only, segmentation, psx::parameters::max_vertex_offset(0.)),
+                    Contains("`max_vertex_offset`"));
+  CHECK_THROWS_WITH(psx::vsa_reconstruct_surface(faces_only, segmentation, psx::parameters::vertex_merge_distance(-1.)),
+                    Contains("`vertex_merge_distance`"));
   std::vector<double> negative(cube.size(), 1.);
   negative[3] = -1.;
   CHECK_THROWS_WITH(psx::Point_set_shape_approximation(cube.points, cube.normals, graph, negative), Contains("`weights`"));

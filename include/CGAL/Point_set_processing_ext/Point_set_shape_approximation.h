@@ -402,8 +402,9 @@ public:
       if(callback && !callback(double(m_floods) / double(max_floods)))
         return Vsa_stop::cancelled;
       previous = m_labels;
-      topology_changed = split_and_merge();
-      reseed();
+      topology_changed = split_and_merge(); // re-seeds when it changes anything
+      if(!topology_changed)
+        reseed();
       flood();
       update_proxies();
       ++m_floods;

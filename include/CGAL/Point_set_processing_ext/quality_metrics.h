@@ -128,6 +128,13 @@ struct Distance_statistics
 /// \cond SKIP_IN_MANUAL
 namespace internal {
 
+/// The length of a bounding box's diagonal.
+inline double bbox_diagonal(const Bbox_3& box)
+{
+  const double dx = box.xmax() - box.xmin(), dy = box.ymax() - box.ymin(), dz = box.zmax() - box.zmin();
+  return std::sqrt(dx * dx + dy * dy + dz * dz);
+}
+
 inline Distance_statistics distance_statistics(const std::vector<double>& distances, const Bbox_3& reference_box)
 {
   Distance_statistics s;
@@ -142,9 +149,7 @@ inline Distance_statistics distance_statistics(const std::vector<double>& distan
   }
   s.mean /= double(s.count);
   s.rms = std::sqrt(squares / double(s.count));
-  const double dx = reference_box.xmax() - reference_box.xmin(), dy = reference_box.ymax() - reference_box.ymin(),
-               dz = reference_box.zmax() - reference_box.zmin();
-  s.reference_diagonal = std::sqrt(dx * dx + dy * dy + dz * dz);
+  s.reference_diagonal = bbox_diagonal(reference_box);
   return s;
 }
 

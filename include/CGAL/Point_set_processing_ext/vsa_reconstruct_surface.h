@@ -14,6 +14,7 @@
 #include <CGAL/Point_set_processing_ext/internal/named_parameters.h>
 #include <CGAL/Point_set_processing_ext/internal/validation.h>
 #include <CGAL/Point_set_processing_ext/neighborhoods.h>
+#include <CGAL/Point_set_processing_ext/quality_metrics.h>
 
 #include <CGAL/Exact_predicates_exact_constructions_kernel.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -253,6 +254,11 @@ Vsa_reconstruction vsa_reconstruct_surface(const PointRange& points, const Vsa_s
   const double max_offset =
     double(internal::parameter_or(np, internal_np::max_vertex_offset, defaults::vsa_max_vertex_offset));
   internal::require(max_offset > 0., "max_vertex_offset", "> 0", max_offset);
+  // Checked here, before any work; the default needs the spacing, computed below.
+  const bool merge_distance_given = internal::has_parameter(np, internal_np::vertex_merge_distance);
+  const double given_merge_distance = double(internal::parameter_or(np, internal_np::vertex_merge_distance, 0.));
+  internal::require(given_merge_distance >= 0. && std::isfinite(given_merge_distance), "vertex_merge_distance",
+                    ">= 0 and finite", given_merge_distance);
   const Neighborhood definition =
     internal::parameter_or(np, internal_np::neighborhood, Neighborhood::k_nearest(defaults::vsa_witness_k));
   const auto point_map = NP_helper::get_const_point_map(points, np);
@@ -286,12 +292,7 @@ Vsa_reconstruction vsa_reconstruct_surface(const PointRange& points, const Vsa_s
     normals[i] = EK::Vector_3(nn[0], nn[1], nn[2]);
     planes[i] = EK::Plane_3(centers[i], normals[i]);
   }
-  double diagonal = 0.;
-  {
-    const CGAL::Bbox_3 box = CGAL::bbox_3(positions.begin(), positions.end());
-    diagonal = std::sqrt(CGAL::square(box.xmax() - box.xmin()) + CGAL::square(box.ymax() - box.ymin()) +
-                         CGAL::square(box.zmax() - box.zmin()));
-  }
+  const double diagonal = internal::bbox_diagonal(CGAL::bbox_3(positions.begin(), positions.end()));
 
   // 1. K with its witnesses, then only the maximal sets.
   const Kd_tree_search<Kernel> search(positions);
@@ -379,10 +380,8 @@ Vsa_reconstruction vsa_reconstruct_surface(const PointRange& points, const Vsa_s
   // corner, the triples of their cut meet there up to the tilt a few stray points give the
   // proxy normals (10^-3 of the diagonal on the icosahedron of the tests), and the edges
   // between such vertices, shorter than the sampling resolves, fold over each other.
-  const double merge_distance = double(internal::parameter_or(np, internal_np::vertex_merge_distance,
-                                                                0.5 * compute_mean_spacing<CGAL::Sequential_tag>(search, 1)));
-  internal::require(merge_distance >= 0. && std::isfinite(merge_distance), "vertex_merge_distance",
-                    ">= 0 and finite", merge_distance);
+  const double merge_distance =
+    merge_distance_given ? given_merge_distance : 0.5 * compute_mean_spacing<CGAL::Sequential_tag>(search, 1);
   std::vector<std::uint32_t> merged_id(result.vertices.size());
   std::vector<std::uint32_t> representatives;
   for(std::uint32_t v = 0; v < result.vertices.size(); ++v) {
