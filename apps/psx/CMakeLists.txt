@@ -91,7 +91,7 @@ if(PSX_BUILD_TESTS)
   add_test(NAME psx_vsa_json COMMAND psx vsa ${PSX_DATA_DIR}/meshes/fandisk.off ${bad}/fandisk_vsa.off
                                      --labels ${bad}/fandisk_vsa_labels.ply --max-iterations 20 --json)
   set_tests_properties(psx_vsa_json PROPERTIES
-    PASS_REGULAR_EXPRESSION "\"proxies\": [1-9][0-9]*, \"energy\": [0-9.e+-]+, \"iterations\": [0-9]+, \"converged\": (true|false), \"faces\": [0-9]+, \"closed\": (true|false), \"manifold\": (true|false), \"self_intersecting\": (true|false), \"dropped_proxies\": \\[[0-9, ]*\\]}")
+    PASS_REGULAR_EXPRESSION "\"proxies\": [1-9][0-9]*, \"energy\": [0-9.e+-]+, \"iterations\": [0-9]+, \"converged\": (true|false), \"stop\": \"(converged|cycle|iteration limit)\", \"faces\": [0-9]+, \"closed\": (true|false), \"manifold\": (true|false), \"self_intersecting\": (true|false), \"dropped_proxies\": \\[[0-9, ]*\\]}")
   add_test(NAME psx_vsa_bad_kappa COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:psx> -DEXPECTED=2
            "-DARGS=vsa;${bad}/ok.xyz;${bad}/out.off;--kappa;-1"
            -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit_code.cmake)

@@ -733,7 +733,7 @@ int run_pipeline(int argc, char** argv)
       points, psx::parameters::normal_map(points.normal_map()).proxy_map(proxy));
     const psx::Vsa_reconstruction reconstruction = psx::vsa_reconstruct_surface(points, segmentation);
     vsa_report << "VSA: " << segmentation.proxies.size() << " proxies after " << segmentation.floods << " floods ("
-               << (segmentation.stop == psx::Vsa_stop::converged ? "converged" : "iteration limit") << "), "
+               << psx::to_string(segmentation.stop) << "), "
                << reconstruction.polygon_mesh.number_of_faces() << " faces, "
                << (reconstruction.closed ? "closed" : "not closed") << ", "
                << (reconstruction.self_intersecting ? "self-intersecting" : "no self-intersection");
@@ -833,6 +833,7 @@ int run_vsa(int argc, char** argv)
   json << std::setprecision(6) << "{\"proxies\": " << segmentation.proxies.size() << ", \"energy\": " << segmentation.energy
        << ", \"iterations\": " << segmentation.floods
        << ", \"converged\": " << (segmentation.stop == psx::Vsa_stop::converged ? "true" : "false")
+       << ", \"stop\": \"" << psx::to_string(segmentation.stop) << "\""
        << ", \"faces\": " << reconstruction.polygon_mesh.number_of_faces()
        << ", \"closed\": " << (reconstruction.closed ? "true" : "false")
        << ", \"manifold\": " << (reconstruction.is_polygon_mesh ? "true" : "false")

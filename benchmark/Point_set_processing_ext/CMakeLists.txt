@@ -9,6 +9,7 @@ psx_add_executable(mls_studies mls_studies.cpp)
 psx_add_executable(nvt_benchmark nvt_benchmark.cpp)
 psx_add_executable(nvt_studies nvt_studies.cpp)
 psx_add_executable(vsa_studies vsa_studies.cpp)
+psx_add_executable(vsa_benchmark vsa_benchmark.cpp)
 # PCL is the MLS reference of the benchmark only (libpcl-dev); without it the benchmark compares
 # with CGAL's jet smoothing alone.
 # Found by hand: PCL's CMake package configures VTK, whose targets fail on this system.
@@ -53,9 +54,16 @@ if(PSX_BUILD_TESTS)
   add_test(NAME benchmark_nvt_smoke COMMAND nvt_benchmark --points 20000 --json)
   set_tests_properties(benchmark_nvt_smoke PROPERTIES PASS_REGULAR_EXPRESSION "\"vs_bilateral_1_thread\": [0-9.]+")
   # Table 5.1 on few samples: our reconstruction of the octahedron is the octahedron.
-  add_test(NAME study_vsa_table_5_1 COMMAND vsa_studies --data ${PSX_DATA_DIR} --samples 2000)
+  add_test(NAME study_vsa_table_5_1 COMMAND vsa_studies --study table5.1 --data ${PSX_DATA_DIR} --samples 2000)
   set_tests_properties(study_vsa_table_5_1 PROPERTIES
     PASS_REGULAR_EXPRESSION "\\| octahedron \\| ours \\(point-set VSA\\) \\| 8 \\| 8 \\| [0-9.e+-]+ \\| [0-9.]+e-1[0-9] \\|")
+  add_test(NAME benchmark_vsa_smoke
+           COMMAND vsa_benchmark --data ${PSX_DATA_DIR} --subdivisions 0 --proxies 20 --iterations 3 --json)
+  set_tests_properties(benchmark_vsa_smoke PROPERTIES PASS_REGULAR_EXPRESSION "\"vs_cgal_mesh_vsa_1_thread\": [0-9.]+")
+  # Faces along the region boundary rebuild the U prism; the thesis's angular order does not.
+  add_test(NAME study_vsa_nonconvex COMMAND vsa_studies --study nonconvex --samples 2000)
+  set_tests_properties(study_vsa_nonconvex PROPERTIES
+    PASS_REGULAR_EXPRESSION "\\| U prism \\| ours \\(boundary chain\\) \\| 10 \\| 28 \\|[^\n]*\\| closed, manifold, 10 proxies \\|")
   add_test(NAME study_nvt_table_8_1_cube
            COMMAND nvt_studies --study table8.1 --model cube --data ${PSX_DATA_DIR} --out ${CMAKE_CURRENT_BINARY_DIR}/study_nvt)
   set_tests_properties(study_nvt_table_8_1_cube PROPERTIES

@@ -1,25 +1,43 @@
-// Table 5.1 of the thesis re-made: the simplified polygonal reconstruction from point-set VSA
-// (ours) against CGAL's Garland-Heckbert edge collapse at the same triangle count and CGAL's
-// mesh VSA at the same number of proxies, by two-sided surface distances.
+// The studies of thesis ch. 5 (VSA on point sets and the simplified reconstruction), re-made:
 //
-//   vsa_studies [--data DIR] [--samples N] [--kappa K]
+//   vsa_studies [--study table5.1|kappa|pipeline|noise|nonconvex|all] [--data DIR] [--out DIR]
+//               [--samples N] [--kappa K]
 //
-// Models: a regular octahedron and dodecahedron (circumradius 1; the points are random samples
-// of their faces with exact normals, the reference is the exact solid), and CGAL's fandisk,
-// anchor_dense and rotor from DIR/meshes (the points are the mesh vertices with the mean face
-// normals at them, the reference the mesh). Distances: N random points on each surface to the
-// other one (AABB tree); "max" is the two-sided Hausdorff distance; all relative to the
-// reference's bounding-box diagonal.
+// table5.1: our reconstruction against CGAL's Garland-Heckbert edge collapse at the same
+//   triangle count and CGAL's mesh VSA at the same number of proxies, by two-sided surface
+//   distances. Models: a regular octahedron and dodecahedron (circumradius 1; the points are
+//   random samples of their faces with exact normals, the reference is the exact solid), and
+//   CGAL's fandisk, anchor_dense and rotor from DIR/meshes (the points are the mesh vertices
+//   with the mean face normals at them, the reference the mesh).
+// kappa (Fig. 5.8): a sweep of κ on a bullet (a cylinder with a hemispherical cap, sampled
+//   with exact normals) and on the fandisk: proxies, floods, energy, faces, distances; writes
+//   OUT/kappa_<model>_<κ>.xyz (x y z proxy) and .off (the reconstruction) for
+//   scripts/plot_vsa.py.
+// pipeline: the steps on the fandisk (seeds, first flood, first split and merge, the final
+//   segmentation) as OUT/pipeline_fandisk_<step>.xyz, and the reconstruction as
+//   OUT/pipeline_fandisk_4_segmentation.off, for the figure of the manual (scripts/plot_vsa.py).
+// noise: the dodecahedron and the cube with Gaussian noise of σ = 0, 0.1, 0.3, 0.5 ℓ along the
+//   normal (ℓ the mean nearest-neighbor distance), with the exact normals and with PCA normals
+//   (k = 10) of the noisy points: proxies and distances against σ.
+// nonconvex: prisms over an L, a U and a plus sign, reconstructed with faces along the region
+//   boundary (ours) and by angle around the centroid (the thesis's, star-shaped faces only).
+//
+// Distances: N random points on each surface measured to the other one (AABB tree); "max" is
+// the two-sided Hausdorff distance; all relative to the reference's bounding-box diagonal.
 #include "benchmark_support.h"
 
 #include <CGAL/Point_set_processing_ext/Point_set_shape_approximation.h>
+#include <CGAL/Point_set_processing_ext/estimate_pca_normals.h>
 #include <CGAL/Point_set_processing_ext/mesh_vertex_normals.h>
 #include <CGAL/Point_set_processing_ext/quality_metrics.h>
 #include <CGAL/Point_set_processing_ext/synthetic_point_sets.h>
 #include <CGAL/Point_set_processing_ext/vsa_reconstruct_surface.h>
 
+#include <CGAL/IO/OFF.h>
 #include <CGAL/Point_set_3.h>
 #include <CGAL/Polygon_mesh_processing/distance.h>
+#include <CGAL/Polygon_mesh_processing/orient_polygon_soup.h>
+#include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
 #include <CGAL/Polygon_mesh_processing/remesh.h>
 #include <CGAL/Polygon_mesh_processing/IO/polygon_mesh_io.h>
 #include <CGAL/Polygon_mesh_processing/triangulate_faces.h>
@@ -30,6 +48,11 @@
 #include <CGAL/convex_hull_3.h>
 
 #include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <random>
+#include <set>
+#include <sstream>
 #include <iomanip>
 #include <iostream>
 #include <string>
@@ -120,27 +143,156 @@ void print_row(const std::string& model, const std::string& method, std::size_t 
             << " | " << flags << " | " << std::setprecision(3) << seconds << " |" << std::endl;
 }
 
-} // namespace
-
-int main(int argc, char** argv)
+// One segmentation and reconstruction with the package's defaults but κ.
+struct Our_result
 {
-  std::string data = "data";
-  std::size_t samples = 100000;
-  double kappa = psx::internal::defaults::vsa_kappa;
-  for(int i = 1; i + 1 < argc; i += 2) {
-    const std::string a = argv[i];
-    if(a == "--data")
-      data = argv[i + 1];
-    else if(a == "--samples")
-      samples = std::size_t(std::stoul(argv[i + 1]));
-    else if(a == "--kappa")
-      kappa = std::stod(argv[i + 1]);
-    else {
-      std::cerr << "usage: vsa_studies [--data DIR] [--samples N] [--kappa K]\n";
-      return 2;
-    }
-  }
+  psx::Vsa_segmentation segmentation;
+  psx::Vsa_reconstruction reconstruction;
+  double seconds = 0.;
+};
 
+Our_result segment_and_reconstruct(const Point_set& points, double kappa,
+                                   psx::Vsa_face_ordering ordering = psx::Vsa_face_ordering::boundary_chain)
+{
+  Our_result r;
+  const auto start = std::chrono::steady_clock::now();
+  r.segmentation = psx::vsa_segment_point_set<CGAL::Sequential_tag>(
+    points, psx::parameters::normal_map(points.normal_map()).vsa_kappa(kappa));
+  r.reconstruction = psx::vsa_reconstruct_surface(points, r.segmentation, psx::parameters::vsa_face_ordering(ordering));
+  r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return r;
+}
+
+std::string flags_of(const Our_result& r)
+{
+  const psx::Vsa_reconstruction& m = r.reconstruction;
+  return std::string(m.closed ? "closed" : "open") + (m.is_polygon_mesh ? ", manifold" : ", not a mesh") +
+         (m.self_intersecting ? ", self-intersecting" : "") + ", " + std::to_string(r.segmentation.proxies.size()) +
+         " proxies" + (r.segmentation.stop == psx::Vsa_stop::converged ? "" : std::string(" (") + psx::to_string(r.segmentation.stop) + ")") +
+         (m.dropped_proxies.empty() ? "" : ", " + std::to_string(m.dropped_proxies.size()) + " dropped") +
+         (m.far_vertex_triples.empty() ? "" : ", " + std::to_string(m.far_vertex_triples.size()) + " far vertices");
+}
+
+// A triangle mesh from a soup of polygons (triangulated).
+Mesh mesh_from_soup(std::vector<Point> points, std::vector<std::vector<std::size_t>> polygons)
+{
+  Mesh mesh;
+  PMP::orient_polygon_soup(points, polygons);
+  PMP::polygon_soup_to_polygon_mesh(points, polygons, mesh);
+  PMP::triangulate_faces(mesh);
+  return mesh;
+}
+
+// The bullet of Fig. 5.8 (the thesis's model is not available): a cylinder of radius 1 from
+// z = 0 to 3 under a hemispherical cap, closed by the disk z = 0. Random samples with density
+// 1/spacing^2 and exact normals; the reference is a tessellation with 256 segments around (its
+// distance to the smooth surface is below 1e-4 of the radius).
+Model bullet(double spacing, std::uint64_t seed)
+{
+  Model model{"bullet", {}, {}};
+  model.points.add_normal_map();
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> unit(0., 1.);
+  std::normal_distribution<double> gaussian(0., 1.);
+  const double pi = psx::internal::pi, height = 3.;
+  const auto count = [&](double area) { return std::size_t(std::lround(area / (spacing * spacing))); };
+  for(std::size_t i = 0, n = count(2. * pi * height); i < n; ++i) {
+    const double angle = 2. * pi * unit(rng), z = height * unit(rng);
+    model.points.insert(Point(std::cos(angle), std::sin(angle), z), Vector(std::cos(angle), std::sin(angle), 0.));
+  }
+  for(std::size_t i = 0, n = count(2. * pi); i < n;) { // uniform on the upper half sphere
+    const Vector d(gaussian(rng), gaussian(rng), gaussian(rng));
+    const double length = std::sqrt(d.squared_length());
+    if(length < 1e-12)
+      continue;
+    const Vector u = d / length * (d.z() < 0. ? -1. : 1.);
+    model.points.insert(Point(u.x(), u.y(), height + u.z()), u);
+    ++i;
+  }
+  for(std::size_t i = 0, n = count(pi); i < n;) { // the disk, by rejection
+    const double x = 2. * unit(rng) - 1., y = 2. * unit(rng) - 1.;
+    if(x * x + y * y > 1.)
+      continue;
+    model.points.insert(Point(x, y, 0.), Vector(0., 0., -1.));
+    ++i;
+  }
+  const std::size_t segments = 256, latitudes = 64;
+  std::vector<Point> vertices;
+  std::vector<std::vector<std::size_t>> polygons;
+  const auto ring_point = [&](std::size_t s, double radius, double z) {
+    const double angle = 2. * pi * double(s % segments) / double(segments);
+    return Point(radius * std::cos(angle), radius * std::sin(angle), z);
+  };
+  // Rings: z = 0, then the cap's latitudes from z = 3 up; the pole last.
+  for(std::size_t s = 0; s < segments; ++s)
+    vertices.push_back(ring_point(s, 1., 0.));
+  for(std::size_t l = 0; l < latitudes; ++l) {
+    const double polar = 0.5 * pi * double(l) / double(latitudes); // 0 at the equator
+    for(std::size_t s = 0; s < segments; ++s)
+      vertices.push_back(ring_point(s, std::cos(polar), height + std::sin(polar)));
+  }
+  const std::size_t pole = vertices.size();
+  vertices.emplace_back(0., 0., height + 1.);
+  const std::size_t bottom = vertices.size();
+  vertices.emplace_back(0., 0., 0.);
+  for(std::size_t ring = 0; ring < latitudes; ++ring)
+    for(std::size_t s = 0; s < segments; ++s) {
+      const std::size_t a = ring * segments + s, b = ring * segments + (s + 1) % segments;
+      polygons.push_back({a, b, b + segments, a + segments});
+    }
+  for(std::size_t s = 0; s < segments; ++s) {
+    const std::size_t top = latitudes * segments;
+    polygons.push_back({top + s, top + (s + 1) % segments, pole});
+    polygons.push_back({(s + 1) % segments, s, bottom});
+  }
+  model.reference = mesh_from_soup(vertices, polygons);
+  return model;
+}
+
+// A prism over `outline` of height 1: face samples with exact normals, the exact prism.
+Model prism(const std::string& name, const std::vector<std::array<double, 2>>& outline, double spacing)
+{
+  Model model{name, {}, {}};
+  const auto sampled = psx::generate_prism(outline, 1., spacing, 5);
+  model.points.add_normal_map();
+  for(std::size_t i = 0; i < sampled.size(); ++i)
+    if(sampled.labels[i] == psx::Feature_label::face)
+      model.points.insert(sampled.points[i], sampled.normals[i]);
+  std::vector<Point> vertices;
+  for(double z : {0., 1.})
+    for(const auto& c : outline)
+      vertices.emplace_back(c[0], c[1], z);
+  const std::size_t k = outline.size();
+  std::vector<std::vector<std::size_t>> polygons(2);
+  for(std::size_t i = 0; i < k; ++i) {
+    polygons[0].push_back(k - 1 - i); // bottom, reversed
+    polygons[1].push_back(k + i);
+    polygons.push_back({i, (i + 1) % k, k + (i + 1) % k, k + i});
+  }
+  model.reference = mesh_from_soup(vertices, polygons);
+  return model;
+}
+
+void print_header()
+{
+  std::cout << "| model | method | faces | triangles | min | max (Hausdorff) | mean | RMS | checks | time [s] |\n"
+            << "|---|---|---|---|---|---|---|---|---|---|\n";
+}
+
+// Our row of a table, or a row of dashes when there is no surface to measure.
+void print_ours(const Model& model, const std::string& method, const Our_result& r, std::size_t samples)
+{
+  const std::size_t triangles = r.reconstruction.triangle_mesh.number_of_faces();
+  if(triangles == 0)
+    std::cout << "| " << model.name << " | " << method << " | 0 | 0 | - | - | - | - | " << flags_of(r) << " | "
+              << std::setprecision(3) << r.seconds << " |\n";
+  else
+    print_row(model.name, method, r.reconstruction.polygon_mesh.number_of_faces(), triangles,
+              compare(model.reference, r.reconstruction.triangle_mesh, samples), flags_of(r), r.seconds);
+}
+
+void table_5_1(const std::string& data, std::size_t samples, double kappa)
+{
   std::vector<Model> models;
   models.push_back(regular_solid("octahedron", psx::Regular_polyhedron::octahedron));
   models.push_back(regular_solid("dodecahedron", psx::Regular_polyhedron::dodecahedron));
@@ -153,29 +305,17 @@ int main(int argc, char** argv)
   }
 
   std::cout << "## Table 5.1 re-made: distances to the original surface (both ways, " << samples
-            << " samples per side), relative to its bounding-box diagonal; kappa " << kappa << "\n\n"
-            << "| model | method | faces | triangles | min | max (Hausdorff) | mean | RMS | checks | time [s] |\n"
-            << "|---|---|---|---|---|---|---|---|---|---|\n";
+            << " samples per side), relative to its bounding-box diagonal; kappa " << kappa << "\n\n";
+  print_header();
   for(Model& model : models) {
     std::cerr << "vsa_studies: " << model.name << ", " << model.points.size() << " points, "
               << model.reference.number_of_faces() << " reference triangles\n";
-    const auto start = std::chrono::steady_clock::now();
-    const psx::Vsa_segmentation segmentation = psx::vsa_segment_point_set<CGAL::Sequential_tag>(
-      model.points, psx::parameters::normal_map(model.points.normal_map()).vsa_kappa(kappa));
-    const psx::Vsa_reconstruction ours = psx::vsa_reconstruct_surface(model.points, segmentation);
-    const double our_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    const std::size_t triangles = ours.triangle_mesh.number_of_faces();
-    std::string flags = std::string(ours.closed ? "closed" : "open") + (ours.is_polygon_mesh ? ", manifold" : ", not a mesh") +
-                        (ours.self_intersecting ? ", self-intersecting" : "") + ", " +
-                        std::to_string(segmentation.proxies.size()) + " proxies" +
-                        (segmentation.stop == psx::Vsa_stop::converged ? "" : " (iteration limit)") +
-                        (ours.dropped_proxies.empty() ? "" : ", " + std::to_string(ours.dropped_proxies.size()) + " dropped");
-    if(triangles == 0) {
-      std::cout << "| " << model.name << " | ours | 0 | 0 | - | - | - | - | " << flags << " | " << our_seconds << " |\n";
+    const Our_result ours = segment_and_reconstruct(model.points, kappa);
+    const psx::Vsa_segmentation& segmentation = ours.segmentation;
+    const std::size_t triangles = ours.reconstruction.triangle_mesh.number_of_faces();
+    print_ours(model, "ours (point-set VSA)", ours, samples);
+    if(triangles == 0)
       continue;
-    }
-    print_row(model.name, "ours (point-set VSA)", ours.polygon_mesh.number_of_faces(), triangles,
-              compare(model.reference, ours.triangle_mesh, samples), flags, our_seconds);
 
     // Garland-Heckbert edge collapse down to the same number of triangles (the collapse stops at
     // the first edge count below 3/2 of it, so it may end a few triangles under).
@@ -223,5 +363,190 @@ int main(int argc, char** argv)
   std::cout << "\nThesis Table 5.1 (Metro, absolute units of its models): dodecahedron ours max 0.0776, mean "
                "0.0233, RMS 0.0297; octahedron ours max 0.0348, mean 0.0097, RMS 0.0117; Garland-Heckbert 0 on "
                "both (its simplification of a polyhedron is exact).\n";
+}
+
+// The points with their proxy (-1: none yet), for scripts/plot_vsa.py.
+void write_labels(const std::string& path, const Point_set& points, const std::vector<std::uint32_t>& labels)
+{
+  std::ofstream xyz(path);
+  xyz << "# x y z proxy\n";
+  for(std::size_t i = 0; i < points.size(); ++i) {
+    const Point& p = points.point(i);
+    xyz << p.x() << " " << p.y() << " " << p.z() << " "
+        << (labels[i] == std::numeric_limits<std::uint32_t>::max() ? -1 : long(labels[i])) << "\n";
+  }
+}
+
+void write_mesh(const std::string& path, const psx::Vsa_reconstruction::Mesh& mesh)
+{
+  std::ofstream off(path);
+  off << std::setprecision(17);
+  CGAL::IO::write_OFF(off, mesh);
+}
+
+// The steps of the method on the fandisk, one file each: the figure of the manual.
+void pipeline_steps(const std::string& data, const std::string& out, double kappa)
+{
+  Model model;
+  if(!mesh_model("fandisk", data + "/meshes/fandisk.off", model)) {
+    std::cerr << "vsa_studies: no fandisk in " << data << "/meshes, pipeline skipped\n";
+    return;
+  }
+  std::filesystem::create_directories(out);
+  const std::vector<Point> positions(model.points.points().begin(), model.points.points().end());
+  const std::vector<Vector> normals(model.points.normals().begin(), model.points.normals().end());
+  const psx::Kd_tree_search<Kernel> search(positions);
+  psx::Point_set_shape_approximation::Options options;
+  options.kappa = kappa;
+  psx::Point_set_shape_approximation approximation(
+    positions, normals,
+    psx::compute_neighborhoods<CGAL::Sequential_tag>(search, psx::Neighborhood::k_nearest(psx::internal::defaults::vsa_k)),
+    {}, options);
+  const std::string prefix = out + "/pipeline_fandisk_";
+  approximation.initialize_random_seeds(5, 0);
+  std::vector<std::uint32_t> seeds(positions.size(), std::numeric_limits<std::uint32_t>::max());
+  for(std::uint32_t i = 0; i < approximation.proxies().size(); ++i)
+    seeds[approximation.proxies()[i].seed] = i;
+  write_labels(prefix + "1_seeds.xyz", model.points, seeds);
+  approximation.flood();
+  approximation.update_proxies();
+  write_labels(prefix + "2_first_flood.xyz", model.points, approximation.labels());
+  approximation.split_and_merge();
+  approximation.flood();
+  approximation.update_proxies();
+  write_labels(prefix + "3_split_and_merge.xyz", model.points, approximation.labels());
+  const psx::Vsa_stop stop = approximation.run(psx::internal::defaults::vsa_max_floods);
+  write_labels(prefix + "4_segmentation.xyz", model.points, approximation.labels());
+  psx::Vsa_segmentation segmentation;
+  segmentation.labels = approximation.labels();
+  segmentation.proxies = approximation.proxies();
+  segmentation.adjacency = approximation.adjacency();
+  const psx::Vsa_reconstruction reconstruction = psx::vsa_reconstruct_surface(model.points, segmentation);
+  write_mesh(prefix + "4_segmentation.off", reconstruction.polygon_mesh);
+  std::cout << "## Pipeline on the fandisk: 5 random seeds, kappa " << kappa << ", "
+            << approximation.proxies().size() << " proxies after " << approximation.floods() << " more floods ("
+            << psx::to_string(stop) << "), "
+            << reconstruction.polygon_mesh.number_of_faces() << " faces; files " << prefix << "*\n\n";
+}
+
+// Fig. 5.8: the κ sweep, with the files for the figure.
+void kappa_sweep(const std::string& data, const std::string& out, std::size_t samples)
+{
+  std::vector<Model> models;
+  models.push_back(bullet(0.04, 11));
+  Model fandisk;
+  if(mesh_model("fandisk", data + "/meshes/fandisk.off", fandisk))
+    models.push_back(std::move(fandisk));
+  std::filesystem::create_directories(out);
+  std::cout << "## Fig. 5.8 re-made: the effect of kappa (mean measure), random seeding from one proxy\n\n"
+            << "| model | kappa | proxies | floods | energy (5.4) | faces | max (Hausdorff) | mean | checks |\n"
+            << "|---|---|---|---|---|---|---|---|---|\n";
+  for(const Model& model : models)
+    for(const double kappa : {0.005, 0.01, 0.02, 0.05, 0.1, 0.2}) {
+      const Our_result r = segment_and_reconstruct(model.points, kappa);
+      std::ostringstream tag;
+      tag << out << "/kappa_" << model.name << "_" << kappa;
+      write_labels(tag.str() + ".xyz", model.points, r.segmentation.labels);
+      write_mesh(tag.str() + ".off", r.reconstruction.polygon_mesh);
+      std::cout << "| " << model.name << " | " << kappa << " | " << r.segmentation.proxies.size() << " | "
+                << r.segmentation.floods << " | " << std::setprecision(4) << r.segmentation.energy << " | "
+                << r.reconstruction.polygon_mesh.number_of_faces() << " | ";
+      if(r.reconstruction.triangle_mesh.number_of_faces() > 0) {
+        const Two_sided d = compare(model.reference, r.reconstruction.triangle_mesh, samples);
+        std::cout << std::scientific << std::setprecision(3) << d.max << " | " << d.mean << std::defaultfloat;
+      } else
+        std::cout << "- | -";
+      std::cout << " | " << flags_of(r) << " |" << std::endl;
+    }
+}
+
+// Gaussian noise along the normal, exact and PCA normals.
+void noise_study(std::size_t samples, double kappa)
+{
+  std::cout << "## Noise: sigma in mean nearest-neighbor spacings along the normal; kappa " << kappa << "\n\n";
+  print_header();
+  for(const auto& [name, shape] : {std::pair<std::string, psx::Regular_polyhedron>{"cube", psx::Regular_polyhedron::cube},
+                                   {"dodecahedron", psx::Regular_polyhedron::dodecahedron}}) {
+    const Model clean = regular_solid(name, shape);
+    for(const double sigma : {0., 0.1, 0.3, 0.5}) {
+      psx::Synthetic_point_set<Kernel> noisy;
+      for(std::size_t i = 0; i < clean.points.size(); ++i)
+        noisy.add(clean.points.point(i), clean.points.normal(i));
+      psx::add_gaussian_noise(noisy, sigma, psx::Noise_direction::along_normal, 3);
+      for(const bool pca : {false, true}) {
+        Model model{name, {}, clean.reference};
+        model.points.add_normal_map();
+        for(std::size_t i = 0; i < noisy.size(); ++i)
+          model.points.insert(noisy.points[i], noisy.normals[i]);
+        if(pca) { // oriented by the exact normals: the study is about their directions
+          psx::estimate_pca_normals<CGAL::Parallel_tag>(model.points, 10, psx::parameters::normal_map(model.points.normal_map()));
+          for(std::size_t i = 0; i < noisy.size(); ++i)
+            if(model.points.normal(i) * noisy.normals[i] < 0.)
+              model.points.normal(i) = -model.points.normal(i);
+        }
+        std::ostringstream method;
+        method << "sigma " << sigma << ", " << (pca ? "PCA normals (k = 10)" : "exact normals");
+        print_ours(model, method.str(), segment_and_reconstruct(model.points, kappa), samples);
+      }
+    }
+  }
+}
+
+// Faces that are not star-shaped about their centroids.
+void nonconvex_study(std::size_t samples, double kappa)
+{
+  std::cout << "## Non-star-shaped faces: prisms of height 1, faces along the region boundary or by angle\n\n";
+  print_header();
+  const std::vector<Model> models{
+    prism("L prism", {{0, 0}, {3, 0}, {3, 1}, {1, 1}, {1, 3}, {0, 3}}, 0.05),
+    prism("U prism", {{0, 0}, {3, 0}, {3, 3}, {2, 3}, {2, 1}, {1, 1}, {1, 3}, {0, 3}}, 0.05),
+    prism("plus prism", {{1, 0}, {2, 0}, {2, 1}, {3, 1}, {3, 2}, {2, 2}, {2, 3}, {1, 3}, {1, 2}, {0, 2}, {0, 1}, {1, 1}}, 0.05)};
+  for(const Model& model : models) {
+    print_ours(model, "ours (boundary chain)", segment_and_reconstruct(model.points, kappa), samples);
+    print_ours(model, "thesis (angle around centroid)",
+               segment_and_reconstruct(model.points, kappa, psx::Vsa_face_ordering::angle_around_center), samples);
+  }
+}
+
+} // namespace
+
+int main(int argc, char** argv)
+{
+  std::string data = "data", out = "vsa_study", study = "all";
+  std::size_t samples = 100000;
+  double kappa = psx::internal::defaults::vsa_kappa;
+  for(int i = 1; i + 1 < argc; i += 2) {
+    const std::string a = argv[i];
+    if(a == "--data")
+      data = argv[i + 1];
+    else if(a == "--out")
+      out = argv[i + 1];
+    else if(a == "--study")
+      study = argv[i + 1];
+    else if(a == "--samples")
+      samples = std::size_t(std::stoul(argv[i + 1]));
+    else if(a == "--kappa")
+      kappa = std::stod(argv[i + 1]);
+    else {
+      study = "";
+      break;
+    }
+  }
+  const std::set<std::string> studies{"table5.1", "kappa", "pipeline", "noise", "nonconvex", "all"};
+  if(argc % 2 == 0 || !studies.count(study)) {
+    std::cerr << "usage: vsa_studies [--study table5.1|kappa|pipeline|noise|nonconvex|all] [--data DIR] [--out DIR] "
+                 "[--samples N] [--kappa K]\n";
+    return 2;
+  }
+  if(study == "table5.1" || study == "all")
+    table_5_1(data, samples, kappa);
+  if(study == "kappa" || study == "all")
+    kappa_sweep(data, out, samples);
+  if(study == "pipeline" || study == "all")
+    pipeline_steps(data, out, kappa);
+  if(study == "noise" || study == "all")
+    noise_study(samples, kappa);
+  if(study == "nonconvex" || study == "all")
+    nonconvex_study(samples, kappa);
   return 0;
 }

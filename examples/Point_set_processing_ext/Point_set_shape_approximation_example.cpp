@@ -1,6 +1,7 @@
 // Segments a sampled dodecahedron into flat proxies (thesis §5.2) with the free function and κ,
-// rebuilds the polyhedron from them (§5.3), then runs the segmentation step by step with the
-// class, as for CGAL's mesh VSA.
+// rebuilds the polyhedron from them (§5.3), runs the segmentation step by step with the class,
+// as for CGAL's mesh VSA, and rebuilds a U prism, whose caps are not star-shaped, with both
+// face orderings.
 #include <CGAL/Point_set_processing_ext/Point_set_shape_approximation.h>
 #include <CGAL/Point_set_processing_ext/vsa_reconstruct_surface.h>
 #include <CGAL/Point_set_processing_ext/synthetic_point_sets.h>
@@ -27,7 +28,7 @@ int main()
   const psx::Vsa_segmentation result = psx::vsa_segment_point_set<CGAL::Sequential_tag>(
     points, psx::parameters::normal_map(points.normal_map()).vsa_kappa(0.1).random_seed(42).proxy_map(proxy));
   std::cout << result.proxies.size() << " proxies after " << result.floods << " floods ("
-            << (result.stop == psx::Vsa_stop::converged ? "converged" : "not converged") << "), energy "
+            << psx::to_string(result.stop) << "), energy "
             << result.energy << ", " << result.adjacency.size() << " neighboring pairs\n";
 
   const psx::Vsa_reconstruction mesh = psx::vsa_reconstruct_surface(points, result);
@@ -48,5 +49,24 @@ int main()
     std::cout << "round " << round << ": energy " << vsa.energy() << "\n";
     vsa.reseed();
   }
-  return result.proxies.size() == 12 && mesh.closed && mesh.polygon_mesh.number_of_vertices() == 20 ? 0 : 1;
+
+  // A U prism: faces along the region boundary rebuild it; the thesis's angular order does not.
+  const auto prism = psx::generate_prism({{0, 0}, {3, 0}, {3, 3}, {2, 3}, {2, 1}, {1, 1}, {1, 3}, {0, 3}}, 1., 0.05);
+  Point_set u;
+  u.add_normal_map();
+  for(std::size_t i = 0; i < prism.size(); ++i)
+    if(prism.labels[i] == psx::Feature_label::face)
+      u.insert(prism.points[i], prism.normals[i]);
+  const psx::Vsa_segmentation u_segments =
+    psx::vsa_segment_point_set<CGAL::Sequential_tag>(u, psx::parameters::normal_map(u.normal_map()));
+  bool u_ok = true;
+  for(const auto ordering : {psx::Vsa_face_ordering::boundary_chain, psx::Vsa_face_ordering::angle_around_center}) {
+    const psx::Vsa_reconstruction r =
+      psx::vsa_reconstruct_surface(u, u_segments, psx::parameters::vsa_face_ordering(ordering));
+    const bool good = r.closed && !r.self_intersecting;
+    std::cout << "U prism, " << (ordering == psx::Vsa_face_ordering::boundary_chain ? "boundary chain" : "angle order")
+              << ": " << r.polygon_mesh.number_of_faces() << " faces, " << (good ? "closed and simple" : "broken") << "\n";
+    u_ok = u_ok && good == (ordering == psx::Vsa_face_ordering::boundary_chain);
+  }
+  return result.proxies.size() == 12 && mesh.closed && mesh.polygon_mesh.number_of_vertices() == 20 && u_ok ? 0 : 1;
 }

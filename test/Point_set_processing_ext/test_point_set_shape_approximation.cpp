@@ -9,6 +9,7 @@
 #include <catch2/catch.hpp>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <map>
 #include <random>
@@ -226,6 +227,91 @@ TEST_CASE("VSA finds one proxy per face of each regular polyhedron from any seed
         CHECK(worst <= 0.005 * diagonal);
       }
   }
+}
+
+TEST_CASE("VSA reconstructs a U prism, whose caps are not star-shaped, only when faces follow the region boundary",
+          "[vsa]")
+{
+  // The U: a 3 x 3 square without the 1 x 2 notch above (1, 1)-(2, 3). Its centroid
+  // (1.5, 1.357) lies in the notch, so the thesis's angular order around it folds the caps.
+  const std::vector<std::array<double, 2>> outline{{0, 0}, {3, 0}, {3, 3}, {2, 3}, {2, 1}, {1, 1}, {1, 3}, {0, 3}};
+  const auto prism = psx::generate_prism(outline, 1., 0.05, 3);
+  Point_set set;
+  set.add_normal_map();
+  std::vector<Point> corners;
+  for(std::size_t i = 0; i < prism.size(); ++i)
+    if(prism.labels[i] == psx::Feature_label::face)
+      set.insert(prism.points[i], prism.normals[i]);
+    else
+      corners.push_back(prism.points[i]);
+  REQUIRE(corners.size() == 16);
+  // Area 2 * 7 + 16 (perimeter) * 1 = 30, at 400 points per unit area.
+  CHECK(set.size() == 12000);
+  const CGAL::Bbox_3 box = CGAL::bbox_3(corners.begin(), corners.end());
+  const double diagonal = std::sqrt(CGAL::square(box.xmax() - box.xmin()) + CGAL::square(box.ymax() - box.ymin()) +
+                                    CGAL::square(box.zmax() - box.zmin()));
+  for(unsigned seed = 0; seed < 5; ++seed) {
+    const psx::Vsa_segmentation result = psx::vsa_segment_point_set<CGAL::Sequential_tag>(
+      set, psx::parameters::normal_map(set.normal_map()).random_seed(seed));
+    INFO("seed " << seed << ": " << result.proxies.size() << " proxies after " << result.floods << " floods");
+    // The walls x = 1 and x = 3 face the same way but are apart: the split in normal space
+    // still finds both, since the one without a seed first joins a neighbor and raises its κ.
+    REQUIRE(result.proxies.size() == 10);
+    CHECK(result.stop == psx::Vsa_stop::converged);
+
+    const psx::Vsa_reconstruction chained = psx::vsa_reconstruct_surface(set, result);
+    CHECK(chained.is_polygon_mesh);
+    CHECK(chained.valid);
+    CHECK(chained.closed);
+    CHECK_FALSE(chained.self_intersecting);
+    CHECK(chained.dropped_proxies.empty());
+    CHECK(chained.polygon_mesh.number_of_faces() == 10);
+    REQUIRE(chained.polygon_mesh.number_of_vertices() == 16);
+    double worst = 0.;
+    for(const Point& v : chained.polygon_mesh.points()) {
+      double nearest = std::numeric_limits<double>::infinity();
+      for(const Point& c : corners)
+        nearest = std::min(nearest, std::sqrt(CGAL::squared_distance(v, c)));
+      worst = std::max(worst, nearest);
+    }
+    CHECK(worst <= 0.005 * diagonal);
+
+    // The thesis's order: the caps' eight corners sorted by angle around the centroid in the
+    // notch are not the U's boundary, and the surface crosses itself or does not close.
+    const psx::Vsa_reconstruction angular = psx::vsa_reconstruct_surface(
+      set, result, psx::parameters::vsa_face_ordering(psx::Vsa_face_ordering::angle_around_center));
+    INFO("angular: mesh " << angular.is_polygon_mesh << ", closed " << angular.closed << ", self-intersecting "
+                          << angular.self_intersecting << ", dropped " << angular.dropped_proxies.size());
+    CHECK((!angular.is_polygon_mesh || !angular.closed || angular.self_intersecting));
+  }
+}
+
+TEST_CASE("generate_prism samples the faces of a prism and checks its input", "[vsa][synthetic]")
+{
+  // A clockwise triangle: reversed inside, so the wall normals still point outward.
+  const auto prism = psx::generate_prism({{0, 0}, {0, 1}, {1, 0}}, 2., 0.1, 1);
+  std::size_t on_caps = 0, on_walls = 0;
+  for(std::size_t i = 0; i < prism.size(); ++i) {
+    if(prism.labels[i] != psx::Feature_label::face)
+      continue;
+    const Point& p = prism.points[i];
+    const Vector& n = prism.normals[i];
+    if(std::abs(n.z()) > 0.5) {
+      ++on_caps;
+      CHECK(p.z() == (n.z() > 0. ? 2. : 0.));
+      CHECK(p.x() + p.y() <= 1.);
+    } else {
+      ++on_walls;
+      // The outward normal points away from the triangle's centroid (1/3, 1/3).
+      CHECK(n * Vector(p.x() - 1. / 3., p.y() - 1. / 3., 0.) > 0.);
+    }
+  }
+  CHECK(on_caps == 2 * 50);                                   // 0.5 / 0.01 each
+  CHECK(on_walls == 200 + 200 + std::size_t(std::lround(std::sqrt(2.) * 200.))); // length * 2 / 0.01
+  CHECK_THROWS_WITH(psx::generate_prism({{0, 0}, {1, 0}}, 1.), Contains("outline"));
+  CHECK_THROWS_WITH(psx::generate_prism({{0, 0}, {1, 0}, {2, 0}}, 1.), Contains("outline"));
+  CHECK_THROWS_WITH(psx::generate_prism({{0, 0}, {1, 0}, {0, 1}}, 0.), Contains("height"));
+  CHECK_THROWS_WITH(psx::generate_prism({{0, 0}, {1, 0}, {0, 1}}, 1., -1.), Contains("spacing"));
 }
 
 TEST_CASE("VSA split and merge: κ sets the number of proxies; the thesis's split rule is kept", "[vsa]")

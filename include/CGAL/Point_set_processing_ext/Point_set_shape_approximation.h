@@ -32,6 +32,7 @@
 #include <random>
 #include <tuple>
 #include <utility>
+#include <unordered_map>
 #include <vector>
 
 namespace CGAL {
@@ -79,9 +80,28 @@ enum class Vsa_weighting
 enum class Vsa_stop
 {
   converged,      ///< a flood reproduced the previous partition and no split or merge happened
+  /// A flood repeated the partition of an earlier one (not the one before): each round is a
+  /// function of the partition alone, so the rounds repeat from there forever. The run ends on
+  /// the partition of lowest energy (5.4) in the period. Seen on curved parts of CAD models,
+  /// where splits and merges alternate with a period of a few floods.
+  cycle,
   max_iterations, ///< the iteration limit was reached first
   cancelled       ///< the callback returned false
 };
+
+/// \ingroup PkgPointSetProcessingExtVsa
+/// The name of a stopping reason, as `psx vsa --json` prints it: "converged", "cycle",
+/// "iteration limit" or "cancelled".
+inline const char* to_string(Vsa_stop stop)
+{
+  switch(stop) {
+  case Vsa_stop::converged: return "converged";
+  case Vsa_stop::cycle: return "cycle";
+  case Vsa_stop::max_iterations: return "iteration limit";
+  case Vsa_stop::cancelled: return "cancelled";
+  }
+  return "unknown";
+}
 
 /// \ingroup PkgPointSetProcessingExtVsa
 /// A proxy P_i = (C_i, N_i) with its region's statistics.
@@ -206,23 +226,28 @@ public:
   /// The flood of §5.2.2: every seed takes its point, then points are taken in increasing order
   /// of ||n_j - N_i||² through a priority queue over the graph, each by the proxy that pushed
   /// it. Ties are broken by point index, then proxy index, so the result is deterministic.
-  /// Proxies become neighbors when one reaches a point the other holds (end of §5.2.4).
+  /// Proxies become neighbors when an edge of the graph joins their regions (end of §5.2.4:
+  /// the flood of one reaches a point the other holds).
   void flood()
   {
     require_proxies();
     using Entry = std::tuple<double, std::uint32_t, std::uint32_t>; // error, point, proxy
     std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> queue;
     std::fill(m_labels.begin(), m_labels.end(), unassigned);
-    m_adjacent.clear();
+    // The best (error, proxy) queued for each unassigned point. A point is taken by its best
+    // entry, so a worse one need not be queued at all: this keeps the queue near one entry per
+    // point instead of one per edge, and takes the same points in the same order.
+    m_best_queued.assign(size(), {std::numeric_limits<double>::infinity(), unassigned});
     const auto push_neighbors = [&](std::uint32_t p, std::uint32_t proxy) {
       for(std::size_t e = m_graph_offsets[p]; e < m_graph_offsets[p + 1]; ++e) {
         const std::uint32_t q = m_graph[e];
-        if(m_labels[q] == proxy)
+        if(m_labels[q] != unassigned)
           continue;
-        if(m_labels[q] != unassigned) // held by another proxy: popping it would be a conflict
-          note_adjacent(proxy, m_labels[q]);
-        else
-          queue.emplace(squared_deviation(q, m_proxies[proxy].normal), q, proxy);
+        const std::pair<double, std::uint32_t> candidate(squared_deviation(q, m_proxies[proxy].normal), proxy);
+        if(candidate < m_best_queued[q]) {
+          m_best_queued[q] = candidate;
+          queue.emplace(candidate.first, q, proxy);
+        }
       }
     };
     for(std::uint32_t i = 0; i < m_proxies.size(); ++i)
@@ -230,16 +255,20 @@ public:
     for(std::uint32_t i = 0; i < m_proxies.size(); ++i)
       push_neighbors(std::uint32_t(m_proxies[i].seed), i);
     while(!queue.empty()) {
-      const auto [error, p, proxy] = queue.top();
+      const std::uint32_t p = std::get<1>(queue.top()), proxy = std::get<2>(queue.top());
       queue.pop();
-      if(m_labels[p] != unassigned) {
-        if(m_labels[p] != proxy)
-          note_adjacent(proxy, m_labels[p]);
+      if(m_labels[p] != unassigned)
         continue;
-      }
       m_labels[p] = proxy;
       push_neighbors(p, proxy);
     }
+    m_adjacent.clear();
+    for(std::uint32_t p = 0; p < size(); ++p)
+      for(std::size_t e = m_graph_offsets[p]; e < m_graph_offsets[p + 1]; ++e) {
+        const std::uint32_t q = m_graph[e];
+        if(p < q && m_labels[p] != m_labels[q])
+          m_adjacent.emplace_back((std::min)(m_labels[p], m_labels[q]), (std::max)(m_labels[p], m_labels[q]));
+      }
     std::sort(m_adjacent.begin(), m_adjacent.end());
     m_adjacent.erase(std::unique(m_adjacent.begin(), m_adjacent.end()), m_adjacent.end());
   }
@@ -380,11 +409,14 @@ public:
   }
 
   /// The whole procedure: flood and update, then rounds of split and merge, re-seeding, flood
-  /// and update until a flood reproduces the previous partition with no split or merge in
-  /// between (`Vsa_stop::converged`), or `max_floods` floods were done. `callback(fraction)`
-  /// is called before each round; returning false stops with `Vsa_stop::cancelled`, the last
-  /// partition kept. Needs seeds (a seeding call first). Throws `std::invalid_argument` if
-  /// `max_floods == 0`.
+  /// and update, until a flood reproduces the previous partition and split and merge changes
+  /// nothing (`Vsa_stop::converged`), a flood repeats an earlier partition (`Vsa_stop::cycle`:
+  /// the rounds are periodic from there; the run goes on to the period's partition of lowest
+  /// energy, if that fits in the limit), or `max_floods` floods were done. Partitions are
+  /// compared by a 64-bit hash of the labels, so a cycle is assumed on a hash collision (chance
+  /// about 2^-64 per pair of floods). `callback(fraction)` is called before each round;
+  /// returning false stops with `Vsa_stop::cancelled`, the last partition kept. Needs seeds (a
+  /// seeding call first). Throws `std::invalid_argument` if `max_floods == 0`.
   Vsa_stop run(std::size_t max_floods, const std::function<bool(double)>& callback = {})
   {
     internal::require(max_floods >= 1, "number_of_iterations", ">= 1", max_floods);
@@ -393,16 +425,32 @@ public:
     update_proxies();
     m_floods = 1;
     std::vector<std::uint32_t> previous;
-    bool topology_changed = true;
+    std::unordered_map<std::uint64_t, std::size_t> first_flood_of; // partition hash -> flood
+    std::vector<double> energy_after;                               // (5.4) after each flood
+    std::size_t remaining = 0; // floods left to the best partition of a detected period
     while(true) {
-      if(!topology_changed && previous == m_labels)
+      energy_after.push_back(energy());
+      const bool settled = previous == m_labels;
+      if(remaining > 0 && --remaining == 0)
+        return Vsa_stop::cycle;
+      if(!settled && remaining == 0) {
+        const auto [entry, is_new] = first_flood_of.emplace(partition_hash(), m_floods);
+        if(!is_new) { // the floods from entry->second on repeat: go to the period's best one
+          const auto first = energy_after.begin() + std::ptrdiff_t(entry->second - 1);
+          const std::size_t best = std::size_t(std::min_element(first, energy_after.end() - 1) - first);
+          if(best == 0 || m_floods + best > max_floods)
+            return Vsa_stop::cycle;
+          remaining = best;
+        }
+      }
+      const bool topology_changed = split_and_merge(); // re-seeds when it changes anything
+      if(settled && !topology_changed)
         return Vsa_stop::converged;
       if(m_floods == max_floods)
         return Vsa_stop::max_iterations;
       if(callback && !callback(double(m_floods) / double(max_floods)))
         return Vsa_stop::cancelled;
       previous = m_labels;
-      topology_changed = split_and_merge(); // re-seeds when it changes anything
       if(!topology_changed)
         reseed();
       flood();
@@ -488,9 +536,18 @@ private:
     return d0 * d0 + d1 * d1 + d2 * d2; // ||n_j - N_i||²
   }
 
-  void note_adjacent(std::uint32_t a, std::uint32_t b)
+  // SplitMix64 over the labels and the number of proxies.
+  std::uint64_t partition_hash() const
   {
-    m_adjacent.emplace_back((std::min)(a, b), (std::max)(a, b));
+    const auto mix = [](std::uint64_t z) {
+      z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+      z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+      return z ^ (z >> 31);
+    };
+    std::uint64_t h = mix(m_proxies.size());
+    for(std::uint32_t label : m_labels)
+      h = mix(h + 0x9E3779B97F4A7C15ull + label);
+    return h;
   }
 
   void require_proxies() const
@@ -502,28 +559,40 @@ private:
   void build_graph(const Neighborhoods& neighborhoods)
   {
     const std::size_t n = size();
-    std::vector<std::pair<std::uint32_t, std::uint32_t>> edges;
-    edges.reserve(2 * neighborhoods.total_size());
+    // Both directions of every listed edge into per-point rows, then each row sorted and made
+    // unique: linear in the edges but for the short row sorts.
+    std::vector<std::size_t> degree(n + 1, 0);
+    for(std::uint32_t i = 0; i < n; ++i) {
+      const auto nbrs = neighborhoods.neighbors(i);
+      for(std::size_t j = 0; j < nbrs.size(); ++j)
+        if(nbrs.index(j) != i) {
+          ++degree[i + 1];
+          ++degree[nbrs.index(j) + 1];
+        }
+    }
+    for(std::size_t i = 0; i < n; ++i)
+      degree[i + 1] += degree[i];
+    std::vector<std::uint32_t> targets(degree[n]);
+    std::vector<std::size_t> fill(degree.begin(), degree.end() - 1);
     for(std::uint32_t i = 0; i < n; ++i) {
       const auto nbrs = neighborhoods.neighbors(i);
       for(std::size_t j = 0; j < nbrs.size(); ++j) {
         const std::uint32_t q = nbrs.index(j);
-        if(q == i)
-          continue;
-        edges.emplace_back(i, q);
-        edges.emplace_back(q, i);
+        if(q != i) {
+          targets[fill[i]++] = q;
+          targets[fill[q]++] = i;
+        }
       }
     }
-    std::sort(edges.begin(), edges.end());
-    edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
     m_graph_offsets.assign(n + 1, 0);
-    for(const auto& e : edges)
-      ++m_graph_offsets[e.first + 1];
-    for(std::size_t i = 0; i < n; ++i)
-      m_graph_offsets[i + 1] += m_graph_offsets[i];
-    m_graph.resize(edges.size());
-    for(std::size_t e = 0; e < edges.size(); ++e)
-      m_graph[e] = edges[e].second; // edges are sorted by source: targets land in place
+    m_graph.clear();
+    m_graph.reserve(targets.size());
+    for(std::size_t i = 0; i < n; ++i) {
+      const auto first = targets.begin() + std::ptrdiff_t(degree[i]), last = targets.begin() + std::ptrdiff_t(degree[i + 1]);
+      std::sort(first, last);
+      m_graph.insert(m_graph.end(), first, std::unique(first, last));
+      m_graph_offsets[i + 1] = m_graph.size();
+    }
     m_component.assign(n, unassigned);
     m_nb_components = 0;
     std::vector<std::uint32_t> stack;
@@ -654,6 +723,7 @@ private:
   std::vector<std::uint32_t> m_labels;
   std::vector<Vsa_proxy> m_proxies;
   std::vector<std::pair<std::uint32_t, std::uint32_t>> m_adjacent;
+  std::vector<std::pair<double, std::uint32_t>> m_best_queued; // scratch of flood()
   std::size_t m_floods = 0;
   /// \endcond
 };

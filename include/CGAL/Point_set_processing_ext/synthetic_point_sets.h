@@ -497,6 +497,94 @@ Synthetic_point_set<GeomTraits> generate_regular_polyhedron(Regular_polyhedron s
 }
 
 /// \ingroup PkgPointSetProcessingExtSynthetic
+/// Samples the right prism over a simple polygon: the caps z = 0 and z = `height` over
+/// `outline` (x, y corners of a simple polygon, either orientation) and one rectangular wall per
+/// outline edge, with uniformly random points of density 1/spacing^2 per unit area (at least
+/// one per face) and their exact outward face normals (label face), plus the 2|outline| corners
+/// (label corner, normals blended as in `Synthetic_point_set`). Non-convex outlines give faces
+/// that are not star-shaped about their centroids, e.g. a U, whose centroid lies in the notch:
+/// the case of §5.3's limitation of the VSA reconstruction. Cap points are drawn by rejection
+/// from the outline's bounding box (even-odd rule).
+///
+/// Throws `std::invalid_argument` if the outline has fewer than 3 corners or zero area, a
+/// coordinate is not finite, or `height` or `spacing` is not finite and > 0.
+template <typename GeomTraits = internal::Default_kernel>
+Synthetic_point_set<GeomTraits> generate_prism(std::vector<std::array<double, 2>> outline, double height,
+                                               double spacing = 0.05, std::uint64_t seed = 1)
+{
+  using Vector_3 = typename GeomTraits::Vector_3;
+  internal::require(outline.size() >= 3, "outline", "at least 3 corners", outline.size());
+  for(const auto& corner : outline)
+    internal::require(std::isfinite(corner[0]) && std::isfinite(corner[1]), "outline", "finite coordinates",
+                      "a non-finite coordinate");
+  internal::require(std::isfinite(height) && height > 0., "height", "finite and > 0", height);
+  internal::require(std::isfinite(spacing) && spacing > 0., "spacing", "finite and > 0", spacing);
+  const std::size_t k = outline.size();
+  double twice_area = 0.; // shoelace
+  for(std::size_t i = 0; i < k; ++i)
+    twice_area += outline[i][0] * outline[(i + 1) % k][1] - outline[(i + 1) % k][0] * outline[i][1];
+  internal::require(twice_area != 0., "outline", "a polygon of non-zero area", 0.);
+  if(twice_area < 0.) // counterclockwise from now on, so that wall normals point outward
+    std::reverse(outline.begin(), outline.end());
+  const double area = 0.5 * std::abs(twice_area);
+
+  Synthetic_point_set<GeomTraits> set;
+  const auto wall_normal = [&](std::size_t i) { // outward for a counterclockwise outline
+    const auto &a = outline[i], &b = outline[(i + 1) % k];
+    return Vector_3(b[1] - a[1], a[0] - b[0], 0.);
+  };
+  const auto unit_xy = [](const Vector_3& v) { return v / std::sqrt(CGAL::to_double(v.squared_length())); };
+  for(std::size_t i = 0; i < k; ++i) {
+    const Vector_3 sides = unit_xy(wall_normal((i + k - 1) % k)) + unit_xy(wall_normal(i));
+    for(double z : {0., height})
+      set.add({outline[i][0], outline[i][1], z}, sides + Vector_3(0., 0., z == 0. ? -1. : 1.), Feature_label::corner);
+  }
+
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> unit(0., 1.);
+  const auto count_for = [&](double face_area) {
+    return (std::max)(std::size_t(1), std::size_t(std::lround(face_area / (spacing * spacing))));
+  };
+  // Walls.
+  for(std::size_t i = 0; i < k; ++i) {
+    const auto &a = outline[i], &b = outline[(i + 1) % k];
+    const double length = std::hypot(b[0] - a[0], b[1] - a[1]);
+    const Vector_3 normal = wall_normal(i);
+    for(std::size_t s = 0, count = count_for(length * height); s < count; ++s) {
+      const double t = unit(rng), z = height * unit(rng);
+      set.add({a[0] + t * (b[0] - a[0]), a[1] + t * (b[1] - a[1]), z}, normal);
+    }
+  }
+  // Caps: uniform in the bounding box, kept inside the outline.
+  double low[2] = {outline[0][0], outline[0][1]}, high[2] = {outline[0][0], outline[0][1]};
+  for(const auto& corner : outline)
+    for(int c = 0; c < 2; ++c) {
+      low[c] = (std::min)(low[c], corner[c]);
+      high[c] = (std::max)(high[c], corner[c]);
+    }
+  const auto inside = [&](double x, double y) { // even-odd rule
+    bool in = false;
+    for(std::size_t i = 0, j = k - 1; i < k; j = i++) {
+      const auto &a = outline[i], &b = outline[j];
+      if((a[1] > y) != (b[1] > y) && x < a[0] + (y - a[1]) * (b[0] - a[0]) / (b[1] - a[1]))
+        in = !in;
+    }
+    return in;
+  };
+  for(double z : {0., height}) {
+    const Vector_3 normal(0., 0., z == 0. ? -1. : 1.);
+    for(std::size_t accepted = 0, count = count_for(area); accepted < count;) {
+      const double x = low[0] + unit(rng) * (high[0] - low[0]), y = low[1] + unit(rng) * (high[1] - low[1]);
+      if(inside(x, y)) {
+        set.add({x, y, z}, normal);
+        ++accepted;
+      }
+    }
+  }
+  return set;
+}
+
+/// \ingroup PkgPointSetProcessingExtSynthetic
 /// Direction of the displacement of `add_gaussian_noise()`.
 enum class Noise_direction
 {

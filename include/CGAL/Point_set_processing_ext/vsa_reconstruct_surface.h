@@ -21,9 +21,12 @@
 #include <CGAL/Polygon_mesh_processing/orient_polygon_soup.h>
 #include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
 #include <CGAL/Polygon_mesh_processing/self_intersections.h>
-#include <CGAL/Polygon_mesh_processing/triangulate_faces.h>
+#include <CGAL/Polygon_2.h>
+#include <CGAL/centroid.h>
 #include <CGAL/Surface_mesh.h>
+#include <CGAL/boost/graph/Euler_operations.h>
 #include <CGAL/boost/graph/helpers.h>
+#include <CGAL/boost/graph/iterator.h>
 #include <CGAL/boost/graph/named_params_helper.h>
 #include <CGAL/intersections.h>
 
@@ -31,11 +34,27 @@
 #include <array>
 #include <cstdint>
 #include <map>
+#include <numeric>
 #include <set>
 #include <vector>
 
 namespace CGAL {
 namespace Point_set_processing_ext {
+
+/// \ingroup PkgPointSetProcessingExtVsa
+/// How `vsa_reconstruct_surface()` orders the vertices of a proxy's face.
+enum class Vsa_face_ordering
+{
+  /// Along the region's boundary: consecutive vertices share a second proxy, the neighbor
+  /// across that edge, so the face follows the order in which the region meets its neighbors.
+  /// Right for any simple face, star-shaped or not (e.g. the U-shaped caps of a U prism). Where
+  /// the triples do not chain that way, the face falls back to `angle_around_center`. The default.
+  boundary_chain,
+  /// The thesis's rule (§5.3): by angle around the region's centroid. Right only for faces that
+  /// are star-shaped with respect to the centroid; a U-shaped face, whose centroid lies in its
+  /// notch, comes out folded.
+  angle_around_center
+};
 
 /// \ingroup PkgPointSetProcessingExtVsa
 /// The result of `vsa_reconstruct_surface()`.
@@ -44,7 +63,9 @@ struct Vsa_reconstruction
   using Mesh = CGAL::Surface_mesh<CGAL::Exact_predicates_inexact_constructions_kernel::Point_3>; ///< output type
 
   Mesh polygon_mesh;  ///< one polygon per kept proxy (empty if the faces do not form a mesh)
-  Mesh triangle_mesh; ///< `polygon_mesh` with its faces triangulated
+  /// `polygon_mesh` with its faces triangulated: ear clipping with exact predicates, or, for a
+  /// face that folds over itself, a fan around a vertex added at its corners' centroid
+  Mesh triangle_mesh;
   std::vector<std::array<std::uint32_t, 3>> triples; ///< the triples of K, one per vertex
   std::vector<std::array<double, 3>> vertices;       ///< one per triple, in the same order (before merging)
   /// Proxies without a face: fewer than three vertices (fewer than three neighboring proxies,
@@ -201,6 +222,76 @@ inline bool is_counterclockwise(const std::vector<std::uint32_t>& face, const Ex
   return CGAL::sign(area * normal) != CGAL::NEGATIVE;
 }
 
+// Triangles of a polygon face (vertex positions in order, any orientation) by ear clipping on
+// its projection onto the coordinate plane most orthogonal to its Newell normal, with exact
+// predicates: a simple face gets a proper triangulation in its own orientation, as ears (a, b,
+// c), each cutting b off what is left, in cutting order (the last is what remains). A face
+// whose projection is not simple (a folded reconstruction) gets a fan around an added vertex,
+// index k = corners.size(): its new edges all end there and its self-intersection shows. CGAL's
+// triangulate_faces() crashed on such a face (its constrained triangulation with inexact
+// constructions meets intersecting constraints).
+template <typename Point_3>
+std::vector<std::array<std::size_t, 3>> triangulate_polygon(const std::vector<Point_3>& corners)
+{
+  using K = CGAL::Exact_predicates_inexact_constructions_kernel;
+  const std::size_t k = corners.size();
+  std::vector<std::array<std::size_t, 3>> triangles;
+  std::array<double, 3> newell{0., 0., 0.};
+  for(std::size_t i = 0; i < k; ++i) {
+    const Point_3 &a = corners[i], &b = corners[(i + 1) % k];
+    newell[0] += (a.y() - b.y()) * (a.z() + b.z());
+    newell[1] += (a.z() - b.z()) * (a.x() + b.x());
+    newell[2] += (a.x() - b.x()) * (a.y() + b.y());
+  }
+  int drop = 0;
+  for(int c = 1; c < 3; ++c)
+    if(std::abs(newell[c]) > std::abs(newell[drop]))
+      drop = c;
+  std::vector<K::Point_2> projected;
+  for(const Point_3& p : corners)
+    projected.emplace_back(p[(drop + 1) % 3], p[(drop + 2) % 3]);
+  const CGAL::Polygon_2<K> polygon(projected.begin(), projected.end());
+  const auto fan = [&] {
+    triangles.clear();
+    for(std::size_t i = 0; i < k; ++i)
+      triangles.push_back({k, i, (i + 1) % k});
+    return triangles;
+  };
+  if(k < 3 || !polygon.is_simple())
+    return fan();
+  const CGAL::Orientation turn = polygon.orientation(); // of the face's own order
+  std::vector<std::size_t> left(k);
+  std::iota(left.begin(), left.end(), std::size_t(0));
+  while(left.size() > 3) {
+    const std::size_t m = left.size();
+    bool clipped = false;
+    for(std::size_t i = 0; i < m && !clipped; ++i) {
+      const std::size_t a = left[(i + m - 1) % m], b = left[i], c = left[(i + 1) % m];
+      if(CGAL::orientation(projected[a], projected[b], projected[c]) != turn)
+        continue; // a reflex or flat corner: no ear
+      bool empty = true;
+      for(std::size_t j : left)
+        if(j != a && j != b && j != c &&
+           CGAL::orientation(projected[a], projected[b], projected[j]) != -turn &&
+           CGAL::orientation(projected[b], projected[c], projected[j]) != -turn &&
+           CGAL::orientation(projected[c], projected[a], projected[j]) != -turn) {
+          empty = false; // another corner inside or on the candidate ear
+          break;
+        }
+      if(!empty)
+        continue;
+      triangles.push_back({a, b, c});
+      left.erase(left.begin() + std::ptrdiff_t(i));
+      clipped = true;
+    }
+    if(!clipped) // only flat corners left (collinear vertices): fan the rest
+      break;
+  }
+  for(std::size_t i = 1; i + 1 < left.size(); ++i)
+    triangles.push_back({left[0], left[i], left[i + 1]});
+  return triangles;
+}
+
 } // namespace internal
 /// \endcond
 
@@ -221,16 +312,18 @@ inline bool is_counterclockwise(const std::vector<std::uint32_t>& face, const Ex
 /// 4. Vertices closer than `vertex_merge_distance` are merged (the first one stays): where more
 ///    than three planes meet at a corner, the vertices of the triples of its cut lie a little
 ///    apart, and the tiny edges between them would fold.
-/// 5. Each proxy's face: the vertices of its triples, chained through the neighbor proxies they
-///    share (consecutive vertices of a face share a second proxy) and turned counterclockwise
-///    around N_i by the exact sign of the polygon's area. Where the triples do not chain (a
-///    neighbor in other than two of them), they are ordered by angle around the centroid, as the
-///    thesis does, which assumes a star-shaped face. Proxies with fewer than three vertices, or
-///    whose boundary visits a vertex twice, get no face.
+/// 5. Each proxy's face (`vsa_face_ordering`): by default the vertices of its triples chained
+///    through the neighbor proxies they share (consecutive vertices of a face share a second
+///    proxy), which walks the region's boundary and needs no star-shaped face, then turned
+///    counterclockwise around N_i by the exact sign of the polygon's area. Where the triples do
+///    not chain (a neighbor in other than two of them), and with
+///    `Vsa_face_ordering::angle_around_center`, they are ordered by exact angle around the
+///    region's centroid, as the thesis does, which assumes a face star-shaped about it.
+///    Proxies with fewer than three vertices, or whose boundary visits a vertex twice, get no
+///    face.
 ///
 /// The faces are then oriented and assembled into `polygon_mesh` when they form a polygon
-/// mesh; the result reports validity, closedness and self-intersection. The ordering around the
-/// center assumes star-shaped faces, as the thesis does.
+/// mesh; the result reports validity, closedness and self-intersection.
 ///
 /// \param points the points that were segmented, in the same order
 /// \param segmentation the result of `vsa_segment_point_set()` on them
@@ -238,7 +331,8 @@ inline bool is_counterclockwise(const std::vector<std::uint32_t>& face, const Ex
 ///        `Neighborhood::k_nearest(20)`, twice the segmentation's graph: with 10, a corner of a
 ///        sampled cube was seen by no point); `max_vertex_offset` (0.1, a fraction of the
 ///        bounding-box diagonal); `vertex_merge_distance` (a length, default half the mean
-///        distance of a point to its nearest neighbor: finer than the sampling resolves)
+///        distance of a point to its nearest neighbor: finer than the sampling resolves);
+///        `vsa_face_ordering` (`Vsa_face_ordering::boundary_chain`)
 /// \throws std::invalid_argument if the sizes differ, a label is out of range,
 ///         `max_vertex_offset` is not positive, or `vertex_merge_distance` is negative.
 template <typename PointRange, typename NamedParameters = parameters::Default_named_parameters>
@@ -261,6 +355,8 @@ Vsa_reconstruction vsa_reconstruct_surface(const PointRange& points, const Vsa_s
                     ">= 0 and finite", given_merge_distance);
   const Neighborhood definition =
     internal::parameter_or(np, internal_np::neighborhood, Neighborhood::k_nearest(defaults::vsa_witness_k));
+  const Vsa_face_ordering ordering =
+    internal::parameter_or(np, internal_np::vsa_face_ordering, Vsa_face_ordering::boundary_chain);
   const auto point_map = NP_helper::get_const_point_map(points, np);
   std::vector<Point_3> positions;
   for(const auto& item : points)
@@ -401,8 +497,10 @@ Vsa_reconstruction vsa_reconstruct_surface(const PointRange& points, const Vsa_s
   // 4. Faces, counterclockwise around N_i.
   std::vector<std::vector<std::size_t>> polygons;
   for(std::uint32_t i = 0; i < m; ++i) {
-    std::vector<std::uint32_t> face = internal::face_cycle(i, vertices_of_proxy[i], result.triples);
-    if(face.empty()) { // not a chain of neighboring triples: order by angle (star-shaped faces)
+    std::vector<std::uint32_t> face;
+    if(ordering == Vsa_face_ordering::boundary_chain)
+      face = internal::face_cycle(i, vertices_of_proxy[i], result.triples);
+    if(face.empty()) { // by angle around the centroid (star-shaped faces)
       face = vertices_of_proxy[i];
       internal::sort_around(face, centers[i], normals[i], [&](std::uint32_t v) { return exact_vertices[v]; });
     } else if(!internal::is_counterclockwise(face, centers[i], normals[i], exact_vertices))
@@ -434,8 +532,37 @@ Vsa_reconstruction vsa_reconstruct_surface(const PointRange& points, const Vsa_s
     PMP::polygon_soup_to_polygon_mesh(soup_points, polygons, result.polygon_mesh);
     result.valid = CGAL::is_valid_polygon_mesh(result.polygon_mesh);
     result.closed = result.polygon_mesh.number_of_faces() > 0 && CGAL::is_closed(result.polygon_mesh);
-    result.triangle_mesh = result.polygon_mesh;
-    PMP::triangulate_faces(result.triangle_mesh);
+    // Triangulated in the mesh by face splits, which may join two vertices that an edge of
+    // another face joins already (a polygon soup could not hold that edge twice).
+    using Mesh = Vsa_reconstruction::Mesh;
+    Mesh& triangles = result.triangle_mesh;
+    triangles = result.polygon_mesh;
+    const std::vector<Mesh::Face_index> faces(triangles.faces().begin(), triangles.faces().end());
+    for(Mesh::Face_index f : faces) {
+      std::vector<Mesh::Vertex_index> cycle;
+      std::vector<Mesh::Point> corners;
+      for(Mesh::Halfedge_index h : CGAL::halfedges_around_face(triangles.halfedge(f), triangles)) {
+        cycle.push_back(triangles.target(h));
+        corners.push_back(triangles.point(triangles.target(h)));
+      }
+      const auto ears = internal::triangulate_polygon(corners);
+      if(std::any_of(ears.begin(), ears.end(), [&](const auto& t) { return t[0] == cycle.size(); })) {
+        const Mesh::Halfedge_index spoke = CGAL::Euler::add_center_vertex(triangles.halfedge(f), triangles);
+        triangles.point(triangles.target(spoke)) = CGAL::centroid(corners.begin(), corners.end());
+        continue;
+      }
+      Mesh::Face_index rest = f;
+      for(std::size_t e = 0; e + 1 < ears.size(); ++e) { // the last ear is what remains
+        Mesh::Halfedge_index into_a, into_c;
+        for(Mesh::Halfedge_index h : CGAL::halfedges_around_face(triangles.halfedge(rest), triangles)) {
+          if(triangles.target(h) == cycle[ears[e][0]])
+            into_a = h;
+          if(triangles.target(h) == cycle[ears[e][2]])
+            into_c = h;
+        }
+        rest = triangles.face(CGAL::Euler::split_face(into_a, into_c, triangles)); // a -> c; the ear splits off
+      }
+    }
     result.self_intersecting = PMP::does_self_intersect(result.triangle_mesh);
   }
   return result;
