@@ -354,6 +354,38 @@ TEST_CASE("VSA split and merge: κ sets the number of proxies; the thesis's spli
   CHECK(faces.adjacency.size() == 12);
 }
 
+TEST_CASE("VSA stops on a repeated partition with the lowest energy of its period", "[vsa]")
+{
+  // 1,000 points on a sphere with κ = 0.005: splits and merges alternate forever (measured:
+  // a period is found after 18 floods, for every seed tried).
+  const auto sphere = psx::generate_sphere(1000, 1., 7);
+  const psx::Neighborhoods graph = graph_of(sphere.points, psx::Neighborhood::k_nearest(10));
+  psx::Point_set_shape_approximation::Options options;
+  options.kappa = 0.005;
+  psx::Point_set_shape_approximation vsa(sphere.points, sphere.normals, graph, {}, options);
+  vsa.initialize_random_seeds(1, 0);
+  REQUIRE(vsa.run(100) == psx::Vsa_stop::cycle);
+  CHECK(vsa.floods() < 100);
+  const std::vector<std::uint32_t> final_labels = vsa.labels();
+  const double final_energy = vsa.energy();
+  // The rounds of run() from here come back to the same partition, and none on the way has a
+  // lower energy.
+  std::size_t period = 0;
+  double lowest = final_energy;
+  for(std::size_t round = 1; round <= 100 && period == 0; ++round) {
+    if(!vsa.split_and_merge())
+      vsa.reseed();
+    vsa.flood();
+    vsa.update_proxies();
+    lowest = std::min(lowest, vsa.energy());
+    if(vsa.labels() == final_labels)
+      period = round;
+  }
+  INFO("period " << period << ", energy " << final_energy << ", lowest on the way " << lowest);
+  CHECK(period > 1);
+  CHECK(lowest == final_energy);
+}
+
 TEST_CASE("VSA segments each connected component on its own", "[vsa]")
 {
   // Two parallel squares far apart under a radius graph: two components, each flat.
