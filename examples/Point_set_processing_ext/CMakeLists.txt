@@ -12,7 +12,8 @@ set(psx_examples
   mls_feature_measures_example
   nvt_denoise_point_set_example
   quality_metrics_example
-  Point_set_shape_approximation_example)
+  Point_set_shape_approximation_example
+  Neighborhood_grid_example)
 foreach(example IN LISTS psx_examples)
   psx_add_executable(${example} ${example}.cpp)
   if(PSX_BUILD_TESTS)

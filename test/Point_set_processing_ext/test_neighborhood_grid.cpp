@@ -1,0 +1,309 @@
+// The neighborhood grid (thesis ch. 3): the four building algorithms end in stable states,
+// Theorem 4 by enumeration, the energy (3.4), the diagonal point set and standard Young
+// tableaux, the extremal construction of §3.6.2, queries and the input contract.
+#include <CGAL/Point_set_processing_ext/Neighborhood_grid.h>
+
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numeric>
+#include <random>
+#include <vector>
+
+namespace psx = CGAL::Point_set_processing_ext;
+using Catch::Matchers::Contains;
+
+namespace {
+
+template <int D>
+std::vector<std::array<double, D>> random_points(std::size_t n, unsigned seed)
+{
+  std::mt19937_64 random(seed);
+  std::uniform_real_distribution<double> unit(0., 1.);
+  std::vector<std::array<double, D>> points(n);
+  for(auto& p : points)
+    for(double& x : p)
+      x = unit(random);
+  return points;
+}
+
+const std::vector<psx::Grid_build> all_methods{psx::Grid_build::direct, psx::Grid_build::iterative_sort,
+                                               psx::Grid_build::odd_even_steps,
+                                               psx::Grid_build::largest_gain_exchange};
+
+// The restricted point set of §3.2.1: point i is (i, sigma[i]).
+std::vector<std::array<double, 2>> restricted(const std::vector<int>& sigma)
+{
+  std::vector<std::array<double, 2>> points;
+  for(std::size_t i = 0; i < sigma.size(); ++i)
+    points.push_back({double(i), double(sigma[i])});
+  return points;
+}
+
+} // namespace
+
+TEST_CASE("Grid: every building algorithm ends in a stable state, in 2 and 3 dimensions, with auxiliary cells",
+          "[grid]")
+{
+  for(const psx::Grid_build method : all_methods)
+    for(unsigned seed = 0; seed < 3; ++seed) {
+      psx::Neighborhood_grid<2> plane(random_points<2>(1000, seed)); // n = 32: 24 auxiliary cells
+      REQUIRE(plane.side() == 32);
+      plane.place_randomly(seed + 10);
+      plane.build(method);
+      CHECK(plane.is_stable());
+      psx::Neighborhood_grid<3> space(random_points<3>(500, seed)); // n = 8: 12 auxiliary cells
+      REQUIRE(space.side() == 8);
+      space.place_randomly(seed + 20);
+      space.build(method);
+      CHECK(space.is_stable());
+      // Every point is in the cell it is listed in, and no query returns an auxiliary point.
+      for(std::size_t i = 0; i < space.size(); ++i) {
+        CHECK(space.point_in(space.cell_of(i)) == i);
+        for(std::uint32_t q : space.ring(i, 1))
+          CHECK(q < space.size());
+      }
+    }
+}
+
+TEST_CASE("Grid: the energy (3.4) grows strictly with every step of (b), (c) and (d)", "[grid]")
+{
+  for(const psx::Grid_build method :
+      {psx::Grid_build::iterative_sort, psx::Grid_build::odd_even_steps, psx::Grid_build::largest_gain_exchange}) {
+    psx::Neighborhood_grid<2> grid(random_points<2>(400, 5)); // distinct coordinates
+    grid.place_randomly(6);
+    double last = grid.energy();
+    std::size_t steps = 0, increases = 0;
+    grid.build(method, [&] {
+      const double e = grid.energy();
+      ++steps;
+      if(e > last)
+        ++increases;
+      last = e;
+    });
+    CHECK(steps > 0);
+    CHECK(increases == steps);
+    CHECK(grid.is_stable());
+  }
+}
+
+TEST_CASE("Grid: Theorem 4 for n = 2 by exhaustive enumeration", "[grid]")
+{
+  // All (4!)^2 = 576 fillings: 24 restricted point sets in all 24 placements.
+  std::vector<int> sigma{0, 1, 2, 3};
+  std::size_t stable = 0;
+  std::vector<std::size_t> stable_sets_per_placement(24, 0);
+  do {
+    psx::Neighborhood_grid<2> grid(restricted(sigma));
+    std::vector<std::uint32_t> cells{0, 1, 2, 3};
+    std::size_t placement = 0;
+    do {
+      grid.set_placement(cells);
+      if(grid.is_stable()) {
+        ++stable;
+        ++stable_sets_per_placement[placement];
+      }
+      ++placement;
+    } while(std::next_permutation(cells.begin(), cells.end()));
+  } while(std::next_permutation(sigma.begin(), sigma.end()));
+  CHECK(stable == 36); // ((4!)/(2!)^2)^2
+  // Item 3: a placement whose x-values are row-sorted (6 of 24) is stable for 4!/(2!)^2 = 6
+  // point sets, any other for none.
+  std::vector<std::uint32_t> cells{0, 1, 2, 3};
+  std::size_t placement = 0, row_sorted = 0;
+  do {
+    // Point i has x = i; cell c is in row c / 2: row-sorted when each row's x grow with c.
+    std::vector<std::uint32_t> x_in(4);
+    for(std::uint32_t c = 0; c < 4; ++c)
+      x_in[c] = cells[c];
+    const bool sorted = x_in[0] < x_in[1] && x_in[2] < x_in[3];
+    row_sorted += sorted;
+    CHECK(stable_sets_per_placement[placement] == (sorted ? 6u : 0u));
+    ++placement;
+  } while(std::next_permutation(cells.begin(), cells.end()));
+  CHECK(row_sorted == 6);
+}
+
+TEST_CASE("Grid: Theorem 4 for n = 3: 1,680 row-sorted placements, each stable for 1,680 point sets", "[grid]")
+{
+  // Placements of the x-values 0..8 with every row increasing: 9!/(3!)^3.
+  std::vector<std::uint32_t> cells(9);
+  std::iota(cells.begin(), cells.end(), 0u);
+  std::vector<std::vector<std::uint32_t>> row_sorted;
+  do {
+    bool sorted = true;
+    for(std::size_t row = 0; row < 3 && sorted; ++row)
+      sorted = cells[3 * row] < cells[3 * row + 1] && cells[3 * row + 1] < cells[3 * row + 2];
+    if(sorted)
+      row_sorted.push_back(cells);
+  } while(std::next_permutation(cells.begin(), cells.end()));
+  REQUIRE(row_sorted.size() == 1680);
+  // For three of them, all 9! restricted point sets: exactly 1,680 make each stable, so the
+  // stable fillings number 1,680 x 1,680 = 2,822,400 = ((9!)/(3!)^3)^2.
+  for(const std::size_t pick : {std::size_t(0), std::size_t(777), std::size_t(1679)}) {
+    std::vector<int> sigma(9);
+    std::iota(sigma.begin(), sigma.end(), 0);
+    std::size_t stable = 0;
+    psx::Neighborhood_grid<2> grid(restricted(sigma));
+    grid.set_placement(row_sorted[pick]);
+    do {
+      grid.update_points(restricted(sigma));
+      stable += grid.is_stable();
+    } while(std::next_permutation(sigma.begin(), sigma.end()));
+    CHECK(stable == 1680);
+  }
+}
+
+TEST_CASE("Grid: the stable states of the diagonal point set are the standard Young tableaux", "[grid]")
+{
+  // Points (i, i): a placement is stable iff the indices grow along rows and columns, a
+  // standard Young tableau of the n x n square; hook-length formula: 2, 42, 24,024.
+  const auto diagonal = [](std::size_t n) {
+    std::vector<std::array<double, 2>> points;
+    for(std::size_t i = 0; i < n * n; ++i)
+      points.push_back({double(i), double(i)});
+    return points;
+  };
+  for(const auto& [n, expected] : {std::pair<std::size_t, std::size_t>{2, 2}, {3, 42}}) {
+    psx::Neighborhood_grid<2> grid(diagonal(n));
+    std::vector<std::uint32_t> cells(n * n);
+    std::iota(cells.begin(), cells.end(), 0u);
+    std::size_t stable = 0;
+    do {
+      grid.set_placement(cells);
+      stable += grid.is_stable();
+    } while(std::next_permutation(cells.begin(), cells.end()));
+    CHECK(stable == expected);
+  }
+  // n = 4: 16! placements are too many; enumerate the tableaux by filling 0, 1, ... into cells
+  // whose left and lower neighbors are filled, and check each with the grid.
+  const std::size_t n = 4;
+  psx::Neighborhood_grid<2> grid(diagonal(n));
+  std::vector<std::uint32_t> cells(n * n, 0);
+  std::vector<std::size_t> filled_in_row(n, 0); // a tableau fills each row from the left
+  std::size_t tableaux = 0, stable = 0;
+  std::function<void(std::uint32_t)> fill = [&](std::uint32_t value) {
+    if(value == n * n) {
+      ++tableaux;
+      grid.set_placement(cells);
+      stable += grid.is_stable();
+      return;
+    }
+    for(std::size_t row = 0; row < n; ++row) {
+      const std::size_t column = filled_in_row[row];
+      if(column < n && (row == 0 || filled_in_row[row - 1] > column)) {
+        cells[row * n + column] = value;
+        ++filled_in_row[row];
+        fill(value + 1);
+        --filled_in_row[row];
+      }
+    }
+  };
+  fill(0);
+  CHECK(tableaux == 24024);
+  CHECK(stable == 24024);
+}
+
+TEST_CASE("Grid: the construction of §3.6.2 is stable and no point has its nearest neighbor in its one-ring",
+          "[grid]")
+{
+  // n = 4: p_ij = (i, j), q_ij = (i + n, j + 0.5), r_ij = (i + 0.5, j + n), s_ij = (i + n + 0.5,
+  // j + n + 0.5), i, j < n/2, placed as the thesis's matrix: row 2j holds p_0j r_0j p_1j r_1j,
+  // row 2j + 1 holds q_0j s_0j q_1j s_1j.
+  const std::size_t n = 4, h = n / 2;
+  std::vector<std::array<double, 2>> points;
+  std::vector<std::uint32_t> cells(n * n);
+  for(std::size_t j = 0; j < h; ++j)
+    for(std::size_t i = 0; i < h; ++i) {
+      const double x = double(i), y = double(j), m = double(n);
+      const std::array<std::array<double, 2>, 4> four{{{x, y}, {x + 0.5, y + m}, {x + m, y + 0.5}, {x + m + 0.5, y + m + 0.5}}};
+      const std::array<std::size_t, 4> cell_of_four{(2 * j) * n + 2 * i, (2 * j) * n + 2 * i + 1,
+                                                     (2 * j + 1) * n + 2 * i, (2 * j + 1) * n + 2 * i + 1};
+      for(int k = 0; k < 4; ++k) {
+        cells[cell_of_four[std::size_t(k)]] = std::uint32_t(points.size());
+        points.push_back(four[std::size_t(k)]);
+      }
+    }
+  psx::Neighborhood_grid<2> grid(points);
+  grid.set_placement(cells);
+  CHECK(grid.is_stable());
+  for(std::size_t a = 0; a < grid.size(); ++a) {
+    double nearest = std::numeric_limits<double>::infinity();
+    for(std::size_t b = 0; b < grid.size(); ++b)
+      if(b != a)
+        nearest = std::min(nearest, grid.squared_distance(a, b));
+    for(std::uint32_t b : grid.ring(a, 1))
+      CHECK(grid.squared_distance(a, b) > nearest);
+  }
+}
+
+TEST_CASE("Grid: approximate k nearest neighbors come from the ring, nearest first", "[grid]")
+{
+  psx::Neighborhood_grid<2> grid(random_points<2>(1764, 3)); // the set-up of Fig. 3.17
+  grid.build(psx::Grid_build::direct);
+  REQUIRE(grid.is_stable());
+  std::size_t found_nearest = 0;
+  for(std::size_t i = 0; i < grid.size(); ++i) {
+    const auto ring = grid.ring(i, 1);
+    CHECK(ring.size() <= 8);
+    const auto knn = grid.approximate_k_nearest(i, 4, 1);
+    CHECK(knn.size() == std::min<std::size_t>(4, ring.size()));
+    for(std::size_t k = 1; k < knn.size(); ++k)
+      CHECK(knn[k - 1].second <= knn[k].second);
+    for(const auto& [q, d] : knn) {
+      CHECK(std::find(ring.begin(), ring.end(), q) != ring.end());
+      CHECK(d == grid.squared_distance(i, q));
+    }
+    double nearest = std::numeric_limits<double>::infinity();
+    for(std::size_t b = 0; b < grid.size(); ++b)
+      if(b != i)
+        nearest = std::min(nearest, grid.squared_distance(i, b));
+    found_nearest += !knn.empty() && knn[0].second == nearest;
+  }
+  // The direct build finds it for about 73 % of the points (the example prints 73.1 % on
+  // another such set; (b)-(d) reach 86-89 %).
+  CHECK(double(found_nearest) / double(grid.size()) > 0.7);
+}
+
+TEST_CASE("Grid: restabilizing after a small motion from the previous placement", "[grid]")
+{
+  auto points = random_points<2>(2500, 8);
+  psx::Neighborhood_grid<2> grid(points);
+  grid.build(psx::Grid_build::direct);
+  std::mt19937_64 random(9);
+  std::normal_distribution<double> jitter(0., 0.002); // 0.1 of the spacing 1/50
+  for(auto& p : points)
+    for(double& x : p)
+      x += jitter(random);
+  grid.update_points(points);
+  const std::size_t rounds = grid.build(psx::Grid_build::odd_even_steps);
+  CHECK(grid.is_stable());
+  psx::Neighborhood_grid<2> fresh(points);
+  fresh.place_randomly(4);
+  const std::size_t rounds_from_random = fresh.build(psx::Grid_build::odd_even_steps);
+  INFO(rounds << " rounds from the previous placement, " << rounds_from_random << " from a random one");
+  CHECK(2 * rounds < rounds_from_random); // measured: 8 against 29
+}
+
+TEST_CASE("Grid: bad input", "[grid]")
+{
+  using Grid = psx::Neighborhood_grid<2>;
+  CHECK_THROWS_WITH(Grid(std::vector<std::array<double, 2>>{}), Contains("points"));
+  CHECK_THROWS_WITH(Grid(std::vector<std::array<double, 2>>{{0., 0.}}), Contains("points"));
+  CHECK_THROWS_WITH(Grid(std::vector<std::array<double, 2>>{{0., 0.}, {std::nan(""), 1.}}), Contains("points"));
+  CHECK_THROWS_WITH(Grid(std::vector<std::vector<double>>{{0., 0.}, {1., 2., 3.}}), Contains("points"));
+  Grid grid(std::vector<std::array<double, 2>>{{0., 0.}, {1., 1.}, {2., 0.}});
+  CHECK_THROWS_WITH(grid.set_placement({0, 1, 2}), Contains("cells"));       // 4 cells
+  CHECK_THROWS_WITH(grid.set_placement({0, 1, 2, 2}), Contains("cells"));    // not a permutation
+  CHECK_THROWS_WITH(grid.update_points({{0., 0.}}), Contains("points"));     // wrong count
+  const std::vector<std::array<double, 2>> before{grid.point(0), grid.point(1), grid.point(2)};
+  CHECK_THROWS_WITH(grid.update_points({{0., 0.}, {1., INFINITY}, {2., 0.}}), Contains("points"));
+  CHECK(grid.point(1) == before[1]); // left unchanged
+  // Equal points are ordered by index and still give a stable grid.
+  Grid equal(std::vector<std::array<double, 2>>(10, {0.5, 0.5}));
+  equal.place_randomly(1);
+  equal.build(psx::Grid_build::odd_even_steps);
+  CHECK(equal.is_stable());
+}
