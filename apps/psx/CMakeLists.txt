@@ -99,6 +99,11 @@ if(PSX_BUILD_TESTS)
            "-DARGS=vsa;${bad}/garbage.ply;${bad}/out.off"
            -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit_code.cmake)
   add_test(NAME psx_normals_jet COMMAND psx normals ${bad}/ok.xyz ${bad}/ok_normals.ply --method jet --k 6)
+  # PCA normals from the neighborhood grid (ch. 3) instead of the k-d tree.
+  add_test(NAME psx_normals_grid COMMAND psx normals ${bad}/ok.xyz ${bad}/ok_grid_normals.ply --k 6 --backend grid)
+  add_test(NAME psx_normals_bad_backend COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:psx> -DEXPECTED=2
+           "-DARGS=normals;${bad}/ok.xyz;${bad}/out.ply;--backend;octree"
+           -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit_code.cmake)
   add_test(NAME psx_pipeline COMMAND psx pipeline --out ${CMAKE_CURRENT_BINARY_DIR}/pipeline_out)
   set_tests_properties(psx_pipeline PROPERTIES PASS_REGULAR_EXPRESSION "wrote .*pipeline.ply")
 endif()

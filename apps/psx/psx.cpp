@@ -1,6 +1,6 @@
 // psx: the command-line front end of Point_set_processing_ext, a thin layer over the headers.
 //
-//   psx normals IN OUT [--method pca|jet] [--k 16] [--orient mst|none]
+//   psx normals IN OUT [--method pca|jet] [--k 16] [--orient mst|none] [--backend kd|grid]
 //   psx neighborhoods IN OUT [--k-min 6] [--k-max 20] [--sigmoid-a A] [--sigmoid-b B|inf]
 //                            [--normals mesh|pca|input] [--json]
 //   psx density IN OUT [--weights uniform|tau|cov|arc|rbf] [--k 12] [--json]
@@ -12,6 +12,7 @@
 // stderr; exit codes: 0 ok, 2 usage error, 3 unreadable or invalid input, 4 computation failed.
 #include <CGAL/Point_set_processing_ext/density_weighted_operators.h>
 #include <CGAL/Point_set_processing_ext/directional_density_weights.h>
+#include <CGAL/Point_set_processing_ext/Neighborhood_grid.h>
 #include <CGAL/Point_set_processing_ext/estimate_pca_normals.h>
 #include <CGAL/Point_set_processing_ext/mesh_vertex_normals.h>
 #include <CGAL/Point_set_processing_ext/mls_feature_measures.h>
@@ -170,13 +171,22 @@ void write_points(const std::string& path, Point_set& points)
     throw Failure(computation_error, "psx: cannot write " + path + " (PLY, OFF or XYZ, by extension)");
 }
 
-// PCA (through the package's layer) or jet normals, optionally MST-oriented. Returns the number
-// of normals MST could not orient.
-std::size_t estimate_normals(Point_set& points, const std::string& method, unsigned k, bool orient)
+// PCA (through the package's layer, on the exact k-d tree or the neighborhood grid of ch. 3) or
+// jet normals, optionally MST-oriented. Returns the number of normals MST could not orient.
+std::size_t estimate_normals(Point_set& points, const std::string& method, unsigned k, bool orient,
+                             const std::string& backend = "kd")
 {
   if(!points.has_normal_map())
     points.add_normal_map();
-  if(method == "pca")
+  if(backend != "kd" && backend != "grid")
+    throw Failure(usage_error, "--backend must be kd or grid, got '" + backend + "'");
+  if(backend == "grid" && method != "pca")
+    throw Failure(usage_error, "--backend grid works with --method pca only");
+  if(method == "pca" && backend == "grid") {
+    const psx::Grid_search<Kernel> grid(std::vector<Point>(points.points().begin(), points.points().end()));
+    psx::estimate_pca_normals<CGAL::Parallel_tag>(points, grid, k, psx::parameters::normal_map(points.normal_map())
+                                                                     .callback(progress_bar("PCA normals (grid)")));
+  } else if(method == "pca")
     psx::estimate_pca_normals<CGAL::Parallel_tag>(points, k, psx::parameters::normal_map(points.normal_map())
                                                                .callback(progress_bar("PCA normals")));
   else if(method == "jet")
@@ -201,9 +211,10 @@ std::size_t estimate_normals(Point_set& points, const std::string& method, unsig
 
 int run_normals(int argc, char** argv)
 {
-  const Arguments args(argc, argv, 2, {"method", "k", "orient"}, {});
+  const Arguments args(argc, argv, 2, {"method", "k", "orient", "backend"}, {});
   if(args.positional.size() != 2)
-    throw Failure(usage_error, "usage: psx normals IN OUT [--method pca|jet] [--k 16] [--orient mst|none]");
+    throw Failure(usage_error,
+                  "usage: psx normals IN OUT [--method pca|jet] [--k 16] [--orient mst|none] [--backend kd|grid]");
   const unsigned k = args.count("k", 16);
   if(k < 2)
     throw Failure(usage_error, "--k must be >= 2");
@@ -212,7 +223,8 @@ int run_normals(int argc, char** argv)
     throw Failure(usage_error, "--orient must be mst or none");
   Point_set points = read_points(args.positional[0]);
   progress("estimating normals (" + args.text("method", "pca") + ", k = " + std::to_string(k) + ")");
-  const std::size_t unoriented = estimate_normals(points, args.text("method", "pca"), k, orient == "mst");
+  const std::size_t unoriented =
+    estimate_normals(points, args.text("method", "pca"), k, orient == "mst", args.text("backend", "kd"));
   if(unoriented > 0)
     std::cerr << "psx: warning: " << unoriented << " normals could not be oriented\n";
   write_points(args.positional[1], points);
@@ -853,7 +865,7 @@ int run_vsa(int argc, char** argv)
 void print_usage()
 {
   std::cerr << "usage: psx <command> [options]\n"
-               "  normals IN OUT [--method pca|jet] [--k 16] [--orient mst|none]\n"
+               "  normals IN OUT [--method pca|jet] [--k 16] [--orient mst|none] [--backend kd|grid]\n"
                "  neighborhoods IN OUT [--k-min 6] [--k-max 20] [--sigmoid-a A] [--sigmoid-b B|inf]\n"
                "                       [--normals mesh|pca|input] [--json]\n"
                "  density IN OUT [--weights uniform|tau|cov|arc|rbf] [--k 12] [--json]\n"

@@ -1,7 +1,12 @@
 // The neighborhood grid (thesis ch. 3): the four building algorithms end in stable states,
 // Theorem 4 by enumeration, the energy (3.4), the diagonal point set and standard Young
 // tableaux, the extremal construction of §3.6.2, queries and the input contract.
+#include <CGAL/Point_set_processing_ext/Kd_tree_search.h>
 #include <CGAL/Point_set_processing_ext/Neighborhood_grid.h>
+#include <CGAL/Point_set_processing_ext/estimate_pca_normals.h>
+#include <CGAL/Point_set_processing_ext/synthetic_point_sets.h>
+
+#include <CGAL/Point_set_3.h>
 
 #include <catch2/catch.hpp>
 
@@ -306,4 +311,77 @@ TEST_CASE("Grid: bad input", "[grid]")
   equal.place_randomly(1);
   equal.build(psx::Grid_build::odd_even_steps);
   CHECK(equal.is_stable());
+}
+
+TEST_CASE("Grid_search: the grid as a back end of the neighborhood layer", "[grid]")
+{
+  using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
+  std::vector<Kernel::Point_3> points;
+  for(const auto& p : random_points<3>(4096, 11)) // a 16^3 grid
+    points.emplace_back(p[0], p[1], p[2]);
+  const psx::Grid_search<Kernel> grid(points);
+  const psx::Kd_tree_search<Kernel> exact(points);
+  REQUIRE(grid.grid().is_stable());
+  // The spatial order lists every point once, and positions agree with it.
+  std::vector<std::uint32_t> sorted = grid.spatial_order();
+  std::sort(sorted.begin(), sorted.end());
+  for(std::uint32_t i = 0; i < sorted.size(); ++i)
+    CHECK(sorted[i] == i);
+  const psx::Neighborhoods approximate = psx::compute_neighborhoods<CGAL::Sequential_tag>(grid, psx::Neighborhood::k_nearest(8));
+  const psx::Neighborhoods reference = psx::compute_neighborhoods<CGAL::Sequential_tag>(exact, psx::Neighborhood::k_nearest(8));
+  std::size_t shared = 0;
+  for(std::size_t i = 0; i < points.size(); ++i) {
+    const auto a = approximate.neighbors(i), b = reference.neighbors(i);
+    REQUIRE(a.size() == 8);
+    for(std::size_t j = 1; j < a.size(); ++j)
+      CHECK(a.squared_distance(j - 1) <= a.squared_distance(j));
+    for(std::uint32_t q : a) {
+      CHECK(q != i);
+      shared += std::find(b.begin(), b.end(), q) != b.end();
+    }
+  }
+  // recall@8 of the one-ring: the grid misses many true neighbors in 3D, but finds some.
+  const double recall = double(shared) / double(8 * points.size());
+  INFO("recall@8 " << recall);
+  CHECK(recall > 0.3);
+  CHECK(recall < 1.);
+  // A ring that holds fewer than k points grows: 30 neighbors of a corner point.
+  std::vector<psx::Neighbor> many;
+  grid.k_nearest(grid.grid().point_in(0), 30, many);
+  CHECK(many.size() == 30);
+  CHECK_THROWS_WITH(psx::Grid_search<Kernel>(points, 0), Contains("ring"));
+}
+
+TEST_CASE("Grid_search: PCA normals of a sphere from grid neighborhoods", "[grid]")
+{
+  using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
+  using Point_set = CGAL::Point_set_3<Kernel::Point_3>;
+  const auto sphere = psx::generate_sphere(8000, 1., 3);
+  Point_set points;
+  points.add_normal_map();
+  for(const auto& p : sphere.points)
+    points.insert(p);
+  const auto mean_angle = [&] {
+    double sum = 0.;
+    for(std::size_t i = 0; i < points.size(); ++i) {
+      const double c = std::abs(points.normal(i) * sphere.normals[i]) / std::sqrt(points.normal(i).squared_length());
+      sum += std::acos(std::min(1., c));
+    }
+    return sum / double(points.size());
+  };
+  const psx::Grid_search<Kernel> grid(sphere.points);
+  REQUIRE(psx::estimate_pca_normals<CGAL::Sequential_tag>(points, grid, 10, psx::parameters::normal_map(points.normal_map())));
+  const double from_grid = mean_angle();
+  REQUIRE(psx::estimate_pca_normals<CGAL::Sequential_tag>(points, 10, psx::parameters::normal_map(points.normal_map())));
+  const double from_tree = mean_angle();
+  INFO("mean angle to the exact normals: " << from_grid << " rad from the grid, " << from_tree << " from the k-d tree");
+  // The grid's 10 nearest of the one-ring are not the true 10 nearest, but most lie on the
+  // sphere nearby (measured: 0.075 rad on average; a few points whose ring holds a line of
+  // points get normals far off).
+  CHECK(from_grid < 0.1);
+  CHECK(from_grid > from_tree);
+  CHECK_THROWS_WITH(psx::estimate_pca_normals<CGAL::Sequential_tag>(
+                      points, psx::Grid_search<Kernel>(std::vector<Kernel::Point_3>(sphere.points.begin(), sphere.points.begin() + 10)), 10,
+                      psx::parameters::normal_map(points.normal_map())),
+                    Contains("search"));
 }

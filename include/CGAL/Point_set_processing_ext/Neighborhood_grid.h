@@ -10,6 +10,9 @@
 /// building algorithms, and approximate nearest neighbors from the cells around a point's cell.
 
 #include <CGAL/Point_set_processing_ext/internal/validation.h>
+#include <CGAL/Point_set_processing_ext/neighborhoods.h>
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 
 #include <algorithm>
 #include <array>
@@ -447,6 +450,109 @@ private:
   std::vector<std::uint32_t> m_cell;    // cell -> point
   std::vector<std::size_t> m_cell_of;   // point -> cell
   std::function<void()> m_after_step;   // the observer of build()
+};
+
+/// \ingroup PkgPointSetProcessingExtGrid
+/// The neighborhood grid as a back end of the neighborhood layer: the same queries as
+/// `Kd_tree_search`, answered approximately from the cells around a point's cell, so that
+/// `find_neighbors()`, `compute_neighborhoods()` and the algorithms that take a search back end
+/// run on grid neighborhoods.
+///
+/// - `k_nearest(i, k)`: the k closest points of the r-ring of i's cell (default r = 1, the
+///   one-ring); while the ring holds fewer than min(k, n - 1) points, it grows by one cell.
+/// - `within_radius(i, radius)`: the points of the r-ring within `radius`, without growing:
+///   points beyond the ring are missed, by design of the structure.
+///
+/// Results are sorted by `closer()`. `spatial_order()` is the order of the cells.
+///
+/// \tparam GeomTraits a CGAL kernel with `Point_3`; coordinates are converted to `double`.
+template <typename GeomTraits = CGAL::Exact_predicates_inexact_constructions_kernel>
+class Grid_search
+{
+public:
+  using Geom_traits = GeomTraits;             ///< the kernel
+  using Point_3 = typename GeomTraits::Point_3; ///< its point type
+
+  /// Builds a stable grid of `points` (copied) with `method` (default the direct build of
+  /// Theorem 3); queries look `ring` cells around (>= 1). Throws `std::invalid_argument` for
+  /// fewer than two points, a non-finite coordinate, or `ring == 0`.
+  explicit Grid_search(const std::vector<Point_3>& points, std::size_t ring = 1,
+                       Grid_build method = Grid_build::direct)
+    : m_points(points), m_grid(to_arrays(points)), m_ring(ring)
+  {
+    internal::require(ring >= 1, "ring", ">= 1", ring);
+    m_grid.build(method);
+    m_position.resize(points.size());
+    for(std::size_t c = 0; c < m_grid.number_of_cells(); ++c) {
+      const std::uint32_t p = m_grid.point_in(c);
+      if(p < points.size()) {
+        m_position[p] = std::uint32_t(m_order.size());
+        m_order.push_back(p);
+      }
+    }
+  }
+
+  std::size_t size() const { return m_points.size(); }                  ///< number of points
+  const Point_3& point(std::size_t i) const { return m_points[i]; }     ///< point i
+  const std::vector<std::uint32_t>& spatial_order() const { return m_order; } ///< indices in cell order
+  const Point_3& point_in_spatial_order(std::size_t s) const { return m_points[m_order[s]]; } ///< by position
+  const Neighborhood_grid<3>& grid() const { return m_grid; }           ///< the stable grid
+  std::size_t ring() const { return m_ring; }                           ///< the query ring r
+
+  /// The approximate k nearest other points of point i (see the class).
+  void k_nearest(std::size_t i, std::size_t k, std::vector<Neighbor>& out) const
+  {
+    const std::size_t wanted = (std::min)(k, size() - 1);
+    std::size_t r = m_ring;
+    std::vector<std::uint32_t> candidates = m_grid.ring(i, r);
+    while(candidates.size() < wanted && r < m_grid.side())
+      candidates = m_grid.ring(i, ++r);
+    fill(i, candidates, std::numeric_limits<double>::infinity(), out);
+    if(out.size() > k)
+      out.resize(k);
+  }
+  /// `k_nearest()` of the point at position s of `spatial_order()`.
+  void k_nearest_in_spatial_order(std::size_t s, std::size_t k, std::vector<Neighbor>& out) const
+  {
+    k_nearest(m_order[s], k, out);
+  }
+  /// The other points of the r-ring of point i within `radius` (see the class).
+  void within_radius(std::size_t i, double radius, std::vector<Neighbor>& out) const
+  {
+    fill(i, m_grid.ring(i, m_ring), radius * radius, out);
+  }
+  /// `within_radius()` of the point at position s of `spatial_order()`.
+  void within_radius_in_spatial_order(std::size_t s, double radius, std::vector<Neighbor>& out) const
+  {
+    within_radius(m_order[s], radius, out);
+  }
+
+private:
+  static std::vector<std::array<double, 3>> to_arrays(const std::vector<Point_3>& points)
+  {
+    std::vector<std::array<double, 3>> arrays;
+    arrays.reserve(points.size());
+    for(const Point_3& p : points)
+      arrays.push_back({CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())});
+    return arrays;
+  }
+
+  void fill(std::size_t i, const std::vector<std::uint32_t>& candidates, double squared_limit,
+            std::vector<Neighbor>& out) const
+  {
+    out.clear();
+    for(std::uint32_t q : candidates) {
+      const double d = m_grid.squared_distance(i, q);
+      if(d <= squared_limit)
+        out.push_back(Neighbor{q, m_position[q], d});
+    }
+    std::sort(out.begin(), out.end(), closer);
+  }
+
+  std::vector<Point_3> m_points;
+  Neighborhood_grid<3> m_grid;
+  std::size_t m_ring;
+  std::vector<std::uint32_t> m_order, m_position;
 };
 
 } // namespace Point_set_processing_ext

@@ -68,14 +68,32 @@ bool estimate_pca_normals(PointRange& points, unsigned int k,
 {
   using NP_helper = CGAL::Point_set_processing_3_np_helper<PointRange, NamedParameters>;
   static_assert(NP_helper::has_normal_map(), "estimate_pca_normals requires a normal_map");
+  internal::require(k >= 2, "k", ">= 2", k);
+  internal::require(internal::has_normals(points, np), "normal_map", "present (Point_set_3::add_normal_map())", "none");
+  return estimate_pca_normals<ConcurrencyTag>(points, make_kd_tree_search<ConcurrencyTag>(points, np), k, np);
+}
+
+/// \ingroup PkgPointSetProcessingExtNormals
+/// Same as above with the k nearest neighbors from a given back end built on the same points in
+/// the same order: `Kd_tree_search` (exact) or `Grid_search` (the neighborhood grid of ch. 3,
+/// approximate), e.g. to compare normals from exact and approximate neighborhoods.
+/// \throws std::invalid_argument also if `search.size()` differs from the number of points.
+template <typename ConcurrencyTag, typename PointRange, typename NeighborSearch,
+          typename NamedParameters = parameters::Default_named_parameters,
+          std::enable_if_t<internal::is_neighbor_search<NeighborSearch>::value, int> = 0>
+bool estimate_pca_normals(PointRange& points, const NeighborSearch& search, unsigned int k,
+                          const NamedParameters& np = parameters::default_values())
+{
+  using NP_helper = CGAL::Point_set_processing_3_np_helper<PointRange, NamedParameters>;
+  static_assert(NP_helper::has_normal_map(), "estimate_pca_normals requires a normal_map");
   using Kernel = typename NP_helper::Geom_traits;
   internal::require(k >= 2, "k", ">= 2", k);
   internal::require(internal::has_normals(points, np), "normal_map", "present (Point_set_3::add_normal_map())", "none");
+  internal::require(search.size() == std::size_t(std::distance(points.begin(), points.end())), "search",
+                    "built on the same points", search.size());
   auto normal_map = NP_helper::get_normal_map(points, np);
   const std::function<bool(double)> callback =
     internal::parameter_or(np, CGAL::internal_np::callback, std::function<bool(double)>());
-
-  const auto search = make_kd_tree_search<ConcurrencyTag>(points, np);
   std::vector<std::array<double, 3>> normals(search.size());
   const bool complete = internal::for_each_neighborhood_in_spatial_order<ConcurrencyTag>(
     search, Neighborhood::k_nearest(k),

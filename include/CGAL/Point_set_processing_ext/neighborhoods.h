@@ -522,7 +522,6 @@ Neighborhoods compute_neighborhoods(const NeighborSearch& search, const Neighbor
     }
   });
   result.m_offsets[0] = 0;
-  const auto& order = result.m_order;
 
   if(definition.has_fixed_size()) {
     // Every list has min(k, n - 1) entries: write in place, no second pass.
