@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <random>
 #include <set>
@@ -23,6 +24,19 @@ using Point_set = CGAL::Point_set_3<Point>;
 using Catch::Matchers::Contains;
 
 namespace {
+double distance_to_nearest(const Point& p, const std::vector<Point>& candidates)
+{
+  double nearest = std::numeric_limits<double>::infinity();
+  for(const Point& c : candidates)
+    nearest = std::min(nearest, std::sqrt(CGAL::squared_distance(p, c)));
+  return nearest;
+}
+
+double diagonal_of(const std::vector<Point>& points)
+{
+  return psx::internal::bbox_diagonal(CGAL::bbox_3(points.begin(), points.end()));
+}
+
 psx::Neighborhoods graph_of(const std::vector<Point>& points, const psx::Neighborhood& definition)
 {
   const psx::Kd_tree_search<Kernel> search(points);
@@ -167,15 +181,7 @@ TEST_CASE("VSA finds one proxy per face of each regular polyhedron from any seed
     for(std::size_t i = 0; i < solid.size(); ++i)
       if(solid.labels[i] == psx::Feature_label::corner)
         corners.push_back(solid.points[i]);
-    const CGAL::Bbox_3 box = CGAL::bbox_3(corners.begin(), corners.end());
-    const double diagonal =
-      std::sqrt(CGAL::squared_distance(Point(box.xmin(), box.ymin(), box.zmin()), Point(box.xmax(), box.ymax(), box.zmax())));
-    const auto distance_to_nearest = [](const Point& p, const std::vector<Point>& candidates) {
-      double nearest = std::numeric_limits<double>::infinity();
-      for(const Point& c : candidates)
-        nearest = std::min(nearest, std::sqrt(CGAL::squared_distance(p, c)));
-      return nearest;
-    };
+    const double diagonal = diagonal_of(corners);
     for(std::size_t m : {1u, 5u, 50u})
       for(unsigned seed = 0; seed < 10; ++seed) {
         const psx::Vsa_segmentation result = psx::vsa_segment_point_set<CGAL::Sequential_tag>(
@@ -247,9 +253,7 @@ TEST_CASE("VSA reconstructs a U prism, whose caps are not star-shaped, only when
   REQUIRE(corners.size() == 16);
   // Area 2 * 7 + 16 (perimeter) * 1 = 30, at 400 points per unit area.
   CHECK(set.size() == 12000);
-  const CGAL::Bbox_3 box = CGAL::bbox_3(corners.begin(), corners.end());
-  const double diagonal = std::sqrt(CGAL::square(box.xmax() - box.xmin()) + CGAL::square(box.ymax() - box.ymin()) +
-                                    CGAL::square(box.zmax() - box.zmin()));
+  const double diagonal = diagonal_of(corners);
   for(unsigned seed = 0; seed < 5; ++seed) {
     const psx::Vsa_segmentation result = psx::vsa_segment_point_set<CGAL::Sequential_tag>(
       set, psx::parameters::normal_map(set.normal_map()).random_seed(seed));
@@ -268,12 +272,8 @@ TEST_CASE("VSA reconstructs a U prism, whose caps are not star-shaped, only when
     CHECK(chained.polygon_mesh.number_of_faces() == 10);
     REQUIRE(chained.polygon_mesh.number_of_vertices() == 16);
     double worst = 0.;
-    for(const Point& v : chained.polygon_mesh.points()) {
-      double nearest = std::numeric_limits<double>::infinity();
-      for(const Point& c : corners)
-        nearest = std::min(nearest, std::sqrt(CGAL::squared_distance(v, c)));
-      worst = std::max(worst, nearest);
-    }
+    for(const Point& v : chained.polygon_mesh.points())
+      worst = std::max(worst, distance_to_nearest(v, corners));
     CHECK(worst <= 0.005 * diagonal);
 
     // The thesis's order: the caps' eight corners sorted by angle around the centroid in the

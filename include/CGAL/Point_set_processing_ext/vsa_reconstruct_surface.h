@@ -35,6 +35,7 @@
 #include <cstdint>
 #include <map>
 #include <numeric>
+#include <optional>
 #include <set>
 #include <vector>
 
@@ -226,12 +227,12 @@ inline bool is_counterclockwise(const std::vector<std::uint32_t>& face, const Ex
 // its projection onto the coordinate plane most orthogonal to its Newell normal, with exact
 // predicates: a simple face gets a proper triangulation in its own orientation, as ears (a, b,
 // c), each cutting b off what is left, in cutting order (the last is what remains). A face
-// whose projection is not simple (a folded reconstruction) gets a fan around an added vertex,
-// index k = corners.size(): its new edges all end there and its self-intersection shows. CGAL's
-// triangulate_faces() crashed on such a face (its constrained triangulation with inexact
-// constructions meets intersecting constraints).
+// whose projection is not simple (a folded reconstruction) gets none (std::nullopt): the caller
+// fans it around an added center vertex, whose new edges all end there, so its
+// self-intersection shows. CGAL's triangulate_faces() crashed on such a face (its constrained
+// triangulation with inexact constructions meets intersecting constraints).
 template <typename Point_3>
-std::vector<std::array<std::size_t, 3>> triangulate_polygon(const std::vector<Point_3>& corners)
+std::optional<std::vector<std::array<std::size_t, 3>>> triangulate_polygon(const std::vector<Point_3>& corners)
 {
   using K = CGAL::Exact_predicates_inexact_constructions_kernel;
   const std::size_t k = corners.size();
@@ -251,14 +252,8 @@ std::vector<std::array<std::size_t, 3>> triangulate_polygon(const std::vector<Po
   for(const Point_3& p : corners)
     projected.emplace_back(p[(drop + 1) % 3], p[(drop + 2) % 3]);
   const CGAL::Polygon_2<K> polygon(projected.begin(), projected.end());
-  const auto fan = [&] {
-    triangles.clear();
-    for(std::size_t i = 0; i < k; ++i)
-      triangles.push_back({k, i, (i + 1) % k});
-    return triangles;
-  };
   if(k < 3 || !polygon.is_simple())
-    return fan();
+    return std::nullopt;
   const CGAL::Orientation turn = polygon.orientation(); // of the face's own order
   std::vector<std::size_t> left(k);
   std::iota(left.begin(), left.end(), std::size_t(0));
@@ -546,18 +541,18 @@ Vsa_reconstruction vsa_reconstruct_surface(const PointRange& points, const Vsa_s
         corners.push_back(triangles.point(triangles.target(h)));
       }
       const auto ears = internal::triangulate_polygon(corners);
-      if(std::any_of(ears.begin(), ears.end(), [&](const auto& t) { return t[0] == cycle.size(); })) {
+      if(!ears) { // folded: a fan around its centroid
         const Mesh::Halfedge_index spoke = CGAL::Euler::add_center_vertex(triangles.halfedge(f), triangles);
         triangles.point(triangles.target(spoke)) = CGAL::centroid(corners.begin(), corners.end());
         continue;
       }
       Mesh::Face_index rest = f;
-      for(std::size_t e = 0; e + 1 < ears.size(); ++e) { // the last ear is what remains
+      for(std::size_t e = 0; e + 1 < ears->size(); ++e) { // the last ear is what remains
         Mesh::Halfedge_index into_a, into_c;
         for(Mesh::Halfedge_index h : CGAL::halfedges_around_face(triangles.halfedge(rest), triangles)) {
-          if(triangles.target(h) == cycle[ears[e][0]])
+          if(triangles.target(h) == cycle[(*ears)[e][0]])
             into_a = h;
-          if(triangles.target(h) == cycle[ears[e][2]])
+          if(triangles.target(h) == cycle[(*ears)[e][2]])
             into_c = h;
         }
         rest = triangles.face(CGAL::Euler::split_face(into_a, into_c, triangles)); // a -> c; the ear splits off
