@@ -1,8 +1,15 @@
 // Builds neighborhood grids (thesis ch. 3) of random points in the unit square with the four
 // algorithms, checks they are stable, and counts how many points find their nearest neighbor
 // in their one-ring; then moves the points a little and re-stabilizes from the old placement.
+// Last, the grid as a back end of the neighborhood layer: PCA normals of a sphere from grid
+// neighborhoods (Grid_search) against the exact k-d tree.
 #include <CGAL/Point_set_processing_ext/Neighborhood_grid.h>
+#include <CGAL/Point_set_processing_ext/estimate_pca_normals.h>
+#include <CGAL/Point_set_processing_ext/synthetic_point_sets.h>
 
+#include <CGAL/Point_set_3.h>
+
+#include <cmath>
 #include <iostream>
 #include <limits>
 #include <random>
@@ -49,5 +56,21 @@ int main()
   grid.update_points(points);
   std::cout << "after a small motion: stable again after " << grid.build(psx::Grid_build::odd_even_steps)
             << " odd-even rounds\n";
-  return all_stable && grid.is_stable() ? 0 : 1;
+
+  // Normals of 8,000 points on the unit sphere from the grid's 10 nearest of the one-ring.
+  using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
+  const auto sphere = psx::generate_sphere(8000, 1., 3);
+  CGAL::Point_set_3<Kernel::Point_3> cloud;
+  cloud.add_normal_map();
+  for(const auto& p : sphere.points)
+    cloud.insert(p);
+  const psx::Grid_search<Kernel> grid_search(sphere.points);
+  psx::estimate_pca_normals<CGAL::Sequential_tag>(cloud, grid_search, 10, psx::parameters::normal_map(cloud.normal_map()));
+  double mean_angle = 0.;
+  for(std::size_t i = 0; i < cloud.size(); ++i) {
+    const double c = std::abs(cloud.normal(i) * sphere.normals[i]) / std::sqrt(cloud.normal(i).squared_length());
+    mean_angle += std::acos(std::min(1., c)) / double(cloud.size());
+  }
+  std::cout << "PCA normals from grid neighborhoods: " << mean_angle << " rad from the exact ones on average\n";
+  return all_stable && grid.is_stable() && mean_angle < 0.1 ? 0 : 1;
 }
