@@ -1,4 +1,5 @@
 psx_add_executable(psx psx.cpp)
+target_include_directories(psx PRIVATE ${PROJECT_SOURCE_DIR}/benchmark/Point_set_processing_ext)
 install(TARGETS psx RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
 if(PSX_BUILD_TESTS)
@@ -26,6 +27,14 @@ if(PSX_BUILD_TESTS)
   add_test(NAME psx_usage_error COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:psx> -DEXPECTED=2
            "-DARGS=neighborhoods;${bad}/ok.xyz;${bad}/out.ply;--sigmoid-a;1.5"
            -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit_code.cmake)
+  add_test(NAME psx_grid_study_json COMMAND psx grid-study --sets 1 --placements 2 --json)
+  set_tests_properties(psx_grid_study_json PROPERTIES
+    PASS_REGULAR_EXPRESSION "\"sets\": 1, \"placements\": 2, \"points\": 1764, \"methods\": \\[\\{\"method\": \"a\", \"percent\": \\[[0-9.]+")
+  add_test(NAME psx_grid_bench_json COMMAND psx grid-bench --points 5000 --json)
+  set_tests_properties(psx_grid_bench_json PROPERTIES
+    PASS_REGULAR_EXPRESSION "\"build_speedup_vs_kdtree\": [0-9.]+, \"query_speedup_vs_knn\": [0-9.]+, \"recall_at_8_ring1\": [0-9.]+, \"restabilize_speedup_vs_rebuild\": [0-9.]+")
+  add_test(NAME psx_grid_study_bad_sets COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:psx> -DEXPECTED=2
+           "-DARGS=grid-study;--sets;0" -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit_code.cmake)
   add_test(NAME psx_unknown_command COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:psx> -DEXPECTED=2
            "-DARGS=frobnicate" -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit_code.cmake)
   add_test(NAME psx_neighborhoods_json

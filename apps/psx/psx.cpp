@@ -10,6 +10,9 @@
 //
 // Formats by extension (PLY/OFF/XYZ); per-point results as named PLY properties; progress on
 // stderr; exit codes: 0 ok, 2 usage error, 3 unreadable or invalid input, 4 computation failed.
+// The grid experiments are shared with the benchmark programs (benchmark/...).
+#include "grid_experiments.h"
+
 #include <CGAL/Point_set_processing_ext/density_weighted_operators.h>
 #include <CGAL/Point_set_processing_ext/directional_density_weights.h>
 #include <CGAL/Point_set_processing_ext/Neighborhood_grid.h>
@@ -875,7 +878,38 @@ void print_usage()
                "  compare IN REFERENCE [--sphere] [--json]\n"
                "  vsa IN OUT.off [--kappa 0.1] [--initial-proxies 1] [--seed 0] [--max-iterations 100]\n"
                "                 [--labels LABELS.ply] [--json]\n"
-               "  pipeline [IN] [--out DIR]\n";
+               "  pipeline [IN] [--out DIR]\n"
+               "  grid-study [--sets 70] [--placements 30] [--json]\n"
+               "  grid-bench [--points 1000000] [--json]\n";
+}
+
+// The neighborhood grid's Figure 3.17 study (thesis ch. 3).
+int run_grid_study(int argc, char** argv)
+{
+  const Arguments args(argc, argv, 2, {"sets", "placements", "json"}, {"json"});
+  if(!args.positional.empty())
+    throw Failure(usage_error, "usage: psx grid-study [--sets 70] [--placements 30] [--json]");
+  const unsigned sets = args.count("sets", 70), placements = args.count("placements", 30);
+  if(sets == 0 || placements == 0)
+    throw Failure(usage_error, "--sets and --placements must be at least 1");
+  progress("Figure 3.17: " + std::to_string(sets) + " sets x " + std::to_string(placements) + " placements");
+  psx_benchmark::grid::print_figure_3_17(psx_benchmark::grid::figure_3_17(sets, placements), args.has("json"),
+                                         std::cout);
+  return ok;
+}
+
+// The neighborhood grid against CGAL's Kd_tree: build, queries, re-stabilization.
+int run_grid_bench(int argc, char** argv)
+{
+  const Arguments args(argc, argv, 2, {"points", "json"}, {"json"});
+  if(!args.positional.empty())
+    throw Failure(usage_error, "usage: psx grid-bench [--points 1000000] [--json]");
+  const unsigned points = args.count("points", 1000000);
+  if(points < 1000)
+    throw Failure(usage_error, "--points must be at least 1000");
+  progress("grid benchmark on " + std::to_string(points) + " points (uniform and torus)");
+  psx_benchmark::grid::run_benchmark(points, args.has("json"), points >= 500000 ? 3 : 5, std::cout);
+  return ok;
 }
 
 } // namespace
@@ -906,6 +940,10 @@ int main(int argc, char** argv)
       return run_vsa(argc, argv);
     if(command == "pipeline")
       return run_pipeline(argc, argv);
+    if(command == "grid-study")
+      return run_grid_study(argc, argv);
+    if(command == "grid-bench")
+      return run_grid_bench(argc, argv);
     if(command == "--help" || command == "help") {
       print_usage();
       return ok;

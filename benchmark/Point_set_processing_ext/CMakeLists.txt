@@ -10,6 +10,8 @@ psx_add_executable(nvt_benchmark nvt_benchmark.cpp)
 psx_add_executable(nvt_studies nvt_studies.cpp)
 psx_add_executable(vsa_studies vsa_studies.cpp)
 psx_add_executable(vsa_benchmark vsa_benchmark.cpp)
+psx_add_executable(grid_benchmark grid_benchmark.cpp)
+psx_add_executable(grid_studies grid_studies.cpp)
 # PCL is the MLS reference of the benchmark only (libpcl-dev); without it the benchmark compares
 # with CGAL's jet smoothing alone.
 # Found by hand: PCL's CMake package configures VTK, whose targets fail on this system.
@@ -68,6 +70,13 @@ if(PSX_BUILD_TESTS)
            COMMAND nvt_studies --study table8.1 --model cube --data ${PSX_DATA_DIR} --out ${CMAKE_CURRENT_BINARY_DIR}/study_nvt)
   set_tests_properties(study_nvt_table_8_1_cube PROPERTIES
     PASS_REGULAR_EXPRESSION "cube \\| ours \\(0\\.3, 0\\.95, 150\\) \\| [0-9.]+ \\|.*against a sweep")
+  add_test(NAME benchmark_grid_smoke COMMAND grid_benchmark --points 20000 --json)
+  set_tests_properties(benchmark_grid_smoke PROPERTIES
+    PASS_REGULAR_EXPRESSION "\"build_speedup_vs_kdtree\": [0-9.]+, \"query_speedup_vs_knn\": [0-9.]+, \"recall_at_8_ring1\": 0\\.[0-9]+")
+  # Figure 3.17 on 2 sets: the percentages fall with m, and the thesis's ordering is printed.
+  add_test(NAME study_grid_figure_3_17 COMMAND grid_studies --study fig3.17 --sets 2 --placements 3)
+  set_tests_properties(study_grid_figure_3_17 PROPERTIES
+    PASS_REGULAR_EXPRESSION "\\| \\(d\\) largest energy gain \\| [89][0-9]\\.[0-9]+ \\| [4-7][0-9]\\.[0-9]+ \\|.*\\(d\\) best holds")
   add_test(NAME study_kd_tree_query_cost_smoke
            COMMAND kd_tree_query_cost --max-points 10000 --out ${CMAKE_CURRENT_BINARY_DIR}/study)
 endif()

@@ -385,3 +385,83 @@ TEST_CASE("Grid_search: PCA normals of a sphere from grid neighborhoods", "[grid
                       psx::parameters::normal_map(points.normal_map())),
                     Contains("search"));
 }
+
+TEST_CASE("Grid: the direct build's keyed sorts give exactly the order (3.3), ties and extreme ranges included",
+          "[grid]")
+{
+  // 70,000 points (long ranges take the counting pass) on a lattice of 20 values per axis, so
+  // keys and coordinates tie everywhere, plus a few points far out that squeeze all others
+  // into key 0 of their axis.
+  std::mt19937_64 random(3);
+  std::vector<std::array<double, 3>> points(70000);
+  for(auto& p : points)
+    for(double& x : p)
+      x = double(random() % 20);
+  points[5] = {1e300, -1e300, 0.};
+  points[77] = {-1e300, 1e-300, 1e300};
+  psx::Neighborhood_grid<3> grid(points);
+  grid.build(psx::Grid_build::direct);
+  REQUIRE(grid.is_stable());
+  // The reference: Theorem 3 by std::sort with the grid's own order, entry e to its cell.
+  std::vector<std::uint32_t> order(grid.number_of_cells());
+  std::iota(order.begin(), order.end(), 0u);
+  std::size_t slab = order.size();
+  for(int l = 0; l < 3; ++l) {
+    for(std::size_t begin = 0; begin < order.size(); begin += slab)
+      std::sort(order.begin() + std::ptrdiff_t(begin), order.begin() + std::ptrdiff_t(begin + slab),
+                [&](std::uint32_t a, std::uint32_t b) { return grid.precedes(l, a, b); });
+    slab /= grid.side();
+  }
+  const std::size_t n = grid.side();
+  std::size_t mismatches = 0;
+  for(std::size_t e = 0; e < order.size(); ++e) {
+    const std::size_t c = (e / (n * n)) + n * ((e / n) % n) + n * n * (e % n);
+    mismatches += grid.point_in(c) != order[e];
+  }
+  CHECK(mismatches == 0);
+}
+
+TEST_CASE("Grid: Parallel_tag builds the same grid as Sequential_tag", "[grid]")
+{
+  const auto points = random_points<3>(30000, 8);
+  for(const psx::Grid_build method : {psx::Grid_build::direct, psx::Grid_build::iterative_sort}) {
+    psx::Neighborhood_grid<3> sequential(points), parallel(points);
+    sequential.place_randomly(4);
+    parallel.place_randomly(4);
+    const std::size_t work = sequential.build(method);
+    CHECK(parallel.build<CGAL::Parallel_tag>(method) == work);
+    REQUIRE(parallel.is_stable());
+    std::size_t differ = 0;
+    for(std::size_t c = 0; c < sequential.number_of_cells(); ++c)
+      differ += sequential.point_in(c) != parallel.point_in(c);
+    CHECK(differ == 0);
+  }
+  psx::Neighborhood_grid<3> grid(points);
+  CHECK_THROWS_WITH(grid.build<CGAL::Parallel_tag>(psx::Grid_build::iterative_sort, [] {}), Contains("after_step"));
+}
+
+TEST_CASE("Grid_search: queries by position in the spatial order equal queries by index", "[grid]")
+{
+  using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
+  const auto arrays = random_points<3>(3000, 9);
+  std::vector<Kernel::Point_3> points;
+  for(const auto& a : arrays)
+    points.emplace_back(a[0], a[1], a[2]);
+  const psx::Grid_search<Kernel> search(points, 1, psx::Grid_build::direct, CGAL::Parallel_tag());
+  REQUIRE(search.size() == points.size());
+  std::vector<psx::Neighbor> by_index, by_position;
+  for(std::size_t s = 0; s < search.size(); s += 7) {
+    const std::uint32_t i = search.spatial_order()[s];
+    CHECK(search.point_in_spatial_order(s) == points[i]);
+    CHECK(search.point(i) == points[i]);
+    search.k_nearest(i, 12, by_index);
+    search.k_nearest_in_spatial_order(s, 12, by_position);
+    REQUIRE(by_index.size() == 12);
+    REQUIRE(by_position.size() == 12);
+    for(std::size_t j = 0; j < 12; ++j) {
+      CHECK(by_index[j].index == by_position[j].index);
+      CHECK(search.spatial_order()[by_index[j].position] == by_index[j].index);
+      CHECK(by_index[j].squared_distance == CGAL::squared_distance(points[i], points[by_index[j].index]));
+    }
+  }
+}

@@ -9,6 +9,7 @@
 /// d-dimensional grid of side n = ⌈N^{1/d}⌉ that is sorted along every grid axis, its four
 /// building algorithms, and approximate nearest neighbors from the cells around a point's cell.
 
+#include <CGAL/Point_set_processing_ext/internal/parallel_chunks.h>
 #include <CGAL/Point_set_processing_ext/internal/validation.h>
 #include <CGAL/Point_set_processing_ext/neighborhoods.h>
 
@@ -16,6 +17,7 @@
 
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <cmath>
 #include <cstdint>
 #include <functional>
@@ -24,6 +26,7 @@
 #include <queue>
 #include <random>
 #include <tuple>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -64,6 +67,7 @@ template <int D>
 class Neighborhood_grid
 {
   static_assert(D >= 1, "a grid has at least one axis");
+  static_assert(D <= 16, "the per-cell axis flags of (b) are 16 bits");
 
 public:
   using Point = std::array<double, D>; ///< a point of R^D
@@ -160,14 +164,22 @@ public:
   /// (b) and (c) (the last one changes nothing), the exchanges for (d). `after_step`, if set, is
   /// called after every change of (b)-(d): a line sorted, a pair exchanged (with `cell_of()`
   /// not yet updated; `energy()` and `point_in()` are current).
+  ///
+  /// With `CGAL::Parallel_tag` (TBB), (a) sorts the slabs of each axis and (b) the lines of each
+  /// axis on TBB threads; (c) and (d) run on one thread. The result is the same with either
+  /// tag. Throws `std::invalid_argument` (naming `after_step`) for an observer with
+  /// `Parallel_tag`, whose steps have no order.
+  template <typename ConcurrencyTag = CGAL::Sequential_tag>
   std::size_t build(Grid_build method, const std::function<void()>& after_step = {})
   {
+    constexpr bool parallel = std::is_same<ConcurrencyTag, CGAL::Parallel_tag>::value;
+    internal::require(!(parallel && after_step), "after_step", "empty with Parallel_tag", "an observer");
     m_after_step = after_step;
     std::size_t work = 0;
     switch(method) {
-    case Grid_build::direct: build_direct(); work = 1; break;
-    case Grid_build::iterative_sort: work = sort_until_stable(false); break;
-    case Grid_build::odd_even_steps: work = sort_until_stable(true); break;
+    case Grid_build::direct: build_direct<ConcurrencyTag>(); work = 1; break;
+    case Grid_build::iterative_sort: work = sort_lines_until_stable<ConcurrencyTag>(); break;
+    case Grid_build::odd_even_steps: work = odd_even_until_stable(); break;
     case Grid_build::largest_gain_exchange: work = exchange_until_stable(); break;
     }
     m_after_step = nullptr;
@@ -201,50 +213,77 @@ public:
     return e;
   }
 
-  /// The points (never auxiliary ones, never i itself) in the cells within grid distance r of
-  /// i's cell (|c_ℓ - c'_ℓ| <= r on every axis: r = 1 is the one-ring of 3^D - 1 cells).
-  std::vector<std::uint32_t> ring(std::size_t i, std::size_t r) const
+  /// Calls `visit(c, q)` for every cell c within grid distance r of cell `center`
+  /// (|c_ℓ - c'_ℓ| <= r on every axis: r = 1 is the one-ring of 3^D - 1 cells), `center`
+  /// excluded, that holds a point q (not an auxiliary one), in cell order.
+  template <typename Visitor>
+  void for_each_cell_in_ring(std::size_t center, std::size_t r, Visitor&& visit) const
   {
-    std::vector<std::uint32_t> found;
-    const auto center = cell_coordinates(m_cell_of[i]);
+    const auto middle = cell_coordinates(center);
     std::array<std::size_t, D> low, high, at;
     for(std::size_t l = 0; l < std::size_t(D); ++l) {
-      low[l] = center[l] >= r ? center[l] - r : 0;
-      high[l] = (std::min)(m_side - 1, center[l] + r);
+      low[l] = middle[l] >= r ? middle[l] - r : 0;
+      high[l] = (std::min)(m_side - 1, middle[l] + r);
     }
     at = low;
+    // The odometer runs over axes 1.. ; axis 0 is the inner loop over consecutive cells.
     while(true) {
-      std::size_t c = 0;
-      for(std::size_t l = 0; l < std::size_t(D); ++l)
-        c += at[l] * m_stride[l];
-      const std::uint32_t p = m_cell[c];
-      if(p < m_count && p != i)
-        found.push_back(p);
-      std::size_t l = 0; // odometer over the box
+      std::size_t row = 0;
+      for(std::size_t l = 1; l < std::size_t(D); ++l)
+        row += at[l] * m_stride[l];
+      for(std::size_t c = row + low[0]; c <= row + high[0]; ++c) {
+        const std::uint32_t p = m_cell[c];
+        if(p < m_count && c != center)
+          visit(c, p);
+      }
+      std::size_t l = 1;
       while(l < std::size_t(D) && at[l] == high[l]) {
         at[l] = low[l];
         ++l;
       }
-      if(l == std::size_t(D))
+      if(l >= std::size_t(D))
         break;
       ++at[l];
     }
+  }
+
+  /// Calls `visit(q)` for every point q of the r-ring of point i's cell (never an auxiliary
+  /// point, never i itself), in cell order.
+  template <typename Visitor>
+  void for_each_in_ring(std::size_t i, std::size_t r, Visitor&& visit) const
+  {
+    for_each_cell_in_ring(m_cell_of[i], r, [&](std::size_t, std::uint32_t q) { visit(q); });
+  }
+
+  /// The points of `for_each_in_ring(i, r)`, in cell order.
+  std::vector<std::uint32_t> ring(std::size_t i, std::size_t r) const
+  {
+    std::vector<std::uint32_t> found;
+    for_each_in_ring(i, r, [&](std::uint32_t q) { found.push_back(q); });
     return found;
   }
 
   /// The approximate k nearest neighbors of point i: the k points of its r-ring closest to it
-  /// (fewer if the ring holds fewer), as (index, squared distance), nearest first, ties by index.
+  /// (fewer if the ring holds fewer), as (index, squared distance), nearest first, ties by
+  /// index, written to `out` (whose storage is reused: no allocation once it is large enough).
+  void approximate_k_nearest(std::size_t i, std::size_t k, std::size_t r,
+                             std::vector<std::pair<std::uint32_t, double>>& out) const
+  {
+    out.clear();
+    for_each_in_ring(i, r, [&](std::uint32_t q) { out.emplace_back(q, squared_distance(i, q)); });
+    const auto closer = [](const auto& a, const auto& b) { return std::tie(a.second, a.first) < std::tie(b.second, b.first); };
+    const std::size_t kept = (std::min)(k, out.size());
+    std::partial_sort(out.begin(), out.begin() + std::ptrdiff_t(kept), out.end(), closer);
+    out.resize(kept);
+  }
+
+  /// The same, returned.
   std::vector<std::pair<std::uint32_t, double>> approximate_k_nearest(std::size_t i, std::size_t k,
                                                                       std::size_t r = 1) const
   {
-    std::vector<std::pair<std::uint32_t, double>> candidates;
-    for(std::uint32_t q : ring(i, r))
-      candidates.emplace_back(q, squared_distance(i, q));
-    const auto closer = [](const auto& a, const auto& b) { return std::tie(a.second, a.first) < std::tie(b.second, b.first); };
-    const std::size_t kept = (std::min)(k, candidates.size());
-    std::partial_sort(candidates.begin(), candidates.begin() + std::ptrdiff_t(kept), candidates.end(), closer);
-    candidates.resize(kept);
-    return candidates;
+    std::vector<std::pair<std::uint32_t, double>> out;
+    approximate_k_nearest(i, k, r, out);
+    return out;
   }
 
   /// The squared Euclidean distance of points a and b.
@@ -304,7 +343,7 @@ private:
     m_cell_of.resize(m_count);
     for(std::size_t c = 0; c < m_cell.size(); ++c)
       if(m_cell[c] < m_count)
-        m_cell_of[m_cell[c]] = c;
+        m_cell_of[m_cell[c]] = std::uint32_t(c);
   }
 
   void notify() const
@@ -320,53 +359,268 @@ private:
 
   bool has_next(std::size_t c, int l) const { return (c / m_stride[std::size_t(l)]) % m_side + 1 < m_side; }
 
-  // (a): the slab recursion of Theorem 3, over all n^D entries, auxiliary ones included (they
-  // sort last along every axis, so they end in the last slabs, as §3.5.1 asks).
+  // The first line along axis l of index t in [0, n^{D-1}): t's digits below axis l and above
+  // it, with c_l = 0.
+  std::size_t line_start(std::size_t t, int l) const
+  {
+    const std::size_t stride = m_stride[std::size_t(l)];
+    return t % stride + (t / stride) * stride * m_side;
+  }
+
+  // Per axis, an affine map of the coordinate onto [0, 2^32), truncated: a 32-bit key that
+  // never decreases along the coordinate (both steps are monotone in floating point).
+  struct Axis_keys
+  {
+    std::array<double, D> low{}, scale{};
+    std::uint32_t operator()(const Point& p, int l) const
+    {
+      const double top = 4294967295.;
+      return std::uint32_t((std::min)((p[std::size_t(l)] - low[std::size_t(l)]) * scale[std::size_t(l)], top));
+    }
+  };
+
+  Axis_keys axis_keys() const
+  {
+    Axis_keys keys;
+    for(std::size_t l = 0; l < std::size_t(D); ++l) {
+      double low = std::numeric_limits<double>::infinity(), high = -low;
+      for(const Point& p : m_points) {
+        low = (std::min)(low, p[l]);
+        high = (std::max)(high, p[l]);
+      }
+      keys.low[l] = low;
+      keys.scale[l] = high > low ? 4294967295. / (high - low) : 0.;
+    }
+    return keys;
+  }
+
+  // A point with its D keys, so that the sorts of (a) read only what they move.
+  struct Record
+  {
+    std::array<std::uint32_t, D> key;
+    std::uint32_t id;
+  };
+
+  // Sorts records by precedes(l). The key orders nearly all pairs: a counting pass on the top
+  // bits of key l (for more than 256 records; up to 16 bits, about 8 records per bucket),
+  // then std::sort of each bucket by (key, index); runs of equal keys are then sorted by
+  // precedes() itself, so the order is exactly (3.3), ties included.
+  void sort_records(Record* first, std::size_t size, int l, std::vector<Record>& spare,
+                    std::vector<std::size_t>& begin) const
+  {
+    const std::size_t axis = std::size_t(l);
+    if(size <= 256) { // sort (key, position) pairs packed in 64 bits, then move the records
+      std::uint64_t packed[256];
+      for(std::size_t e = 0; e < size; ++e)
+        packed[e] = std::uint64_t(first[e].key[axis]) << 32 | e;
+      std::sort(packed, packed + size);
+      spare.assign(first, first + size);
+      for(std::size_t e = 0; e < size; ++e)
+        first[e] = spare[std::uint32_t(packed[e])];
+    }
+    else {
+      const unsigned int bits = bucket_bits(size), shift = 32 - bits;
+      begin.assign((std::size_t(1) << bits) + 1, 0);
+      for(std::size_t e = 0; e < size; ++e)
+        ++begin[(first[e].key[axis] >> shift) + 1];
+      std::partial_sum(begin.begin(), begin.end(), begin.begin());
+      spare.resize(size);
+      std::vector<std::size_t> next(begin.begin(), begin.end() - 1);
+      for(std::size_t e = 0; e < size; ++e)
+        spare[next[first[e].key[axis] >> shift]++] = first[e];
+      std::copy(spare.begin(), spare.begin() + std::ptrdiff_t(size), first);
+      sort_buckets(first, begin, l);
+    }
+    sort_ties(first, size, l);
+  }
+
+  // Bits of the counting pass for `size` records: about 8 records per bucket, 8 to 16 bits.
+  static unsigned int bucket_bits(std::size_t size)
+  {
+    unsigned int bits = 8;
+    while(bits < 16 && (std::size_t(8) << bits) < size)
+      ++bits;
+    return bits;
+  }
+
+  static auto by_key(int l)
+  {
+    return [axis = std::size_t(l)](const Record& a, const Record& b) {
+      return a.key[axis] < b.key[axis] || (a.key[axis] == b.key[axis] && a.id < b.id);
+    };
+  }
+
+  // Sorts each bucket [begin[b], begin[b + 1]) of records by (key l, index).
+  static void sort_buckets(Record* first, const std::vector<std::size_t>& begin, int l)
+  {
+    for(std::size_t b = 0; b + 1 < begin.size(); ++b)
+      if(begin[b + 1] - begin[b] > 1)
+        std::sort(first + begin[b], first + begin[b + 1], by_key(l));
+  }
+
+  // Sorts the runs of equal key l, already in key order, by precedes(l).
+  void sort_ties(Record* first, std::size_t size, int l) const
+  {
+    const std::size_t axis = std::size_t(l);
+    for(std::size_t run = 0; run < size;) {
+      std::size_t end = run + 1;
+      while(end < size && first[end].key[axis] == first[run].key[axis])
+        ++end;
+      if(end - run > 1)
+        std::sort(first + run, first + end, [&](const Record& a, const Record& b) { return precedes(l, a.id, b.id); });
+      run = end;
+    }
+  }
+
+  // (a): the slab recursion of Theorem 3. Auxiliary points sort last along every axis, so
+  // after the first sort they fill the last N' = n^D - N entries, and every later slab that
+  // holds some of them holds them at its end: only the first N entries need sorting.
+  template <typename ConcurrencyTag>
   void build_direct()
   {
-    std::vector<std::uint32_t> order(m_cell.size());
-    std::iota(order.begin(), order.end(), 0u);
-    // Slab of axis ℓ: n^{D-ℓ} entries, cut into n slabs of n^{D-ℓ-1} along axis ℓ.
-    std::size_t slab = m_cell.size();
-    for(int l = 0; l < D; ++l) {
-      for(std::size_t begin = 0; begin < order.size(); begin += slab)
-        std::sort(order.begin() + std::ptrdiff_t(begin), order.begin() + std::ptrdiff_t(begin + slab),
-                  [&](std::uint32_t a, std::uint32_t b) { return precedes(l, a, b); });
+    // Per axis, an affine map of the coordinate onto [0, 2^32), truncated: a 32-bit key that
+    // never decreases along the coordinate (both steps are monotone in floating point).
+    std::array<double, D> low, scale;
+    for(std::size_t l = 0; l < std::size_t(D); ++l) {
+      double high = -std::numeric_limits<double>::infinity();
+      low[l] = -high;
+      for(const Point& p : m_points) {
+        low[l] = (std::min)(low[l], p[l]);
+        high = (std::max)(high, p[l]);
+      }
+      scale[l] = high > low[l] ? 4294967295. / (high - low[l]) : 0.;
+    }
+    const auto record = [&](std::size_t p, std::size_t axes = D) {
+      Record r;
+      for(std::size_t l = 0; l < axes; ++l)
+        r.key[l] = std::uint32_t((std::min)((m_points[p][l] - low[l]) * scale[l], 4294967295.));
+      r.id = std::uint32_t(p);
+      return r;
+    };
+    // The first sort: a counting pass that writes the records straight into the buckets of
+    // the top bits of key 0, then the buckets and the ties.
+    std::vector<Record> records(m_count);
+    {
+      const unsigned int shift = 32 - bucket_bits(m_count);
+      std::vector<std::size_t> begin((std::size_t(1) << (32 - shift)) + 1, 0);
+      for(std::size_t p = 0; p < m_count; ++p)
+        ++begin[(record(p, 1).key[0] >> shift) + 1];
+      std::partial_sum(begin.begin(), begin.end(), begin.begin());
+      std::vector<std::size_t> next(begin.begin(), begin.end() - 1);
+      for(std::size_t p = 0; p < m_count; ++p) {
+        const Record r = record(p);
+        records[next[r.key[0] >> shift]++] = r;
+      }
+      internal::for_each_chunk<ConcurrencyTag>(
+        begin.size() - 1, [&](std::size_t first, std::size_t last) {
+          std::vector<std::size_t> part(begin.begin() + std::ptrdiff_t(first), begin.begin() + std::ptrdiff_t(last + 1));
+          sort_buckets(records.data(), part, 0);
+        }, {}, 1024);
+      sort_ties(records.data(), m_count, 0);
+    }
+    // Then slab after slab: along axis ℓ >= 1 a slab has n^{D-ℓ} entries, cut into n slabs of
+    // n^{D-ℓ-1} along axis ℓ.
+    std::size_t slab = m_cell.size() / m_side;
+    for(int l = 1; l < D; ++l) {
+      const std::size_t slabs = (m_count + slab - 1) / slab;
+      internal::for_each_chunk<ConcurrencyTag>(
+        slabs,
+        [&](std::size_t first, std::size_t last) {
+          std::vector<Record> spare;
+          std::vector<std::size_t> begin;
+          for(std::size_t s = first; s < last; ++s) {
+            const std::size_t from = s * slab, to = (std::min)(m_count, from + slab);
+            sort_records(records.data() + from, to - from, l, spare, begin);
+          }
+        },
+        {}, (std::max)(std::size_t(1), std::size_t(65536) / slab));
       slab /= m_side;
     }
-    // Entry e of `order` lies in slab e / n^{D-1} of axis 0, in sub-slab (e / n^{D-2}) mod n of
-    // axis 1, ...: written in base n, its most significant digit is c_0, its least c_{D-1}.
-    for(std::size_t e = 0; e < order.size(); ++e) {
+    // Entry e lies in slab e / n^{D-1} of axis 0, in sub-slab (e / n^{D-2}) mod n of axis 1,
+    // ...: written in base n, its most significant digit is c_0, its least c_{D-1}. Entries
+    // from N on are the auxiliary points, in index order.
+    for(std::size_t e = 0; e < m_cell.size(); ++e) {
       std::size_t rest = e, c = 0;
       for(int l = D - 1; l >= 0; --l) { // least significant digit: axis D-1
         c += (rest % m_side) * m_stride[std::size_t(l)];
         rest /= m_side;
       }
-      m_cell[c] = order[e];
+      m_cell[c] = e < m_count ? records[e].id : std::uint32_t(e);
     }
     update_cell_of();
   }
 
-  // Sorts the line through cell `first` along axis l (full sort); returns whether it changed.
-  bool sort_line(std::size_t first, int l, std::vector<std::uint32_t>& line)
+  // Sorts the line through cell `first` along axis l; returns whether it changed, and marks
+  // the cells that changed stale for the other axes. Insertion sort, since after a motion
+  // or in late rounds lines are nearly sorted; std::sort once it has shifted 4n entries.
+  bool sort_line(std::size_t first, int l, std::vector<std::uint32_t>& line, std::vector<std::uint16_t>& stale)
   {
     const std::size_t stride = m_stride[std::size_t(l)];
     line.clear();
     for(std::size_t k = 0; k < m_side; ++k)
       line.push_back(m_cell[first + k * stride]);
-    if(std::is_sorted(line.begin(), line.end(), [&](std::uint32_t a, std::uint32_t b) { return precedes(l, a, b); }))
-      return false;
-    std::sort(line.begin(), line.end(), [&](std::uint32_t a, std::uint32_t b) { return precedes(l, a, b); });
-    for(std::size_t k = 0; k < m_side; ++k)
-      m_cell[first + k * stride] = line[k];
-    notify();
-    return true;
+    const auto before = [&](std::uint32_t a, std::uint32_t b) { return precedes(l, a, b); };
+    std::size_t shifts = 0;
+    for(std::size_t k = 1; k < line.size() && shifts <= 4 * m_side; ++k)
+      for(std::size_t j = k; j > 0 && before(line[j], line[j - 1]); --j, ++shifts)
+        std::swap(line[j], line[j - 1]);
+    if(shifts > 4 * m_side)
+      std::sort(line.begin(), line.end(), before);
+    const std::uint16_t others = std::uint16_t(((1u << D) - 1) & ~(1u << l));
+    bool changed = false;
+    for(std::size_t k = 0; k < m_side; ++k) {
+      const std::size_t c = first + k * stride;
+      if(m_cell[c] != line[k]) {
+        m_cell[c] = line[k];
+        stale[c] |= others;
+        changed = true;
+      }
+      stale[c] &= std::uint16_t(~(1u << l));
+    }
+    if(changed)
+      notify();
+    return changed;
   }
 
-  // (b) or (c) until a round changes nothing; returns the rounds.
-  std::size_t sort_until_stable(bool odd_even)
+  // (b) until a round changes nothing; returns the rounds. A line is sorted only if one of its
+  // cells changed since it was last sorted (bit ℓ of `stale`): the others are sorted already,
+  // so skipping them leaves every round's result as Algorithm 3's. In a phase, the lines of
+  // one axis own disjoint cells, so they run in parallel.
+  template <typename ConcurrencyTag>
+  std::size_t sort_lines_until_stable()
   {
-    std::vector<std::uint32_t> line;
+    std::vector<std::uint16_t> stale(m_cell.size(), std::uint16_t((1u << D) - 1));
+    const std::size_t lines = m_cell.size() / m_side;
+    std::size_t rounds = 0;
+    std::atomic<bool> changed(true);
+    while(changed) {
+      changed = false;
+      ++rounds;
+      for(int l = 0; l < D; ++l) {
+        const std::size_t stride = m_stride[std::size_t(l)];
+        internal::for_each_chunk<ConcurrencyTag>(
+          lines,
+          [&](std::size_t first_line, std::size_t last_line) {
+            std::vector<std::uint32_t> line;
+            for(std::size_t t = first_line; t < last_line; ++t) {
+              const std::size_t first = line_start(t, l);
+              bool is_stale = false;
+              for(std::size_t k = 0; k < m_side && !is_stale; ++k)
+                is_stale = (stale[first + k * stride] >> l) & 1u;
+              if(is_stale && sort_line(first, l, line, stale))
+                changed.store(true, std::memory_order_relaxed);
+            }
+          },
+          {}, (std::max)(std::size_t(1), std::size_t(16384) / m_side));
+      }
+    }
+    update_cell_of();
+    return rounds;
+  }
+
+  // (c) until a round changes nothing; returns the rounds.
+  std::size_t odd_even_until_stable()
+  {
     std::size_t rounds = 0;
     bool changed = true;
     while(changed) {
@@ -374,12 +628,6 @@ private:
       ++rounds;
       for(int l = 0; l < D; ++l) {
         const std::size_t stride = m_stride[std::size_t(l)];
-        if(!odd_even) {
-          for(std::size_t c = 0; c < m_cell.size(); ++c)
-            if((c / stride) % m_side == 0)
-              changed = sort_line(c, l, line) || changed;
-          continue;
-        }
         for(std::size_t parity = 0; parity < 2; ++parity)
           for(std::size_t c = 0; c < m_cell.size(); ++c) {
             const std::size_t position = (c / stride) % m_side;
@@ -439,7 +687,7 @@ private:
     }
     update_cell_of();
     if(!is_stable())
-      exchanges += sort_until_stable(false) - 1;
+      exchanges += sort_lines_until_stable<CGAL::Sequential_tag>() - 1;
     return exchanges;
   }
 
@@ -448,7 +696,7 @@ private:
   std::array<std::size_t, D> m_stride{};
   std::array<double, D> m_auxiliary_coordinate{};
   std::vector<std::uint32_t> m_cell;    // cell -> point
-  std::vector<std::size_t> m_cell_of;   // point -> cell
+  std::vector<std::uint32_t> m_cell_of; // point -> cell
   std::function<void()> m_after_step;   // the observer of build()
 };
 
@@ -476,50 +724,58 @@ public:
   /// Builds a stable grid of `points` (copied) with `method` (default the direct build of
   /// Theorem 3); queries look `ring` cells around (>= 1). Throws `std::invalid_argument` for
   /// fewer than two points, a non-finite coordinate, or `ring == 0`.
+  template <typename ConcurrencyTag = CGAL::Sequential_tag>
   explicit Grid_search(const std::vector<Point_3>& points, std::size_t ring = 1,
-                       Grid_build method = Grid_build::direct)
-    : m_points(points), m_grid(to_arrays(points)), m_ring(ring)
+                       Grid_build method = Grid_build::direct, ConcurrencyTag = ConcurrencyTag())
+    : m_grid(to_arrays(points)), m_ring(ring)
   {
     internal::require(ring >= 1, "ring", ">= 1", ring);
-    m_grid.build(method);
+    m_grid.template build<ConcurrencyTag>(method);
+    // The points are stored in cell order, with their positions, so that a ring's cells along
+    // axis 0 are adjacent in memory too.
+    m_cell_entry.resize(m_grid.number_of_cells());
     m_position.resize(points.size());
     for(std::size_t c = 0; c < m_grid.number_of_cells(); ++c) {
       const std::uint32_t p = m_grid.point_in(c);
       if(p < points.size()) {
+        m_cell_entry[c] = Cell_entry{points[p], std::uint32_t(m_order.size())};
         m_position[p] = std::uint32_t(m_order.size());
         m_order.push_back(p);
+        m_order_cell.push_back(std::uint32_t(c));
       }
     }
   }
 
-  std::size_t size() const { return m_points.size(); }                  ///< number of points
-  const Point_3& point(std::size_t i) const { return m_points[i]; }     ///< point i
+  std::size_t size() const { return m_order.size(); }                   ///< number of points
+  const Point_3& point(std::size_t i) const { return m_cell_entry[m_grid.cell_of(i)].point; } ///< point i
   const std::vector<std::uint32_t>& spatial_order() const { return m_order; } ///< indices in cell order
-  const Point_3& point_in_spatial_order(std::size_t s) const { return m_points[m_order[s]]; } ///< by position
+  const Point_3& point_in_spatial_order(std::size_t s) const { return m_cell_entry[m_order_cell[s]].point; } ///< by position
   const Neighborhood_grid<3>& grid() const { return m_grid; }           ///< the stable grid
   std::size_t ring() const { return m_ring; }                           ///< the query ring r
 
   /// The approximate k nearest other points of point i (see the class).
   void k_nearest(std::size_t i, std::size_t k, std::vector<Neighbor>& out) const
   {
-    const std::size_t wanted = (std::min)(k, size() - 1);
-    std::size_t r = m_ring;
-    std::vector<std::uint32_t> candidates = m_grid.ring(i, r);
-    while(candidates.size() < wanted && r < m_grid.side())
-      candidates = m_grid.ring(i, ++r);
-    fill(i, candidates, std::numeric_limits<double>::infinity(), out);
-    if(out.size() > k)
-      out.resize(k);
+    k_nearest_in_cell(m_grid.cell_of(i), k, out);
   }
   /// `k_nearest()` of the point at position s of `spatial_order()`.
   void k_nearest_in_spatial_order(std::size_t s, std::size_t k, std::vector<Neighbor>& out) const
   {
-    k_nearest(m_order[s], k, out);
+    k_nearest_in_cell(m_order_cell[s], k, out);
   }
   /// The other points of the r-ring of point i within `radius` (see the class).
   void within_radius(std::size_t i, double radius, std::vector<Neighbor>& out) const
   {
-    fill(i, m_grid.ring(i, m_ring), radius * radius, out);
+    out.clear();
+    const std::size_t center = m_grid.cell_of(i);
+    const Point_3& p = m_cell_entry[center].point;
+    const double limit = radius * radius;
+    m_grid.for_each_cell_in_ring(center, m_ring, [&](std::size_t c, std::uint32_t q) {
+      const double d = CGAL::to_double(CGAL::squared_distance(p, m_cell_entry[c].point));
+      if(d <= limit)
+        out.push_back(Neighbor{q, m_cell_entry[c].position, d});
+    });
+    std::sort(out.begin(), out.end(), closer);
   }
   /// `within_radius()` of the point at position s of `spatial_order()`.
   void within_radius_in_spatial_order(std::size_t s, double radius, std::vector<Neighbor>& out) const
@@ -537,22 +793,46 @@ private:
     return arrays;
   }
 
-  void fill(std::size_t i, const std::vector<std::uint32_t>& candidates, double squared_limit,
-            std::vector<Neighbor>& out) const
+  // The k nearest of the point in cell `center`, widening the ring while it holds fewer than
+  // min(k, N - 1) points.
+  void k_nearest_in_cell(std::size_t center, std::size_t k, std::vector<Neighbor>& out) const
   {
+    const std::size_t wanted = (std::min)(k, size() - 1);
     out.clear();
-    for(std::uint32_t q : candidates) {
-      const double d = m_grid.squared_distance(i, q);
-      if(d <= squared_limit)
-        out.push_back(Neighbor{q, m_position[q], d});
-    }
-    std::sort(out.begin(), out.end(), closer);
+    for(std::size_t r = m_ring; out.size() < wanted && r <= m_grid.side(); ++r)
+      nearest_in_ring(center, r, wanted, out);
   }
 
-  std::vector<Point_3> m_points;
+  // The `wanted` points of the r-ring of cell `center` closest to its point, nearest first by
+  // `closer()`: each candidate is inserted into the sorted list, which keeps at most `wanted`.
+  void nearest_in_ring(std::size_t center, std::size_t r, std::size_t wanted, std::vector<Neighbor>& out) const
+  {
+    out.clear();
+    const Point_3& p = m_cell_entry[center].point;
+    m_grid.for_each_cell_in_ring(center, r, [&](std::size_t c, std::uint32_t q) {
+      const Neighbor candidate{q, m_cell_entry[c].position,
+                               CGAL::to_double(CGAL::squared_distance(p, m_cell_entry[c].point))};
+      if(out.size() == wanted && !closer(candidate, out.back()))
+        return;
+      if(out.size() < wanted)
+        out.push_back(candidate);
+      std::size_t j = out.size() - 1;
+      for(; j > 0 && closer(candidate, out[j - 1]); --j)
+        out[j] = out[j - 1];
+      out[j] = candidate;
+    });
+  }
+
+  struct Cell_entry
+  {
+    Point_3 point;
+    std::uint32_t position; // in spatial_order()
+  };
+
   Neighborhood_grid<3> m_grid;
   std::size_t m_ring;
-  std::vector<std::uint32_t> m_order, m_position;
+  std::vector<Cell_entry> m_cell_entry;        // cell -> its point (auxiliary cells: unused)
+  std::vector<std::uint32_t> m_order, m_order_cell, m_position; // by position: point, cell; its inverse
 };
 
 } // namespace Point_set_processing_ext
