@@ -13,7 +13,8 @@
 //   found); both query the points in the grid's cell order, which is the faster order for both;
 // - after moving every point by a Gaussian of σ = 0.1 ℓ per coordinate (ℓ the mean distance
 //   to the nearest neighbor): re-stabilizing the previous grid with (b) against a full
-//   kd-tree rebuild (and, for reference, a direct grid rebuild).
+//   kd-tree rebuild (and, for reference, a direct grid rebuild). The grid keeps the work space
+//   of its last build, as in a denoising loop.
 // One thread is Sequential_tag; two threads is Parallel_tag with TBB's default arena (this
 // machine has two cores). Times are the best of `repeats` runs, contenders taking turns.
 #ifndef PSX_BENCHMARK_GRID_EXPERIMENTS_H
@@ -131,10 +132,9 @@ void for_all(std::size_t n, bool parallel, const Body& body)
 
 // The exact k nearest other points of every point, queried in `order`: the s-th point's k
 // neighbors at [s k, s k + k).
-inline std::vector<std::uint32_t> exact_knn(const Tree& tree, const std::vector<Point_3>& points,
-                                            const std::vector<std::uint32_t>& order, std::size_t k, bool parallel)
+inline void exact_knn(const Tree& tree, const std::vector<Point_3>& points, const std::vector<std::uint32_t>& order,
+                      std::size_t k, bool parallel, std::vector<std::uint32_t>& out)
 {
-  std::vector<std::uint32_t> out(points.size() * k);
   const Point_map map = CGAL::make_property_map(points);
   for_all(order.size(), parallel, [&](std::size_t s) {
     const std::uint32_t i = order[s];
@@ -144,14 +144,12 @@ inline std::vector<std::uint32_t> exact_knn(const Tree& tree, const std::vector<
       if(it->first != i)
         out[s * k + j++] = it->first;
   });
-  return out;
 }
 
 // The grid back end's approximate k nearest of every point from its ring, queried in its
 // spatial (cell) order, laid out as exact_knn() lays them out for that order.
-inline std::vector<std::uint32_t> grid_knn(const Search& search, std::size_t k, bool parallel)
+inline void grid_knn(const Search& search, std::size_t k, bool parallel, std::vector<std::uint32_t>& out)
 {
-  std::vector<std::uint32_t> out(search.size() * k);
   const auto query = [&](std::size_t s, std::vector<psx::Neighbor>& found) {
     search.k_nearest_in_spatial_order(s, k, found);
     for(std::size_t j = 0; j < k; ++j)
@@ -161,14 +159,13 @@ inline std::vector<std::uint32_t> grid_knn(const Search& search, std::size_t k, 
     std::vector<psx::Neighbor> found;
     for(std::size_t s = 0; s < search.size(); ++s)
       query(s, found);
-    return out;
+    return;
   }
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, search.size(), 4096), [&](const tbb::blocked_range<std::size_t>& range) {
     std::vector<psx::Neighbor> found;
     for(std::size_t s = range.begin(); s != range.end(); ++s)
       query(s, found);
   });
-  return out;
 }
 
 // The fraction of the exact lists' entries that the approximate lists hold.
@@ -224,11 +221,13 @@ inline Input_result run_input(const std::string& kind, std::size_t n, int repeat
   const std::size_t ks[2] = {8, 16};
   for(int kk = 0; kk < 2; ++kk) {
     const std::size_t k = ks[kk];
-    std::vector<std::uint32_t> exact, ring1, ring2;
+    // Each contender writes its own output, allocated (and touched) before the timing.
+    std::vector<std::vector<std::uint32_t>> lists(6, std::vector<std::uint32_t>(n * k, 0));
+    const std::vector<std::uint32_t>&exact = lists[0], &ring1 = lists[2], &ring2 = lists[4];
     timed = best_seconds_taking_turns(
-      {[&] { exact = exact_knn(tree, points, order, k, false); }, [&] { exact_knn(tree, points, order, k, true); },
-       [&] { ring1 = grid_knn(ring_1, k, false); }, [&] { grid_knn(ring_1, k, true); },
-       [&] { ring2 = grid_knn(ring_2, k, false); }, [&] { grid_knn(ring_2, k, true); }},
+      {[&] { exact_knn(tree, points, order, k, false, lists[0]); }, [&] { exact_knn(tree, points, order, k, true, lists[1]); },
+       [&] { grid_knn(ring_1, k, false, lists[2]); }, [&] { grid_knn(ring_1, k, true, lists[3]); },
+       [&] { grid_knn(ring_2, k, false, lists[4]); }, [&] { grid_knn(ring_2, k, true, lists[5]); }},
       repeats);
     for(int t = 0; t < 2; ++t) {
       result.exact_seconds[kk][t] = timed[std::size_t(t)];
@@ -246,16 +245,20 @@ inline Input_result run_input(const std::string& kind, std::size_t n, int repeat
   }
 
   // The motion: σ = 0.1 ℓ per coordinate.
-  std::vector<Grid::Point> moved = arrays;
   std::mt19937_64 random(11);
   std::normal_distribution<double> gauss(0., 0.1 * result.spacing);
-  for(auto& p : moved)
-    for(double& x : p)
-      x += gauss(random);
+  const auto move = [&](std::vector<Grid::Point> points) {
+    for(auto& p : points)
+      for(double& x : p)
+        x += gauss(random);
+    return points;
+  };
+  const std::vector<Grid::Point> moved = move(arrays);
   const std::vector<Point_3> moved_points = to_points(moved);
   const Kd_reference kd_moved(moved_points);
-  // Re-stabilizing changes the grid, so every run starts from a copy of the stable one, made
-  // outside the timing.
+  // Re-stabilization changes the grid, so every run starts from a copy of the stable one, made
+  // outside the timing. The copy holds the work space of the grid's last build (as the grid of
+  // a denoising loop does from its second iteration on).
   for(int t = 0; t < 2; ++t) {
     result.restabilize[t] = 1e300;
     for(int r = 0; r < repeats; ++r) {

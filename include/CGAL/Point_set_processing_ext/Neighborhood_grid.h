@@ -401,6 +401,44 @@ private:
     std::uint32_t id;
   };
 
+  // Per axis, an affine map of the coordinate onto [0, 2^32 - 1], truncated: a 32-bit key that
+  // never decreases along the coordinate (both steps are monotone in floating point), so a
+  // smaller key means a smaller coordinate, and equal keys need the exact comparison.
+  struct Key_map
+  {
+    std::array<double, D> low, scale;
+    Record operator()(const Point& p, std::uint32_t id, std::size_t axes = D) const
+    {
+      Record r;
+      for(std::size_t l = 0; l < axes; ++l)
+        r.key[l] = std::uint32_t((std::min)((p[l] - low[l]) * scale[l], 4294967295.));
+      r.id = id;
+      return r;
+    }
+  };
+
+  Key_map key_map() const
+  {
+    Key_map map;
+    for(std::size_t l = 0; l < std::size_t(D); ++l) {
+      double high = -std::numeric_limits<double>::infinity();
+      map.low[l] = -high;
+      for(const Point& p : m_points) {
+        map.low[l] = (std::min)(map.low[l], p[l]);
+        high = (std::max)(high, p[l]);
+      }
+      map.scale[l] = high > map.low[l] ? 4294967295. / (high - map.low[l]) : 0.;
+    }
+    return map;
+  }
+
+  // Whether record a precedes record b along axis l: by key, equal keys by (3.3) itself.
+  bool record_precedes(int l, const Record& a, const Record& b) const
+  {
+    const std::size_t axis = std::size_t(l);
+    return a.key[axis] != b.key[axis] ? a.key[axis] < b.key[axis] : precedes(l, a.id, b.id);
+  }
+
   // Sorts records by precedes(l). The key orders nearly all pairs: a counting pass on the top
   // bits of key l (for more than 256 records; up to 16 bits, about 8 records per bucket),
   // then std::sort of each bucket by (key, index); runs of equal keys are then sorted by
@@ -478,28 +516,12 @@ private:
   template <typename ConcurrencyTag>
   void build_direct()
   {
-    // Per axis, an affine map of the coordinate onto [0, 2^32), truncated: a 32-bit key that
-    // never decreases along the coordinate (both steps are monotone in floating point).
-    std::array<double, D> low, scale;
-    for(std::size_t l = 0; l < std::size_t(D); ++l) {
-      double high = -std::numeric_limits<double>::infinity();
-      low[l] = -high;
-      for(const Point& p : m_points) {
-        low[l] = (std::min)(low[l], p[l]);
-        high = (std::max)(high, p[l]);
-      }
-      scale[l] = high > low[l] ? 4294967295. / (high - low[l]) : 0.;
-    }
-    const auto record = [&](std::size_t p, std::size_t axes = D) {
-      Record r;
-      for(std::size_t l = 0; l < axes; ++l)
-        r.key[l] = std::uint32_t((std::min)((m_points[p][l] - low[l]) * scale[l], 4294967295.));
-      r.id = std::uint32_t(p);
-      return r;
-    };
+    const Key_map keys = key_map();
+    const auto record = [&](std::size_t p, std::size_t axes = D) { return keys(m_points[p], std::uint32_t(p), axes); };
     // The first sort: a counting pass that writes the records straight into the buckets of
     // the top bits of key 0, then the buckets and the ties.
-    std::vector<Record> records(m_count);
+    std::vector<Record>& records = m_records;
+    records.resize(m_count);
     {
       const unsigned int shift = 32 - bucket_bits(m_count);
       std::vector<std::size_t> begin((std::size_t(1) << (32 - shift)) + 1, 0);
@@ -550,16 +572,18 @@ private:
     update_cell_of();
   }
 
-  // Sorts the line through cell `first` along axis l; returns whether it changed, and marks
-  // the cells that changed stale for the other axes. Insertion sort, since after a motion
-  // or in late rounds lines are nearly sorted; std::sort once it has shifted 4n entries.
-  bool sort_line(std::size_t first, int l, std::vector<std::uint32_t>& line, std::vector<std::uint16_t>& stale)
+  // Sorts the line through cell `first` along axis l, in `records` (the cells' records) and
+  // in m_cell; returns whether it changed, and marks the cells that changed stale for the
+  // other axes. Insertion sort, since after a motion or in late rounds lines are nearly
+  // sorted; std::sort once it has shifted 4n entries.
+  bool sort_line(std::size_t first, int l, std::vector<Record>& records, std::vector<Record>& line,
+                 std::vector<std::uint16_t>& stale)
   {
     const std::size_t stride = m_stride[std::size_t(l)];
     line.clear();
     for(std::size_t k = 0; k < m_side; ++k)
-      line.push_back(m_cell[first + k * stride]);
-    const auto before = [&](std::uint32_t a, std::uint32_t b) { return precedes(l, a, b); };
+      line.push_back(records[first + k * stride]);
+    const auto before = [&](const Record& a, const Record& b) { return record_precedes(l, a, b); };
     std::size_t shifts = 0;
     for(std::size_t k = 1; k < line.size() && shifts <= 4 * m_side; ++k)
       for(std::size_t j = k; j > 0 && before(line[j], line[j - 1]); --j, ++shifts)
@@ -570,8 +594,9 @@ private:
     bool changed = false;
     for(std::size_t k = 0; k < m_side; ++k) {
       const std::size_t c = first + k * stride;
-      if(m_cell[c] != line[k]) {
-        m_cell[c] = line[k];
+      if(records[c].id != line[k].id) {
+        records[c] = line[k];
+        m_cell[c] = line[k].id;
         stale[c] |= others;
         changed = true;
       }
@@ -582,14 +607,31 @@ private:
     return changed;
   }
 
-  // (b) until a round changes nothing; returns the rounds. A line is sorted only if one of its
-  // cells changed since it was last sorted (bit ℓ of `stale`): the others are sorted already,
-  // so skipping them leaves every round's result as Algorithm 3's. In a phase, the lines of
-  // one axis own disjoint cells, so they run in parallel.
+  // (b) until a round changes nothing; returns the rounds. The lines are sorted on records of
+  // keys in cell order (gathered once), so that sorting reads memory along the line. A line
+  // is sorted only if one of its cells changed since it was last sorted (bit ℓ of `stale`):
+  // the others are sorted already, so skipping them leaves every round's result as
+  // Algorithm 3's. In a phase, the lines of one axis own disjoint cells, so they run in
+  // parallel.
   template <typename ConcurrencyTag>
   std::size_t sort_lines_until_stable()
   {
-    std::vector<std::uint16_t> stale(m_cell.size(), std::uint16_t((1u << D) - 1));
+    const Key_map keys = key_map();
+    std::vector<Record>& records = m_records;
+    records.resize(m_cell.size());
+    internal::for_each_chunk<ConcurrencyTag>(m_cell.size(), [&](std::size_t begin, std::size_t end) {
+      for(std::size_t c = begin; c < end; ++c) {
+        const std::uint32_t p = m_cell[c];
+        if(p < m_count)
+          records[c] = keys(m_points[p], p);
+        else { // an auxiliary point: the largest key on every axis, then (3.3) by index
+          records[c].key.fill(std::numeric_limits<std::uint32_t>::max());
+          records[c].id = p;
+        }
+      }
+    });
+    std::vector<std::uint16_t>& stale = m_stale;
+    stale.assign(m_cell.size(), std::uint16_t((1u << D) - 1));
     const std::size_t lines = m_cell.size() / m_side;
     std::size_t rounds = 0;
     std::atomic<bool> changed(true);
@@ -601,13 +643,13 @@ private:
         internal::for_each_chunk<ConcurrencyTag>(
           lines,
           [&](std::size_t first_line, std::size_t last_line) {
-            std::vector<std::uint32_t> line;
+            std::vector<Record> line;
             for(std::size_t t = first_line; t < last_line; ++t) {
               const std::size_t first = line_start(t, l);
               bool is_stale = false;
               for(std::size_t k = 0; k < m_side && !is_stale; ++k)
                 is_stale = (stale[first + k * stride] >> l) & 1u;
-              if(is_stale && sort_line(first, l, line, stale))
+              if(is_stale && sort_line(first, l, records, line, stale))
                 changed.store(true, std::memory_order_relaxed);
             }
           },
@@ -698,6 +740,10 @@ private:
   std::vector<std::uint32_t> m_cell;    // cell -> point
   std::vector<std::uint32_t> m_cell_of; // point -> cell
   std::function<void()> m_after_step;   // the observer of build()
+  // Work space of (a) and (b), kept between builds so that repeated re-stabilizations (one
+  // per iteration of a denoising loop, say) do not allocate: 16 + 2 bytes per cell.
+  std::vector<Record> m_records;
+  std::vector<std::uint16_t> m_stale;
 };
 
 /// \ingroup PkgPointSetProcessingExtGrid
@@ -729,6 +775,7 @@ public:
                        Grid_build method = Grid_build::direct, ConcurrencyTag = ConcurrencyTag())
     : m_grid(to_arrays(points)), m_ring(ring)
   {
+    m_one_ring = one_ring_offsets(m_grid.side());
     internal::require(ring >= 1, "ring", ">= 1", ring);
     m_grid.template build<ConcurrencyTag>(method);
     // The points are stored in cell order, with their positions, so that a ring's cells along
@@ -805,11 +852,13 @@ private:
 
   // The `wanted` points of the r-ring of cell `center` closest to its point, nearest first by
   // `closer()`: each candidate is inserted into the sorted list, which keeps at most `wanted`.
+  // The one-ring of a cell off the grid's faces is visited by fixed offsets, nearest cells
+  // first (fewer insertions); the result does not depend on the order of the visit.
   void nearest_in_ring(std::size_t center, std::size_t r, std::size_t wanted, std::vector<Neighbor>& out) const
   {
     out.clear();
     const Point_3& p = m_cell_entry[center].point;
-    m_grid.for_each_cell_in_ring(center, r, [&](std::size_t c, std::uint32_t q) {
+    const auto offer = [&](std::size_t c, std::uint32_t q) {
       const Neighbor candidate{q, m_cell_entry[c].position,
                                CGAL::to_double(CGAL::squared_distance(p, m_cell_entry[c].point))};
       if(out.size() == wanted && !closer(candidate, out.back()))
@@ -820,7 +869,33 @@ private:
       for(; j > 0 && closer(candidate, out[j - 1]); --j)
         out[j] = out[j - 1];
       out[j] = candidate;
-    });
+    };
+    const std::size_t n = m_grid.side();
+    const std::size_t c0 = center % n, c1 = (center / n) % n, c2 = center / (n * n);
+    if(r == 1 && c0 > 0 && c1 > 0 && c2 > 0 && c0 + 1 < n && c1 + 1 < n && c2 + 1 < n) {
+      for(const std::ptrdiff_t offset : m_one_ring) {
+        const std::size_t c = std::size_t(std::ptrdiff_t(center) + offset);
+        const std::uint32_t q = m_grid.point_in(c);
+        if(q < size())
+          offer(c, q);
+      }
+      return;
+    }
+    m_grid.for_each_cell_in_ring(center, r, offer);
+  }
+
+  // The 26 cell offsets of the one-ring, by grid distance: 6 faces, 12 edges, 8 corners.
+  static std::array<std::ptrdiff_t, 26> one_ring_offsets(std::size_t side)
+  {
+    std::array<std::ptrdiff_t, 26> offsets;
+    std::size_t next = 0;
+    for(int distance = 1; distance <= 3; ++distance)
+      for(int z = -1; z <= 1; ++z)
+        for(int y = -1; y <= 1; ++y)
+          for(int x = -1; x <= 1; ++x)
+            if(std::abs(x) + std::abs(y) + std::abs(z) == distance)
+              offsets[next++] = x + std::ptrdiff_t(side) * (y + std::ptrdiff_t(side) * z);
+    return offsets;
   }
 
   struct Cell_entry
@@ -831,6 +906,7 @@ private:
 
   Neighborhood_grid<3> m_grid;
   std::size_t m_ring;
+  std::array<std::ptrdiff_t, 26> m_one_ring;
   std::vector<Cell_entry> m_cell_entry;        // cell -> its point (auxiliary cells: unused)
   std::vector<std::uint32_t> m_order, m_order_cell, m_position; // by position: point, cell; its inverse
 };
