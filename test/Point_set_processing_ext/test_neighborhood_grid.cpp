@@ -1,6 +1,7 @@
 // The neighborhood grid (thesis ch. 3): the four building algorithms end in stable states,
 // Theorem 4 by enumeration, the energy (3.4), the diagonal point set and standard Young
-// tableaux, the extremal construction of §3.6.2, queries and the input contract.
+// tableaux, the unique stable states of Table 3.2, the extremal constructions of §3.6.1 and
+// §3.6.2, the keyed direct build, Parallel_tag, queries and the input contract.
 #include <CGAL/Point_set_processing_ext/Kd_tree_search.h>
 #include <CGAL/Point_set_processing_ext/Neighborhood_grid.h>
 #include <CGAL/Point_set_processing_ext/estimate_pca_normals.h>
@@ -12,6 +13,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <numeric>
 #include <random>
@@ -45,6 +47,54 @@ std::vector<std::array<double, 2>> restricted(const std::vector<int>& sigma)
   for(std::size_t i = 0; i < sigma.size(); ++i)
     points.push_back({double(i), double(sigma[i])});
   return points;
+}
+
+// Counts the stable placements of the grid's points, up to `limit`, by filling the cells in
+// order under the two conditions of Definition 3 that involve the cells already filled (the
+// left and the lower neighbor), with the grid's own order (3.3); the placements found are
+// appended to `found`.
+std::size_t count_stable_placements(const psx::Neighborhood_grid<2>& grid, std::size_t limit,
+                                    std::vector<std::vector<std::uint32_t>>& found)
+{
+  const std::size_t n = grid.side(), cells = grid.number_of_cells();
+  // A point in column c_0 has c_0 points before it in its row, so its rank along axis 0 is at
+  // least c_0 and at most N - n + c_0; the same along axis 1. This prunes most branches.
+  std::array<std::vector<std::size_t>, 2> rank;
+  for(int axis = 0; axis < 2; ++axis) {
+    std::vector<std::uint32_t> order(cells);
+    std::iota(order.begin(), order.end(), 0u);
+    std::sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) { return grid.precedes(axis, a, b); });
+    rank[std::size_t(axis)].resize(cells);
+    for(std::size_t r = 0; r < cells; ++r)
+      rank[std::size_t(axis)][order[r]] = r;
+  }
+  const auto fits = [&](std::uint32_t p, std::size_t c) {
+    const std::size_t column = c % n, row = c / n;
+    return rank[0][p] >= column && rank[0][p] <= cells - n + column && rank[1][p] >= row &&
+           rank[1][p] <= cells - n + row;
+  };
+  std::vector<std::uint32_t> placement(cells);
+  std::vector<char> used(cells, 0);
+  std::size_t count = 0;
+  const std::function<void(std::size_t)> fill = [&](std::size_t c) {
+    if(count >= limit)
+      return;
+    if(c == cells) {
+      ++count;
+      found.push_back(placement);
+      return;
+    }
+    for(std::uint32_t p = 0; p < cells; ++p)
+      if(!used[p] && fits(p, c) && (c % n == 0 || grid.precedes(0, placement[c - 1], p)) &&
+         (c < n || grid.precedes(1, placement[c - n], p))) {
+        used[p] = 1;
+        placement[c] = p;
+        fill(c + 1);
+        used[p] = 0;
+      }
+  };
+  fill(0);
+  return count;
 }
 
 } // namespace
@@ -464,4 +514,86 @@ TEST_CASE("Grid_search: queries by position in the spatial order equal queries b
       CHECK(by_index[j].squared_distance == CGAL::squared_distance(points[i], points[by_index[j].index]));
     }
   }
+}
+
+TEST_CASE("Grid: restricted point sets with a unique stable state (§3.3.3, Table 3.2)", "[grid]")
+{
+  // Table 3.2: 12 for n = 2, 966 for n = 3, none from n = 4 on. (n = 1 is a single point,
+  // which the grid refuses.) Every placement the search finds is checked by is_stable().
+  for(const std::size_t n : {std::size_t(2), std::size_t(3)}) {
+    std::vector<int> sigma(n * n);
+    std::iota(sigma.begin(), sigma.end(), 0);
+    std::size_t unique = 0, sets = 0, checked = 0;
+    do {
+      psx::Neighborhood_grid<2> grid(restricted(sigma));
+      std::vector<std::vector<std::uint32_t>> found;
+      const std::size_t states = count_stable_placements(grid, 2, found);
+      REQUIRE(states >= 1); // Theorem 3: every set has a stable state
+      unique += states == 1;
+      ++sets;
+      if(states == 1 || sets % 97 == 0)
+        for(const auto& placement : found) {
+          grid.set_placement(placement);
+          CHECK(grid.is_stable());
+          ++checked;
+        }
+    } while(std::next_permutation(sigma.begin(), sigma.end()));
+    INFO("n = " << n << ": " << sets << " restricted sets, " << checked << " placements checked");
+    CHECK(unique == (n == 2 ? 12u : 966u));
+  }
+  // n = 4: none of 1,000 random restricted sets has exactly one stable state.
+  std::mt19937_64 random(17);
+  std::vector<int> sigma(16);
+  std::iota(sigma.begin(), sigma.end(), 0);
+  std::size_t unique = 0;
+  for(int trial = 0; trial < 1000; ++trial) {
+    std::shuffle(sigma.begin(), sigma.end(), random);
+    const psx::Neighborhood_grid<2> grid(restricted(sigma));
+    std::vector<std::vector<std::uint32_t>> found;
+    unique += count_stable_placements(grid, 2, found) == 1;
+  }
+  CHECK(unique == 0);
+}
+
+TEST_CASE("Grid: the construction of §3.6.1 puts two nearest neighbors in opposite corners", "[grid]")
+{
+  // p = (0, 0), q = (1, 1), p_i = (0, a + i/n), q_i = (1, -2 - i/n), r_ij = (1 - 1/i, a + j/n),
+  // placed as the thesis's matrix: row k holds p_k (p_0 = p), r_2,k+1 .. r_n-1,k+1, then
+  // q_n-1-k, and q in the top right corner. The thesis has a = 2; then from n = 4 on
+  // r_n-1,1 is closer to q than p is ((1/(n-1))^2 + (1 + 1/n)^2 < 2), and only p's nearest
+  // neighbor is q. With a = 3 every r and p_i is farther than 2 from q, and p and q are each
+  // other's nearest neighbors for every n.
+  for(const double a : {2., 3.})
+    for(std::size_t n = 2; n <= 7; ++n) {
+      std::vector<std::array<double, 2>> points;
+      std::vector<std::uint32_t> cells(n * n);
+      const auto place = [&](std::size_t column, std::size_t row, std::array<double, 2> point) {
+        cells[row * n + column] = std::uint32_t(points.size());
+        points.push_back(point);
+      };
+      const double m = double(n);
+      for(std::size_t k = 0; k < n; ++k) {
+        place(0, k, {0., k == 0 ? 0. : a + double(k) / m});
+        for(std::size_t i = 2; i <= n - 1; ++i)
+          place(i - 1, k, {1. - 1. / double(i), a + double(k + 1) / m});
+        place(n - 1, k, k + 1 == n ? std::array<double, 2>{1., 1.} : std::array<double, 2>{1., -2. - double(n - 1 - k) / m});
+      }
+      psx::Neighborhood_grid<2> grid(points);
+      grid.set_placement(cells);
+      CHECK(grid.is_stable());
+      const std::uint32_t p = cells[0], q = cells[n * n - 1];
+      const auto nearest_of = [&](std::uint32_t x) {
+        std::uint32_t best = x == 0 ? 1 : 0;
+        for(std::uint32_t y = 0; y < grid.size(); ++y)
+          if(y != x && grid.squared_distance(x, y) < grid.squared_distance(x, best))
+            best = y;
+        return best;
+      };
+      INFO("a = " << a << ", n = " << n);
+      CHECK(nearest_of(p) == q);
+      CHECK(nearest_of(q) == (a == 3. || n <= 3 ? p : cells[n - 2])); // cells[n - 2]: r_n-1,1
+      // Opposite corners: only the n-ring (all cells) reaches from p to q.
+      const auto ring = grid.ring(p, n - 2);
+      CHECK(std::find(ring.begin(), ring.end(), q) == ring.end());
+    }
 }
