@@ -77,6 +77,10 @@ if(PSX_BUILD_TESTS)
   add_test(NAME study_grid_figure_3_17 COMMAND grid_studies --study fig3.17 --sets 2 --placements 3)
   set_tests_properties(study_grid_figure_3_17 PROPERTIES
     PASS_REGULAR_EXPRESSION "\\| \\(d\\) largest energy gain \\| [89][0-9]\\.[0-9]+ \\| [4-7][0-9]\\.[0-9]+ \\|.*\\(d\\) best holds")
+  # On the fandisk's vertices the one-ring finds about 0.3 of the 8 nearest, the two-ring half.
+  add_test(NAME study_grid_quality_3d COMMAND grid_studies --study quality3d --data ${PSX_DATA_DIR})
+  set_tests_properties(study_grid_quality_3d PROPERTIES
+    PASS_REGULAR_EXPRESSION "\\| fandisk \\| 6475 \\| 0\\.[23][0-9]* \\| 0\\.[45][0-9]* \\|")
   add_test(NAME study_kd_tree_query_cost_smoke
            COMMAND kd_tree_query_cost --max-points 10000 --out ${CMAKE_CURRENT_BINARY_DIR}/study)
 endif()

@@ -22,7 +22,11 @@
 
 #include "benchmark_support.h"
 
+#include <CGAL/Point_set_processing_ext/Kd_tree_search.h>
 #include <CGAL/Point_set_processing_ext/Neighborhood_grid.h>
+#include <CGAL/Point_set_processing_ext/estimate_pca_normals.h>
+
+#include <CGAL/Point_set_3.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Orthogonal_k_neighbor_search.h>
@@ -369,9 +373,22 @@ inline const char* method_name(int method)
   return names[method];
 }
 
+using Grid_2D = psx::Neighborhood_grid<2>;
+
+// n uniform random points of the unit square.
+inline std::vector<Grid_2D::Point> random_square(std::size_t n, std::uint64_t seed)
+{
+  std::mt19937_64 random(seed);
+  std::uniform_real_distribution<double> unit(0., 1.);
+  std::vector<Grid_2D::Point> points(n);
+  for(auto& p : points)
+    p = {unit(random), unit(random)};
+  return points;
+}
+
 inline Figure_3_17 figure_3_17(std::size_t sets, std::size_t placements, std::uint64_t seed = 1)
 {
-  using Grid_2 = psx::Neighborhood_grid<2>;
+  using Grid_2 = Grid_2D;
   constexpr std::size_t side = 42, n = side * side, nearest = 8;
   Figure_3_17 result;
   result.sets = sets;
@@ -524,6 +541,68 @@ inline double fitted_exponent(const std::vector<Rounds_row>& rows, double Rounds
   }
   const double m = double(rows.size());
   return (m * sxy - sx * sy) / (m * sxx - sx * sx);
+}
+
+
+// ---------------------------------------------------------------------------------------------
+// Neighborhood quality in 3D on models' vertices: recall@k of the r-ring (r = 1, 2) against the
+// exact k nearest neighbors (k = 8, 16), and the mean angle between PCA normals (k = 16) from
+// grid neighborhoods and from exact ones.
+
+struct Quality_row
+{
+  std::string model;
+  std::size_t points = 0;
+  double recall[2][2] = {};     // [k = 8, 16][ring 1, 2]
+  double normal_angle[2] = {};  // [ring 1, 2], radians, unoriented
+};
+
+inline Quality_row quality_3d(const std::string& model, const std::vector<Point_3>& points)
+{
+  Quality_row row;
+  row.model = model;
+  row.points = points.size();
+  using Point_set = CGAL::Point_set_3<Point_3>;
+  const psx::Kd_tree_search<Kernel> exact(points);
+  const Search ring_1(points, 1), ring_2(points, 2);
+  const Search* rings[2] = {&ring_1, &ring_2};
+  const std::size_t ks[2] = {8, 16};
+  std::vector<psx::Neighbor> truth, approximate;
+  for(int kk = 0; kk < 2; ++kk)
+    for(int r = 0; r < 2; ++r) {
+      std::size_t found = 0;
+      for(std::size_t i = 0; i < points.size(); ++i) {
+        exact.k_nearest(i, ks[kk], truth);
+        rings[r]->k_nearest(i, ks[kk], approximate);
+        for(const psx::Neighbor& t : truth)
+          found += std::any_of(approximate.begin(), approximate.end(),
+                               [&](const psx::Neighbor& a) { return a.index == t.index; });
+      }
+      row.recall[kk][r] = double(found) / double(points.size() * ks[kk]);
+    }
+  const auto normals = [&](const auto& search) {
+    Point_set set;
+    set.add_normal_map();
+    for(const Point_3& p : points)
+      set.insert(p);
+    psx::estimate_pca_normals<CGAL::Sequential_tag>(set, search, 16, psx::parameters::normal_map(set.normal_map()));
+    std::vector<Kernel::Vector_3> n;
+    for(std::size_t i = 0; i < set.size(); ++i)
+      n.push_back(set.normal(i));
+    return n;
+  };
+  const auto reference = normals(exact);
+  for(int r = 0; r < 2; ++r) {
+    const auto from_grid = normals(*rings[r]);
+    double sum = 0.;
+    for(std::size_t i = 0; i < points.size(); ++i) {
+      const double c = std::abs(reference[i] * from_grid[i]) /
+                       std::sqrt(reference[i].squared_length() * from_grid[i].squared_length());
+      sum += std::acos(std::min(1., c));
+    }
+    row.normal_angle[r] = sum / double(points.size());
+  }
+  return row;
 }
 
 } // namespace grid
