@@ -489,14 +489,41 @@ inline void print_figure_3_17(const Figure_3_17& f, bool json, std::ostream& out
 
 // ---------------------------------------------------------------------------------------------
 // Conjecture 2: rounds of the step-wise odd-even sort (c) until stable, for N = n^2 points in
-// [0,1]^2: random points in random placements, and a slow input: the placement that reverses
-// both axes of a stable one (a stable grid rotated by 180 degrees, every line reversed).
+// [0,1]^2: random points in random placements, and slow inputs: the placement that reverses
+// both axes of a stable one (a stable grid rotated by 180 degrees, every line reversed), and
+// for N <= 4096 the slowest placement a local search finds from it.
 
 struct Rounds_row
 {
   std::size_t side = 0, points = 0;
-  double random_mean = 0., random_max = 0., reversed = 0.;
+  double random_mean = 0., random_max = 0., reversed = 0., searched = 0.;
 };
+
+// The slowest placement a local search finds for one point set: from the reversed stable
+// placement, exchange two random cells and keep the exchange when (c) needs at least as many
+// rounds; `steps` exchanges tried.
+inline double slowest_by_search(const Grid_2D& start, std::size_t steps, std::mt19937_64& random)
+{
+  std::vector<std::uint32_t> cells(start.number_of_cells());
+  for(std::size_t c = 0; c < cells.size(); ++c)
+    cells[c] = start.point_in(c);
+  const auto rounds_of = [&](const std::vector<std::uint32_t>& placement) {
+    Grid_2D grid = start;
+    grid.set_placement(placement);
+    return grid.build(psx::Grid_build::odd_even_steps);
+  };
+  std::size_t best = rounds_of(cells);
+  for(std::size_t step = 0; step < steps; ++step) {
+    const std::size_t a = std::size_t(random() % cells.size()), b = std::size_t(random() % cells.size());
+    std::swap(cells[a], cells[b]);
+    const std::size_t rounds = rounds_of(cells);
+    if(rounds >= best)
+      best = rounds;
+    else
+      std::swap(cells[a], cells[b]);
+  }
+  return double(best);
+}
 
 inline std::vector<Rounds_row> conjecture_2(const std::vector<std::size_t>& sides, std::size_t trials)
 {
@@ -523,7 +550,10 @@ inline std::vector<Rounds_row> conjecture_2(const std::vector<std::size_t>& side
         for(std::size_t c = 0; c < cells.size(); ++c)
           cells[cells.size() - 1 - c] = grid.point_in(c);
         grid.set_placement(cells);
+        const Grid_2D reversed = grid;
         row.reversed = double(grid.build(psx::Grid_build::odd_even_steps));
+        if(row.points <= 4096)
+          row.searched = slowest_by_search(reversed, 2000, random);
       }
     }
     rows.push_back(row);
@@ -531,15 +561,17 @@ inline std::vector<Rounds_row> conjecture_2(const std::vector<std::size_t>& side
   return rows;
 }
 
-// The least-squares slope of log(rounds) against log(N).
+// The least-squares slope of log(rounds) against log(N), over the rows that have the figure.
 inline double fitted_exponent(const std::vector<Rounds_row>& rows, double Rounds_row::*rounds)
 {
-  double sx = 0., sy = 0., sxx = 0., sxy = 0.;
+  double sx = 0., sy = 0., sxx = 0., sxy = 0., m = 0.;
   for(const Rounds_row& r : rows) {
+    if(!(r.*rounds > 0.))
+      continue;
+    m += 1.;
     const double x = std::log(double(r.points)), y = std::log(r.*rounds);
     sx += x; sy += y; sxx += x * x; sxy += x * y;
   }
-  const double m = double(rows.size());
   return (m * sxy - sx * sy) / (m * sxx - sx * sx);
 }
 

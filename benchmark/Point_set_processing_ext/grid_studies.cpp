@@ -72,13 +72,19 @@ int main(int argc, char** argv)
   if(study == "all" || study == "conjecture2") {
     const std::vector<Rounds_row> rows = conjecture_2({8, 16, 32, 64, 128, 256}, 10);
     std::cout << "\nConjecture 2: rounds of the odd-even steps (c) until stable, N = n^2 points in [0,1]^2\n\n"
-              << "| n | N | random: mean rounds (10 sets) | random: max | reversed stable placement |\n"
-              << "|---|---|---|---|---|\n";
-    for(const Rounds_row& r : rows)
+              << "| n | N | random: mean rounds (10 sets) | random: max | reversed stable placement |"
+                 " local search (2,000 exchanges) |\n|---|---|---|---|---|---|\n";
+    for(const Rounds_row& r : rows) {
       std::cout << "| " << r.side << " | " << r.points << " | " << r.random_mean << " | " << r.random_max << " | "
-                << r.reversed << " |\n";
+                << r.reversed << " | ";
+      if(r.searched > 0.)
+        std::cout << r.searched << " |\n";
+      else
+        std::cout << "- |\n";
+    }
     std::cout << "\nfitted exponent of rounds ~ N^e: random e = " << fitted_exponent(rows, &Rounds_row::random_mean)
               << ", reversed e = " << fitted_exponent(rows, &Rounds_row::reversed)
+              << ", local search e = " << fitted_exponent(rows, &Rounds_row::searched)
               << " (Conjecture 2's parallel bound O(N) is e = 1)\n";
   }
   if(study == "all" || study == "quality3d") {
