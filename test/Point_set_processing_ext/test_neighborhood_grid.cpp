@@ -485,6 +485,10 @@ TEST_CASE("Grid: Parallel_tag builds the same grid as Sequential_tag", "[grid]")
     for(std::size_t c = 0; c < sequential.number_of_cells(); ++c)
       differ += sequential.point_in(c) != parallel.point_in(c);
     CHECK(differ == 0);
+    // Without its work space the grid builds as well: a stable grid takes one round of (b).
+    parallel.release_work_space();
+    CHECK(parallel.build(psx::Grid_build::iterative_sort) == 1);
+    CHECK(parallel.is_stable());
   }
   psx::Neighborhood_grid<3> grid(points);
   CHECK_THROWS_WITH(grid.build<CGAL::Parallel_tag>(psx::Grid_build::iterative_sort, [] {}), Contains("after_step"));

@@ -63,6 +63,9 @@ enum class Grid_build
 ///
 /// Cells are numbered c = c_0 + n c_1 + n^2 c_2 + ..., c_ℓ ∈ [0, n) the cell's coordinate
 /// along grid axis ℓ.
+///
+/// Memory: the points (8 D bytes each), 4 bytes per cell and 4 per point for the placement,
+/// and the work space of the last build (see `release_work_space()`). Copies are independent.
 template <int D>
 class Neighborhood_grid
 {
@@ -184,6 +187,14 @@ public:
     }
     m_after_step = nullptr;
     return work;
+  }
+
+  /// Frees the work space that (a) and (b) keep between builds (16 bytes per point after (a),
+  /// 18 bytes per cell after (b)); the next build allocates it again.
+  void release_work_space()
+  {
+    std::vector<Record>().swap(m_records);
+    std::vector<std::uint16_t>().swap(m_stale);
   }
 
   /// Definition 3 in D dimensions: every pair of consecutive cells along every axis in order.
@@ -778,6 +789,7 @@ public:
     m_one_ring = one_ring_offsets(m_grid.side());
     internal::require(ring >= 1, "ring", ">= 1", ring);
     m_grid.template build<ConcurrencyTag>(method);
+    m_grid.release_work_space(); // built once: its work space would only hold memory
     // The points are stored in cell order, with their positions, so that a ring's cells along
     // axis 0 are adjacent in memory too.
     m_cell_entry.resize(m_grid.number_of_cells());
