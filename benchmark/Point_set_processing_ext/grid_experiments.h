@@ -218,7 +218,6 @@ inline Input_result run_input(const std::string& kind, std::size_t n, int repeat
   result.grid_build[0] = timed[2]; result.grid_build[1] = timed[3];
 
   const Search ring_1(points, 1), ring_2(points, 2);
-  const Grid& grid = ring_1.grid();
   const std::vector<std::uint32_t>& order = ring_1.spatial_order();
   const std::unique_ptr<Tree> tree_holder = kd.build<CGAL::Sequential_tag>();
   const Tree& tree = *tree_holder;
@@ -260,13 +259,17 @@ inline Input_result run_input(const std::string& kind, std::size_t n, int repeat
   const std::vector<Grid::Point> moved = move(arrays);
   const std::vector<Point_3> moved_points = to_points(moved);
   const Kd_reference kd_moved(moved_points);
-  // Re-stabilization changes the grid, so every run starts from a copy of the stable one, made
-  // outside the timing. The copy holds the work space of the grid's last build (as the grid of
-  // a denoising loop does from its second iteration on).
+  // Re-stabilization changes the grid, so every run starts from a copy of a stable one, made
+  // outside the timing. That grid has run (b) once (one round, on its own stable placement), so
+  // the copy holds the work space of (b), as the grid of a denoising loop does from its second
+  // iteration on.
+  Grid base(arrays);
+  base.build(psx::Grid_build::direct);
+  base.build(psx::Grid_build::iterative_sort);
   for(int t = 0; t < 2; ++t) {
     result.restabilize[t] = 1e300;
     for(int r = 0; r < repeats; ++r) {
-      Grid copy = grid;
+      Grid copy = base;
       const auto start = std::chrono::steady_clock::now();
       copy.update_points(moved);
       result.restabilize_rounds = t == 0 ? copy.build(psx::Grid_build::iterative_sort)

@@ -797,7 +797,7 @@ public:
     for(std::size_t c = 0; c < m_grid.number_of_cells(); ++c) {
       const std::uint32_t p = m_grid.point_in(c);
       if(p < points.size()) {
-        m_cell_entry[c] = Cell_entry{points[p], std::uint32_t(m_order.size())};
+        m_cell_entry[c] = Cell_entry{points[p], std::uint32_t(m_order.size()), p};
         m_position[p] = std::uint32_t(m_order.size());
         m_order.push_back(p);
         m_order_cell.push_back(std::uint32_t(c));
@@ -887,7 +887,7 @@ private:
     if(r == 1 && c0 > 0 && c1 > 0 && c2 > 0 && c0 + 1 < n && c1 + 1 < n && c2 + 1 < n) {
       for(const std::ptrdiff_t offset : m_one_ring) {
         const std::size_t c = std::size_t(std::ptrdiff_t(center) + offset);
-        const std::uint32_t q = m_grid.point_in(c);
+        const std::uint32_t q = m_cell_entry[c].index;
         if(q < size())
           offer(c, q);
       }
@@ -910,16 +910,19 @@ private:
     return offsets;
   }
 
+  // A cell's point, its position in spatial_order() and its index (auxiliary cells: an index
+  // of at least size(), so that the one-ring loop reads this array only).
   struct Cell_entry
   {
     Point_3 point;
-    std::uint32_t position; // in spatial_order()
+    std::uint32_t position = 0;
+    std::uint32_t index = std::numeric_limits<std::uint32_t>::max();
   };
 
   Neighborhood_grid<3> m_grid;
   std::size_t m_ring;
   std::array<std::ptrdiff_t, 26> m_one_ring;
-  std::vector<Cell_entry> m_cell_entry;        // cell -> its point (auxiliary cells: unused)
+  std::vector<Cell_entry> m_cell_entry;        // by cell
   std::vector<std::uint32_t> m_order, m_order_cell, m_position; // by position: point, cell; its inverse
 };
 
