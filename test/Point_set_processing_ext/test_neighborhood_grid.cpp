@@ -5,6 +5,7 @@
 #include <CGAL/Point_set_processing_ext/Kd_tree_search.h>
 #include <CGAL/Point_set_processing_ext/Neighborhood_grid.h>
 #include <CGAL/Point_set_processing_ext/estimate_pca_normals.h>
+#include <CGAL/Point_set_processing_ext/shape_aware_neighborhoods.h>
 #include <CGAL/Point_set_processing_ext/synthetic_point_sets.h>
 
 #include <CGAL/Point_set_3.h>
@@ -600,4 +601,28 @@ TEST_CASE("Grid: the construction of §3.6.1 puts two nearest neighbors in oppos
       const auto ring = grid.ring(p, n - 2);
       CHECK(std::find(ring.begin(), ring.end(), q) == ring.end());
     }
+}
+
+TEST_CASE("Grid_search: shape-aware neighborhood sizes run on grid neighborhoods", "[grid]")
+{
+  // The back end serves any algorithm that takes a search: here the size selection of §1.4 on
+  // a sphere with exact normals. Grid neighbors are farther than the true ones, so the chosen
+  // neighborhoods are a little less regular: E^dim grows by a few percent.
+  using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
+  const auto sphere = psx::generate_sphere(4000, 1., 5);
+  const psx::Grid_search<Kernel> grid(sphere.points);
+  const psx::Kd_tree_search<Kernel> tree(sphere.points);
+  const auto np = psx::parameters::k_min(6).k_max(30);
+  const auto from_grid = psx::select_shape_aware_neighborhood_sizes<CGAL::Sequential_tag>(grid, sphere.normals, np);
+  const auto from_tree = psx::select_shape_aware_neighborhood_sizes<CGAL::Sequential_tag>(tree, sphere.normals, np);
+  CHECK(from_grid.failed_points.empty());
+  REQUIRE(from_grid.k_dim.size() == sphere.points.size());
+  for(std::size_t i = 0; i < sphere.points.size(); ++i) {
+    CHECK(from_grid.k_dim[i] >= 6);
+    CHECK(from_grid.k_dim[i] <= 30);
+  }
+  const double grid_mean = from_grid.e_dim_statistics().mean, tree_mean = from_tree.e_dim_statistics().mean;
+  INFO("mean E_dim: " << grid_mean << " from the grid, " << tree_mean << " from the k-d tree");
+  CHECK(grid_mean > tree_mean);
+  CHECK(grid_mean < 1.25 * tree_mean); // measured: 0.350 against 0.340
 }
