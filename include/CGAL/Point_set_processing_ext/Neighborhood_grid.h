@@ -349,12 +349,17 @@ private:
           internal::throw_invalid_parameter("points", "finite coordinates", i);
   }
 
+  // m_cell_of from m_cell: every point is written by its one cell, so chunks of cells can run
+  // in parallel.
+  template <typename ConcurrencyTag = CGAL::Sequential_tag>
   void update_cell_of()
   {
     m_cell_of.resize(m_count);
-    for(std::size_t c = 0; c < m_cell.size(); ++c)
-      if(m_cell[c] < m_count)
-        m_cell_of[m_cell[c]] = std::uint32_t(c);
+    internal::for_each_chunk<ConcurrencyTag>(m_cell.size(), [&](std::size_t begin, std::size_t end) {
+      for(std::size_t c = begin; c < end; ++c)
+        if(m_cell[c] < m_count)
+          m_cell_of[m_cell[c]] = std::uint32_t(c);
+    }, {}, 65536);
   }
 
   void notify() const
@@ -428,17 +433,32 @@ private:
     }
   };
 
+  // The map of the points' bounding box, in one pass (in chunks, in parallel with TBB).
+  template <typename ConcurrencyTag>
   Key_map key_map() const
   {
+    constexpr std::size_t chunk = 65536;
+    using Bounds = std::array<std::array<double, D>, 2>; // low, high
+    std::vector<Bounds> bounds((m_count + chunk - 1) / chunk);
+    internal::for_each_chunk<ConcurrencyTag>(m_count, [&](std::size_t begin, std::size_t end) {
+      Bounds& b = bounds[begin / chunk];
+      b[0].fill(std::numeric_limits<double>::infinity());
+      b[1].fill(-std::numeric_limits<double>::infinity());
+      for(std::size_t p = begin; p < end; ++p)
+        for(std::size_t l = 0; l < std::size_t(D); ++l) {
+          b[0][l] = (std::min)(b[0][l], m_points[p][l]);
+          b[1][l] = (std::max)(b[1][l], m_points[p][l]);
+        }
+    }, {}, chunk);
     Key_map map;
     for(std::size_t l = 0; l < std::size_t(D); ++l) {
-      double high = -std::numeric_limits<double>::infinity();
-      map.low[l] = -high;
-      for(const Point& p : m_points) {
-        map.low[l] = (std::min)(map.low[l], p[l]);
-        high = (std::max)(high, p[l]);
+      double low = std::numeric_limits<double>::infinity(), high = -low;
+      for(const Bounds& b : bounds) {
+        low = (std::min)(low, b[0][l]);
+        high = (std::max)(high, b[1][l]);
       }
-      map.scale[l] = high > map.low[l] ? 4294967295. / (high - map.low[l]) : 0.;
+      map.low[l] = low;
+      map.scale[l] = high > low ? 4294967295. / (high - low) : 0.;
     }
     return map;
   }
@@ -527,7 +547,7 @@ private:
   template <typename ConcurrencyTag>
   void build_direct()
   {
-    const Key_map keys = key_map();
+    const Key_map keys = key_map<ConcurrencyTag>();
     const auto record = [&](std::size_t p, std::size_t axes = D) { return keys(m_points[p], std::uint32_t(p), axes); };
     // The first sort: a counting pass that writes the records straight into the buckets of
     // the top bits of key 0, then the buckets and the ties.
@@ -580,7 +600,7 @@ private:
       }
       m_cell[c] = e < m_count ? records[e].id : std::uint32_t(e);
     }
-    update_cell_of();
+    update_cell_of<ConcurrencyTag>();
   }
 
   // Sorts the line through cell `first` along axis l, in `records` (the cells' records) and
@@ -627,7 +647,7 @@ private:
   template <typename ConcurrencyTag>
   std::size_t sort_lines_until_stable()
   {
-    const Key_map keys = key_map();
+    const Key_map keys = key_map<ConcurrencyTag>();
     std::vector<Record>& records = m_records;
     records.resize(m_cell.size());
     internal::for_each_chunk<ConcurrencyTag>(m_cell.size(), [&](std::size_t begin, std::size_t end) {
@@ -667,7 +687,7 @@ private:
           {}, (std::max)(std::size_t(1), std::size_t(16384) / m_side));
       }
     }
-    update_cell_of();
+    update_cell_of<ConcurrencyTag>();
     return rounds;
   }
 
