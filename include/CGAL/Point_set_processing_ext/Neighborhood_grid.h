@@ -383,34 +383,7 @@ private:
     return t % stride + (t / stride) * stride * m_side;
   }
 
-  // Per axis, an affine map of the coordinate onto [0, 2^32), truncated: a 32-bit key that
-  // never decreases along the coordinate (both steps are monotone in floating point).
-  struct Axis_keys
-  {
-    std::array<double, D> low{}, scale{};
-    std::uint32_t operator()(const Point& p, int l) const
-    {
-      const double top = 4294967295.;
-      return std::uint32_t((std::min)((p[std::size_t(l)] - low[std::size_t(l)]) * scale[std::size_t(l)], top));
-    }
-  };
-
-  Axis_keys axis_keys() const
-  {
-    Axis_keys keys;
-    for(std::size_t l = 0; l < std::size_t(D); ++l) {
-      double low = std::numeric_limits<double>::infinity(), high = -low;
-      for(const Point& p : m_points) {
-        low = (std::min)(low, p[l]);
-        high = (std::max)(high, p[l]);
-      }
-      keys.low[l] = low;
-      keys.scale[l] = high > low ? 4294967295. / (high - low) : 0.;
-    }
-    return keys;
-  }
-
-  // A point with its D keys, so that the sorts of (a) read only what they move.
+  // A point with its D keys, so that the sorts of (a) and (b) read only what they move.
   struct Record
   {
     std::array<std::uint32_t, D> key;
@@ -470,15 +443,16 @@ private:
     return a.key[axis] != b.key[axis] ? a.key[axis] < b.key[axis] : precedes(l, a.id, b.id);
   }
 
-  // Sorts records by precedes(l). The key orders nearly all pairs: a counting pass on the top
-  // bits of key l (for more than 256 records; up to 16 bits, about 8 records per bucket),
-  // then std::sort of each bucket by (key, index); runs of equal keys are then sorted by
-  // precedes() itself, so the order is exactly (3.3), ties included.
+  // Sorts records by precedes(l). The key orders nearly all pairs: up to 256 records are
+  // sorted as (key, position) pairs packed in 64 bits; more get a counting pass on the top
+  // bits of key l (about 8 records per bucket) and a std::sort of each bucket by (key, index).
+  // Runs of equal keys are then sorted by precedes() itself, so the order is exactly (3.3),
+  // ties included.
   void sort_records(Record* first, std::size_t size, int l, std::vector<Record>& spare,
                     std::vector<std::size_t>& begin) const
   {
     const std::size_t axis = std::size_t(l);
-    if(size <= 256) { // sort (key, position) pairs packed in 64 bits, then move the records
+    if(size <= 256) {
       std::uint64_t packed[256];
       for(std::size_t e = 0; e < size; ++e)
         packed[e] = std::uint64_t(first[e].key[axis]) << 32 | e;
