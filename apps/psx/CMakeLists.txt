@@ -35,6 +35,10 @@ if(PSX_BUILD_TESTS)
     PASS_REGULAR_EXPRESSION "\"build_speedup_vs_kdtree\": [0-9.]+, \"query_speedup_vs_knn\": [0-9.]+, \"recall_at_8_ring1\": [0-9.]+, \"restabilize_speedup_vs_rebuild\": [0-9.]+")
   add_test(NAME psx_grid_study_bad_sets COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:psx> -DEXPECTED=2
            "-DARGS=grid-study;--sets;0" -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit_code.cmake)
+  # The malformed-input corpus (issue 8 §5): no crash, exit codes 0/2/3/4, malformed refused.
+  add_test(NAME psx_malformed_corpus
+           COMMAND ${CMAKE_COMMAND} -DPSX=$<TARGET_FILE:psx> -DDIR=${CMAKE_CURRENT_BINARY_DIR}/corpus
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/run_corpus.cmake)
   add_test(NAME psx_unknown_command COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:psx> -DEXPECTED=2
            "-DARGS=frobnicate" -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit_code.cmake)
   add_test(NAME psx_neighborhoods_json
