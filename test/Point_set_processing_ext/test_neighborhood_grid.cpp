@@ -626,3 +626,25 @@ TEST_CASE("Grid_search: shape-aware neighborhood sizes run on grid neighborhoods
   CHECK(grid_mean > tree_mean);
   CHECK(grid_mean < 1.25 * tree_mean); // measured: 0.350 against 0.340
 }
+
+TEST_CASE("Grid: after a point moves beyond the old largest coordinates, (d) still raises the energy at every step",
+          "[grid]")
+{
+  // 10 points in a 4 x 4 grid: 6 auxiliary cells. Their coordinates in (3.4) follow the moved
+  // points (largest coordinates plus 1), so no exchange moves a point past an auxiliary one.
+  std::vector<std::array<double, 2>> points;
+  for(int i = 0; i < 10; ++i)
+    points.push_back({double(i % 4), double(i / 4)});
+  psx::Neighborhood_grid<2> grid(points);
+  grid.build(psx::Grid_build::direct);
+  points[0] = {100., 100.};
+  grid.update_points(points);
+  double last = grid.energy();
+  std::size_t not_raising = 0;
+  grid.build(psx::Grid_build::largest_gain_exchange, [&] {
+    not_raising += !(grid.energy() > last);
+    last = grid.energy();
+  });
+  CHECK(not_raising == 0);
+  CHECK(grid.is_stable());
+}

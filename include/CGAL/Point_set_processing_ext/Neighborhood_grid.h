@@ -161,6 +161,7 @@ public:
     internal::require(points.size() == m_count, "points", "as many as the grid holds", points.size());
     check_finite(points);
     m_points = points;
+    set_auxiliary_coordinates(); // a point may now lie beyond the old largest coordinates
   }
 
   /// Makes the placement stable with `method`; returns the work done: 1 for (a), the rounds for
@@ -332,13 +333,20 @@ private:
       m_stride[l] = s;
     m_cell.resize(cells(n));
     std::iota(m_cell.begin(), m_cell.end(), 0u);
+    set_auxiliary_coordinates();
+    update_cell_of();
+  }
+
+  // The auxiliary points' coordinates in the energy (3.4): the largest coordinates plus 1
+  // (§3.5.1), so that moving an auxiliary point towards the far end always gains energy.
+  void set_auxiliary_coordinates()
+  {
     for(int l = 0; l < D; ++l) {
       double top = -std::numeric_limits<double>::infinity();
       for(const Point& p : m_points)
         top = (std::max)(top, p[std::size_t(l)]);
       m_auxiliary_coordinate[std::size_t(l)] = top + 1.;
     }
-    update_cell_of();
   }
 
   static void check_finite(const std::vector<Point>& points)
