@@ -391,7 +391,6 @@ inline std::vector<Grid_2D::Point> random_square(std::size_t n, std::uint64_t se
 
 inline Figure_3_17 figure_3_17(std::size_t sets, std::size_t placements, std::uint64_t seed = 1)
 {
-  using Grid_2 = Grid_2D;
   constexpr std::size_t side = 42, n = side * side, nearest = 8;
   Figure_3_17 result;
   result.sets = sets;
@@ -402,7 +401,7 @@ inline Figure_3_17 figure_3_17(std::size_t sets, std::size_t placements, std::ui
   std::uniform_real_distribution<double> unit(0., 1.);
   std::vector<std::uint8_t> in_ring(n);
   for(std::size_t set = 0; set < sets; ++set) {
-    std::vector<Grid_2::Point> points(n);
+    std::vector<Grid_2D::Point> points(n);
     for(auto& p : points)
       p = {unit(random), unit(random)};
     // The exact 8 nearest of every point, by brute force (ties have probability 0).
@@ -419,11 +418,11 @@ inline Figure_3_17 figure_3_17(std::size_t sets, std::size_t placements, std::ui
           exact[i * nearest + m] = all[m].second;
       }
     }
-    const Grid_2 start(points);
+    const Grid_2D start(points);
     for(std::size_t placement = 0; placement < placements; ++placement) {
       const std::uint64_t placement_seed = random();
       for(int method = 0; method < Figure_3_17::methods; ++method) {
-        Grid_2 grid = start;
+        Grid_2D grid = start;
         grid.place_randomly(placement_seed);
         const auto begin = std::chrono::steady_clock::now();
         result.work[std::size_t(method)] += double(grid.build(psx::Grid_build(method)));
@@ -530,7 +529,6 @@ inline double slowest_by_search(const Grid_2D& start, std::size_t steps, std::mt
 
 inline std::vector<Rounds_row> conjecture_2(const std::vector<std::size_t>& sides, std::size_t trials)
 {
-  using Grid_2 = psx::Neighborhood_grid<2>;
   std::vector<Rounds_row> rows;
   std::mt19937_64 random(5);
   std::uniform_real_distribution<double> unit(0., 1.);
@@ -538,11 +536,11 @@ inline std::vector<Rounds_row> conjecture_2(const std::vector<std::size_t>& side
     Rounds_row row;
     row.side = side;
     row.points = side * side;
-    std::vector<Grid_2::Point> points(row.points);
+    std::vector<Grid_2D::Point> points(row.points);
     for(std::size_t t = 0; t < trials; ++t) {
       for(auto& p : points)
         p = {unit(random), unit(random)};
-      Grid_2 grid(points);
+      Grid_2D grid(points);
       grid.place_randomly(random());
       const double rounds = double(grid.build(psx::Grid_build::odd_even_steps));
       row.random_mean += rounds / double(trials);

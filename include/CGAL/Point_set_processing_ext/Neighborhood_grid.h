@@ -795,12 +795,10 @@ public:
     // The points are stored in cell order, with their positions, so that a ring's cells along
     // axis 0 are adjacent in memory too.
     m_cell_entry.resize(m_grid.number_of_cells());
-    m_position.resize(points.size());
     for(std::size_t c = 0; c < m_grid.number_of_cells(); ++c) {
       const std::uint32_t p = m_grid.point_in(c);
       if(p < points.size()) {
         m_cell_entry[c] = Cell_entry{points[p], std::uint32_t(m_order.size()), p};
-        m_position[p] = std::uint32_t(m_order.size());
         m_order.push_back(p);
         m_order_cell.push_back(std::uint32_t(c));
       }
@@ -827,21 +825,12 @@ public:
   /// The other points of the r-ring of point i within `radius` (see the class).
   void within_radius(std::size_t i, double radius, std::vector<Neighbor>& out) const
   {
-    out.clear();
-    const std::size_t center = m_grid.cell_of(i);
-    const Point_3& p = m_cell_entry[center].point;
-    const double limit = radius * radius;
-    m_grid.for_each_cell_in_ring(center, m_ring, [&](std::size_t c, std::uint32_t q) {
-      const double d = CGAL::to_double(CGAL::squared_distance(p, m_cell_entry[c].point));
-      if(d <= limit)
-        out.push_back(Neighbor{q, m_cell_entry[c].position, d});
-    });
-    std::sort(out.begin(), out.end(), closer);
+    within_radius_in_cell(m_grid.cell_of(i), radius, out);
   }
   /// `within_radius()` of the point at position s of `spatial_order()`.
   void within_radius_in_spatial_order(std::size_t s, double radius, std::vector<Neighbor>& out) const
   {
-    within_radius(m_order[s], radius, out);
+    within_radius_in_cell(m_order_cell[s], radius, out);
   }
 
 private:
@@ -852,6 +841,20 @@ private:
     for(const Point_3& p : points)
       arrays.push_back({CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())});
     return arrays;
+  }
+
+  // The points of the ring of cell `center` within `radius` of its point, sorted by closer().
+  void within_radius_in_cell(std::size_t center, double radius, std::vector<Neighbor>& out) const
+  {
+    out.clear();
+    const Point_3& p = m_cell_entry[center].point;
+    const double limit = radius * radius;
+    m_grid.for_each_cell_in_ring(center, m_ring, [&](std::size_t c, std::uint32_t q) {
+      const double d = CGAL::to_double(CGAL::squared_distance(p, m_cell_entry[c].point));
+      if(d <= limit)
+        out.push_back(Neighbor{q, m_cell_entry[c].position, d});
+    });
+    std::sort(out.begin(), out.end(), closer);
   }
 
   // The k nearest of the point in cell `center`, widening the ring while it holds fewer than
@@ -925,7 +928,7 @@ private:
   std::size_t m_ring;
   std::array<std::ptrdiff_t, 26> m_one_ring;
   std::vector<Cell_entry> m_cell_entry;        // by cell
-  std::vector<std::uint32_t> m_order, m_order_cell, m_position; // by position: point, cell; its inverse
+  std::vector<std::uint32_t> m_order, m_order_cell; // by position in spatial_order(): point, cell
 };
 
 } // namespace Point_set_processing_ext
