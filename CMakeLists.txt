@@ -18,6 +18,7 @@ option(PSX_BUILD_BENCHMARKS "Build the benchmarks and studies" ON)
 option(PSX_BUILD_APPS "Build the psx command line tool" ON)
 option(PSX_BUILD_DOC "Add the doc target (Doxygen)" ON)
 option(PSX_SANITIZERS "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(PSX_FUZZ "Build the libFuzzer target psx_fuzz (clang only; scripts/fuzz)" OFF)
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)

@@ -2,7 +2,21 @@ psx_add_executable(psx psx.cpp)
 target_include_directories(psx PRIVATE ${PROJECT_SOURCE_DIR}/benchmark/Point_set_processing_ext)
 install(TARGETS psx RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
+# The fuzz target of psx's input path (issue 8 §5). psx_fuzz_replay runs it, with any compiler,
+# on the files it is given: CTest gives it the committed corpus (seeds and the inputs that once
+# failed). psx_fuzz is the libFuzzer build with sanitizers (clang, -DPSX_FUZZ=ON; scripts/fuzz).
+psx_add_executable(psx_fuzz_replay fuzz/fuzz_psx_input.cpp)
+target_compile_definitions(psx_fuzz_replay PRIVATE PSX_FUZZ_REPLAY)
+if(PSX_FUZZ)
+  add_executable(psx_fuzz fuzz/fuzz_psx_input.cpp)
+  target_link_libraries(psx_fuzz PRIVATE CGAL::Point_set_processing_ext)
+  target_compile_options(psx_fuzz PRIVATE -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all -g)
+  target_link_options(psx_fuzz PRIVATE -fsanitize=fuzzer,address,undefined)
+endif()
+
 if(PSX_BUILD_TESTS)
+  file(GLOB fuzz_corpus ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus/*)
+  add_test(NAME psx_fuzz_corpus_replay COMMAND psx_fuzz_replay ${fuzz_corpus})
   # Exit codes on bad input (DESIGN §6): 3 for unreadable or invalid input, 2 for usage errors.
   set(bad ${CMAKE_CURRENT_BINARY_DIR}/bad_inputs)
   file(MAKE_DIRECTORY ${bad})

@@ -12,6 +12,7 @@
 // stderr; exit codes: 0 ok, 2 usage error, 3 unreadable or invalid input, 4 computation failed.
 // The grid experiments are shared with the benchmark programs (benchmark/...).
 #include "grid_experiments.h"
+#include "psx_input.h"
 
 #include <CGAL/Point_set_processing_ext/density_weighted_operators.h>
 #include <CGAL/Point_set_processing_ext/directional_density_weights.h>
@@ -49,21 +50,15 @@
 #include <vector>
 
 namespace psx = CGAL::Point_set_processing_ext;
-using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
-using Point = Kernel::Point_3;
-using Vector = Kernel::Vector_3;
-using Point_set = CGAL::Point_set_3<Point>;
+using psx_cli::Kernel;
+using psx_cli::Point;
+using psx_cli::Vector;
+using psx_cli::Point_set;
 using Mesh = CGAL::Surface_mesh<Point>;
 
 namespace {
 
-enum Exit_code { ok = 0, usage_error = 2, input_error = 3, computation_error = 4 };
-
-struct Failure : std::runtime_error
-{
-  Exit_code code;
-  Failure(Exit_code c, const std::string& message) : std::runtime_error(message), code(c) {}
-};
+using namespace psx_cli;
 
 // Positional arguments and --options; flags listed in `flags` take no value.
 struct Arguments
@@ -134,35 +129,6 @@ std::function<bool(double)> progress_bar(const std::string& stage)
     }
     return true;
   };
-}
-
-void require_valid_points(const Point_set& points, const std::string& path)
-{
-  if(points.empty())
-    throw Failure(input_error, "psx: invalid input " + path + ": no points");
-  for(auto it = points.begin(); it != points.end(); ++it) {
-    const Point& p = points.point(*it);
-    if(!(std::isfinite(p.x()) && std::isfinite(p.y()) && std::isfinite(p.z())))
-      throw Failure(input_error, "psx: invalid input " + path + ": non-finite coordinate at point " +
-                                   std::to_string(std::distance(points.begin(), it)));
-  }
-}
-
-Point_set read_points(const std::string& path)
-{
-  if(!std::filesystem::exists(path))
-    throw Failure(input_error, "psx: cannot read " + path + ": no such file");
-  Point_set points;
-  bool read = false;
-  try {
-    read = CGAL::IO::read_point_set(path, points);
-  } catch(const std::exception& e) {
-    throw Failure(input_error, "psx: cannot read " + path + ": " + e.what());
-  }
-  if(!read)
-    throw Failure(input_error, "psx: cannot read " + path + " (PLY, OFF or XYZ expected, by extension)");
-  require_valid_points(points, path);
-  return points;
 }
 
 void write_points(const std::string& path, Point_set& points)
@@ -580,6 +546,11 @@ int run_denoise(int argc, char** argv)
   const double b = args.number("sigmoid-b", psx::internal::defaults::sigmoid_b);
   if(shape_aware)
     psx::internal::check_sigmoid(a, b); // a usage error before the input is read
+  try {
+    psx::internal::nvt_options(psx::parameters::number_of_iterations(iterations).nvt_tau(tau).nvt_rho(rho));
+  } catch(const std::invalid_argument& e) {
+    throw Failure(usage_error, std::string("psx: ") + e.what());
+  }
   Point_set points = read_points(args.positional[0]);
   if(!points.has_normal_map()) {
     std::cerr << "psx: the input has no normals: estimating them (PCA, k = 16, MST)\n";
@@ -955,6 +926,12 @@ int main(int argc, char** argv)
     std::cerr << f.what() << "\n";
     return f.code;
   } catch(const std::invalid_argument& e) {
+    // psx checks its options before it reads the input: what the package refuses afterwards is
+    // the data (too few points, all equal, ...).
+    if(input_was_read()) {
+      std::cerr << "psx: invalid input: " << e.what() << "\n";
+      return input_error;
+    }
     std::cerr << "psx: " << e.what() << "\n";
     return usage_error;
   } catch(const std::exception& e) {

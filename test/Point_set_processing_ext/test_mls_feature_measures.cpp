@@ -137,6 +137,17 @@ TEST_CASE("MLS feature measures: parameters and cancellation", "[features]")
     psx::compute_mls_feature_measures<CGAL::Sequential_tag>(cube.points, np::neighbor_radius(0.4).second_radius(0.2));
   CHECK(explicit_radii.radius == 0.4);
   CHECK(explicit_radii.second_radius == 0.2);
+  // Coincident samples: the automatic radius is 0, nothing is projected, every measure is NaN.
+  const std::vector<Point> equal(40, Point(1., 2., 3.));
+  const auto degenerate = psx::compute_mls_feature_measures<CGAL::Sequential_tag>(equal);
+  CHECK(degenerate.completed);
+  CHECK(degenerate.radius == 0.);
+  CHECK(degenerate.not_projected == equal.size());
+  for(const auto* values : {&degenerate.normalized.two_radii, &degenerate.normalized.double_projection,
+                            &degenerate.normalized.distance, &degenerate.normalized.functional}) {
+    REQUIRE(values->size() == equal.size());
+    CHECK(std::all_of(values->begin(), values->end(), [](double v) { return std::isnan(v); }));
+  }
   const auto cancelled =
     psx::compute_mls_feature_measures<CGAL::Parallel_tag>(cube.points, np::callback([](double f) { return f < 0.5; }));
   CHECK_FALSE(cancelled.completed);

@@ -450,6 +450,9 @@ TEST_CASE("Grid: the direct build's keyed sorts give exactly the order (3.3), ti
       x = double(random() % 20);
   points[5] = {1e300, -1e300, 0.};
   points[77] = {-1e300, 1e-300, 1e300};
+  // Differences beyond the largest double (found by the fuzzer: the key was once NaN).
+  points[901] = {1.7e308, 1.7e308, -1.7e308};
+  points[902] = {-1.7e308, -1.7e308, 1.7e308};
   psx::Neighborhood_grid<3> grid(points);
   grid.build(psx::Grid_build::direct);
   REQUIRE(grid.is_stable());

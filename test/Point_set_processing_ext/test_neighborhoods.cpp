@@ -367,3 +367,30 @@ TEST_CASE("the spatial order is a permutation sorted by key, ties by index, the 
   for(std::size_t i = 0; i < identity.size(); ++i)
     REQUIRE(identity[i] == i);
 }
+
+TEST_CASE("coordinates whose differences overflow or underflow: the spatial order and the k-d tree still work",
+          "[neighborhoods][spatial_order][degenerate]")
+{
+  // ±1.7e308: the extent overflows to infinity; subnormal steps: the scale overflows instead.
+  // Either once produced a NaN cell, converted to an integer (UB; found by the fuzzer).
+  const double huge = 0.95 * std::numeric_limits<double>::max();
+  const double tiny = std::numeric_limits<double>::denorm_min();
+  for(const std::vector<Point>& points :
+      {std::vector<Point>{{-huge, 0., 0.}, {huge, 0., 0.}, {0., 0., 0.}, {1., 0., 0.}, {0., huge, -huge}},
+       std::vector<Point>{{0., 0., 0.}, {tiny, 0., 0.}, {2. * tiny, 0., 0.}, {0., 3. * tiny, 0.}, {0., 0., 0.}}}) {
+    const auto order = psx::internal::spatial_order<CGAL::Sequential_tag>(points);
+    std::vector<std::uint32_t> sorted_indices = order;
+    std::sort(sorted_indices.begin(), sorted_indices.end());
+    for(std::size_t i = 0; i < points.size(); ++i)
+      REQUIRE(sorted_indices[i] == i);
+    const psx::Kd_tree_search<Kernel> search(points);
+    for(std::size_t i = 0; i < points.size(); ++i) {
+      std::vector<psx::Neighbor> found;
+      search.k_nearest(i, 2, found);
+      const auto expected = brute_force_sorted(points, i);
+      REQUIRE(found.size() == 2);
+      CHECK(found[0].squared_distance == expected[0].squared_distance);
+      CHECK(found[1].squared_distance == expected[1].squared_distance);
+    }
+  }
+}

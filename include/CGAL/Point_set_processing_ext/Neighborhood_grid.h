@@ -399,16 +399,20 @@ private:
   };
 
   // Per axis, an affine map of the coordinate onto [0, 2^32 - 1], truncated: a 32-bit key that
-  // never decreases along the coordinate (both steps are monotone in floating point), so a
-  // smaller key means a smaller coordinate, and equal keys need the exact comparison.
+  // never decreases along the coordinate (each step is monotone in floating point), so a
+  // smaller key means a smaller coordinate, and equal keys need the exact comparison. The map
+  // works on halved coordinates, whose differences cannot overflow (±1e308 in one input); a
+  // NaN product (0 times the infinite scale of a subnormal extent) maps to key 0, still monotone.
   struct Key_map
   {
-    std::array<double, D> low, scale;
+    std::array<double, D> half_low, scale;
     Record operator()(const Point& p, std::uint32_t id, std::size_t axes = D) const
     {
       Record r;
-      for(std::size_t l = 0; l < axes; ++l)
-        r.key[l] = std::uint32_t((std::min)((p[l] - low[l]) * scale[l], 4294967295.));
+      for(std::size_t l = 0; l < axes; ++l) {
+        const double key = (0.5 * p[l] - half_low[l]) * scale[l];
+        r.key[l] = key >= 0. ? std::uint32_t((std::min)(key, 4294967295.)) : 0u;
+      }
       r.id = id;
       return r;
     }
@@ -438,8 +442,8 @@ private:
         low = (std::min)(low, b[0][l]);
         high = (std::max)(high, b[1][l]);
       }
-      map.low[l] = low;
-      map.scale[l] = high > low ? 4294967295. / (high - low) : 0.;
+      map.half_low[l] = 0.5 * low;
+      map.scale[l] = high > low ? 4294967295. / (0.5 * high - 0.5 * low) : 0.;
     }
     return map;
   }

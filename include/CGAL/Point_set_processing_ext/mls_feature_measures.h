@@ -83,6 +83,9 @@ inline std::vector<double> normalize_measure(const std::vector<double>& measure)
 /// \throws std::invalid_argument for bad parameters (as `Mls_surface`; `second_radius` must be
 ///         in (0, r1]); `per_point_radius` and `shape_aware` are not used by ch. 7 and rejected.
 ///
+/// Degenerate input: samples all at one place (automatic radius 0) cannot be projected; every
+/// measure is NaN and `not_projected` counts them all.
+///
 /// Complexity: about three MLS projections per point.
 template <typename ConcurrencyTag, typename PointRange,
           typename NamedParameters = parameters::Default_named_parameters>
@@ -106,7 +109,10 @@ Mls_feature_measures compute_mls_feature_measures(const PointRange& points,
   const Mls_surface<Kernel> surface(points, np, ConcurrencyTag());
   const double r1 = surface.radius();
   const double r2 = double(internal::parameter_or(np, internal_np::second_radius, internal::defaults::second_radius_ratio * r1));
-  internal::require(r2 > 0. && r2 <= r1, "second_radius", "in (0, neighbor_radius]", r2);
+  // Samples all at one place give the automatic radius 0: none can be projected, and every
+  // measure is NaN (not_projected = n), as Mls_surface reports for such samples.
+  const bool coincident = r1 == 0. && !internal::has_parameter(np, internal_np::second_radius);
+  internal::require(coincident || (r2 > 0. && r2 <= r1), "second_radius", "in (0, neighbor_radius]", r2);
 
   Mls_feature_measures result;
   result.radius = r1;

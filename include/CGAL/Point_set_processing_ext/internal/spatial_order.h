@@ -66,12 +66,14 @@ std::vector<std::uint32_t> spatial_order(const std::vector<Point_3>& points)
       low[axis] = (std::min)(low[axis], CGAL::to_double(p[axis]));
       high[axis] = (std::max)(high[axis], CGAL::to_double(p[axis]));
     }
-  // One scale for all axes keeps cells cubes: the curve's locality is then isotropic.
-  double extent = 0.;
+  // One scale for all axes keeps cells cubes: the curve's locality is then isotropic. Halved
+  // coordinates keep the extent finite for any finite input (±1e308 in one set); a NaN cell
+  // (0 times the infinite scale of a subnormal extent) goes to cell 0.
+  double half_extent = 0.;
   for(int axis = 0; axis < 3; ++axis)
-    extent = (std::max)(extent, high[axis] - low[axis]);
+    half_extent = (std::max)(half_extent, 0.5 * high[axis] - 0.5 * low[axis]);
   const double cells = double(std::uint32_t(1) << spatial_key_bits);
-  const double scale = extent > 0. ? cells / extent : 0.;
+  const double scale = half_extent > 0. ? cells / half_extent : 0.;
 
   struct Keyed
   {
@@ -87,8 +89,8 @@ std::vector<std::uint32_t> spatial_order(const std::vector<Point_3>& points)
     for(std::size_t i = begin; i < end; ++i) {
       std::array<std::uint32_t, 3> cell;
       for(int axis = 0; axis < 3; ++axis) {
-        const double c = (CGAL::to_double(points[i][axis]) - low[axis]) * scale;
-        cell[axis] = std::uint32_t((std::min)(c, cells - 1.)); // the top face into the last cell
+        const double c = (0.5 * CGAL::to_double(points[i][axis]) - 0.5 * low[axis]) * scale;
+        cell[axis] = c >= 0. ? std::uint32_t((std::min)(c, cells - 1.)) : 0u; // the top face into the last cell
       }
       keys[i] = morton_key(cell);
     }

@@ -1,0 +1,241 @@
+// The input path of psx: reading a point set from a file (or from bytes, for the fuzzer in
+// apps/psx/fuzz), refusing what is malformed with exit code 3 and a message that says why.
+//
+// Malformed means: no such file, a format CGAL's readers refuse, no points, a non-finite
+// coordinate, or a PLY header that disagrees with the data after it (an element count larger
+// than the bytes that follow could hold, or data left over after the announced elements).
+#ifndef PSX_INPUT_H
+#define PSX_INPUT_H
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Point_set_3.h>
+#include <CGAL/Point_set_3/IO.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace psx_cli {
+
+using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
+using Point = Kernel::Point_3;
+using Vector = Kernel::Vector_3;
+using Point_set = CGAL::Point_set_3<Point>;
+
+// The exit codes of DESIGN §6.
+enum Exit_code { ok = 0, usage_error = 2, input_error = 3, computation_error = 4 };
+
+struct Failure : std::runtime_error
+{
+  Exit_code code;
+  Failure(Exit_code c, const std::string& message) : std::runtime_error(message), code(c) {}
+};
+
+enum class Format { ply, off, xyz };
+
+// The format named by a path's extension (case-insensitive), as CGAL::IO::read_point_set reads it.
+inline Format format_of(const std::string& path)
+{
+  std::string extension = std::filesystem::path(path).extension().string();
+  std::transform(extension.begin(), extension.end(), extension.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+  if(extension == ".ply")
+    return Format::ply;
+  if(extension == ".off")
+    return Format::off;
+  if(extension == ".xyz" || extension == ".pwn")
+    return Format::xyz;
+  throw Failure(input_error, "psx: cannot read " + path + ": PLY, OFF or XYZ expected, by extension");
+}
+
+inline void require_valid_points(const Point_set& points, const std::string& name)
+{
+  if(points.empty())
+    throw Failure(input_error, "psx: invalid input " + name + ": no points");
+  std::size_t i = 0;
+  for(auto it = points.begin(); it != points.end(); ++it, ++i) {
+    const Point& p = points.point(*it);
+    if(!(std::isfinite(p.x()) && std::isfinite(p.y()) && std::isfinite(p.z())))
+      throw Failure(input_error, "psx: invalid input " + name + ": non-finite coordinate at point " + std::to_string(i));
+  }
+}
+
+// Checks a PLY header before CGAL's reader sees it, for what that reader (CGAL 5.5) does not
+// survive or trusts blindly; the fuzzer found each (apps/psx/fuzz/corpus/*.crash):
+// - a `property` line before any `element` line (the reader takes the last of no elements);
+// - a vertex coordinate or normal component (x y z nx ny nz) that is a list, not float or
+//   double, of another type than the others, or declared twice: the reader reads all six with
+//   the type of x and dereferences a null property otherwise;
+// - an element count above the bytes after the header: every item takes at least one byte, and
+//   the reader reserves memory for the count ("element vertex 10^12" over a few bytes).
+// Returns whether the body is ASCII.
+inline bool check_ply_header(const std::string& bytes, const std::string& name)
+{
+  if(bytes.rfind("ply", 0) != 0)
+    return true; // not a PLY header at all: CGAL's reader refuses it
+  const auto refuse = [&name](const std::string& why) {
+    throw Failure(input_error, "psx: invalid input " + name + ": " + why);
+  };
+  struct Element
+  {
+    std::string name;
+    double count;
+    std::vector<std::pair<std::string, std::string>> properties; // name, type ("list" for lists)
+  };
+  std::vector<Element> elements;
+  std::istringstream header(bytes);
+  std::string line;
+  bool ascii = true, ended = false;
+  while(!ended && std::getline(header, line)) {
+    std::istringstream words(line);
+    std::string keyword;
+    words >> keyword;
+    if(keyword == "format") {
+      std::string kind;
+      words >> kind;
+      ascii = kind == "ascii";
+    } else if(keyword == "element") {
+      Element element{"", -1., {}};
+      words >> element.name >> element.count;
+      if(!words || !(element.count >= 0.) || element.count != std::floor(element.count))
+        refuse("PLY element '" + element.name + "' has no valid count");
+      for(const Element& e : elements)
+        if(e.name == element.name)
+          refuse("PLY element '" + element.name + "' declared twice");
+      elements.push_back(element);
+    } else if(keyword == "property") {
+      if(elements.empty())
+        refuse("a PLY property before any element");
+      std::string type, property;
+      words >> type >> property;
+      if(type == "list")
+        words >> property >> property; // the count's and the items' types, then the name
+      for(const auto& p : elements.back().properties)
+        if(p.first == property)
+          refuse("PLY property '" + property + "' declared twice in element '" + elements.back().name + "'");
+      elements.back().properties.emplace_back(property, type);
+    }
+    ended = keyword == "end_header";
+  }
+  if(!ended)
+    refuse("the PLY header has no end_header line");
+  const std::streamoff body = header.tellg();
+  const double body_bytes = body < 0 ? 0. : double(bytes.size()) - double(body);
+  for(const Element& element : elements) {
+    if(element.count > body_bytes)
+      refuse("the PLY header announces " + std::to_string(std::size_t(std::min(element.count, 1e18))) + " " +
+             element.name + " items, but only " + std::to_string(std::size_t(body_bytes)) + " bytes follow it");
+    if(element.name != "vertex" && element.name != "vertices")
+      continue;
+    std::string coordinate_type; // of x, as the reader reads x y z nx ny nz
+    for(const char* component : {"x", "y", "z", "nx", "ny", "nz"}) {
+      const auto p = std::find_if(element.properties.begin(), element.properties.end(),
+                                  [component](const auto& q) { return q.first == component; });
+      if(p == element.properties.end())
+        continue;
+      const std::string type = p->second == "float32" ? "float" : p->second == "float64" ? "double" : p->second;
+      if(type != "float" && type != "double")
+        refuse(std::string("PLY vertex property '") + component + "' must be float or double, got " + p->second);
+      if(coordinate_type.empty())
+        coordinate_type = type;
+      else if(type != coordinate_type)
+        refuse(std::string("PLY vertex property '") + component + "' must have the type of x, " + coordinate_type);
+    }
+  }
+  return ascii;
+}
+
+// The vertex count an OFF header announces ("[ST][C][N][4]OFF nv nf ne", comments skipped), or
+// -1 if the bytes do not start with such a header (CGAL's reader then decides).
+inline double off_vertex_count(const std::string& bytes)
+{
+  std::istringstream stream(bytes);
+  std::string word;
+  while(stream >> word && word[0] == '#')
+    std::getline(stream, word);
+  if(word.size() < 3 || word.compare(word.size() - 3, 3, "OFF") != 0 || word.find('n') != std::string::npos)
+    return -1.;
+  double count = -1.;
+  while(stream >> word && word[0] == '#')
+    std::getline(stream, word);
+  std::istringstream number(word);
+  number >> count;
+  return number ? count : -1.;
+}
+
+// Reads a point set from the bytes of a file in `format`; `name` is for the messages.
+inline Point_set read_points_from_bytes(const std::string& bytes, Format format, const std::string& name)
+{
+  Point_set points;
+  bool read = false;
+  bool ascii_ply = true;
+  std::istringstream stream(bytes, std::ios::in | std::ios::binary);
+  try {
+    if(format == Format::ply) {
+      ascii_ply = check_ply_header(bytes, name);
+      read = CGAL::IO::read_PLY(stream, points);
+    } else if(format == Format::off)
+      read = CGAL::IO::read_OFF(stream, points);
+    else
+      read = CGAL::IO::read_XYZ(stream, points);
+  } catch(const Failure&) {
+    throw;
+  } catch(const std::exception& e) {
+    throw Failure(input_error, "psx: cannot read " + name + ": " + e.what());
+  }
+  if(!read)
+    throw Failure(input_error, "psx: cannot read " + name + ": malformed or truncated " +
+                                 (format == Format::ply ? "PLY" : format == Format::off ? "OFF" : "XYZ"));
+  if(format == Format::ply) {
+    // Data after the announced elements: the header's vertex count is smaller than the file's.
+    stream.clear();
+    const std::string rest((std::istreambuf_iterator<char>(stream)), std::istreambuf_iterator<char>());
+    const bool left_over = ascii_ply ? std::any_of(rest.begin(), rest.end(), [](unsigned char c) { return !std::isspace(c); })
+                                     : !rest.empty();
+    if(left_over)
+      throw Failure(input_error, "psx: invalid input " + name + ": " + std::to_string(rest.size()) +
+                                   " bytes of data after the elements the PLY header announces (wrong vertex count?)");
+  }
+  if(format == Format::off) {
+    const double announced = off_vertex_count(bytes);
+    if(announced >= 0. && announced != double(points.size()))
+      throw Failure(input_error, "psx: invalid input " + name + ": the OFF header announces " +
+                                   std::to_string(std::size_t(std::min(announced, 1e18))) + " vertices, the file holds " +
+                                   std::to_string(points.size()));
+  }
+  require_valid_points(points, name);
+  return points;
+}
+
+// Whether a file has been read: from then on, an `std::invalid_argument` from the package is
+// about the data (exit code 3), since psx checks its options before reading (exit code 2).
+inline bool& input_was_read()
+{
+  static bool read = false;
+  return read;
+}
+
+inline Point_set read_points(const std::string& path)
+{
+  if(!std::filesystem::is_regular_file(path))
+    throw Failure(input_error, "psx: cannot read " + path + ": no such file");
+  const Format format = format_of(path);
+  std::ifstream file(path, std::ios::binary);
+  const std::string bytes((std::istreambuf_iterator<char>(file)), std::istreambuf_iterator<char>());
+  if(!file && !file.eof())
+    throw Failure(input_error, "psx: cannot read " + path);
+  Point_set points = read_points_from_bytes(bytes, format, path);
+  input_was_read() = true;
+  return points;
+}
+
+} // namespace psx_cli
+
+#endif // PSX_INPUT_H
