@@ -18,56 +18,14 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
-from mpl_toolkits.mplot3d.art3d import Poly3DCollection  # noqa: E402
 
-PALETTE = plt.get_cmap("tab20").colors
-
-
-def read_off(path):
-    """Vertices and polygons of an OFF file (comments and blank lines skipped)."""
-    with open(path) as f:
-        tokens = [t for line in f for t in line.split("#")[0].split()]
-    if not tokens or tokens[0] != "OFF":
-        raise ValueError(path + ": not an OFF file")
-    nv, nf = int(tokens[1]), int(tokens[2])
-    at = 4
-    vertices = np.array(tokens[at:at + 3 * nv], dtype=float).reshape(nv, 3)
-    at += 3 * nv
-    faces = []
-    for _ in range(nf):
-        k = int(tokens[at])
-        faces.append([int(t) for t in tokens[at + 1:at + 1 + k]])
-        at += 1 + k
-    return vertices, faces
-
-
-def proxy_colors(labels):
-    # Neighboring proxies get far-apart palette entries: consecutive labels are often neighbors.
-    return [PALETTE[(7 * int(label)) % len(PALETTE)] for label in labels]
-
-
-def shaded(color, normal, light=np.array([0.4, -0.5, 0.77])):
-    length = np.linalg.norm(normal)
-    lambert = abs(np.dot(normal, light)) / length if length > 0 else 1.0
-    return tuple(np.clip(np.array(color[:3]) * (0.45 + 0.55 * lambert), 0, 1))
-
-
-def draw_mesh(axis, vertices, faces):
-    polygons, colors = [], []
-    for index, face in enumerate(faces):
-        corners = vertices[face]
-        normal = np.zeros(3)
-        for k in range(len(face)):  # Newell's normal: right for non-convex faces too
-            a, b = corners[k], corners[(k + 1) % len(face)]
-            normal += np.cross(a, b)
-        polygons.append(corners)
-        colors.append(shaded(PALETTE[(7 * index) % len(PALETTE)], normal))
-    axis.add_collection3d(Poly3DCollection(polygons, facecolors=colors, edgecolors="k", linewidths=0.3))
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from psx_figures import draw_mesh, frame, label_colors, read_off  # noqa: E402
 
 
 def point_panel(axis, xyz, labels, title):
     assigned = labels >= 0
-    colors = proxy_colors(labels[assigned])
+    colors = label_colors(labels[assigned])
     axis.scatter(xyz[~assigned, 0], xyz[~assigned, 1], xyz[~assigned, 2], c="0.8", s=1.0, linewidths=0)
     # Points that hold a proxy but few of their region (the seeds) drawn large.
     size = 2.0 if assigned.sum() > 0.5 * len(labels) else 16.0
@@ -80,15 +38,6 @@ def mesh_panel(axis, off_path, title):
     if faces:
         draw_mesh(axis, vertices, faces)
     axis.set_title("%s: %d faces" % (title, len(faces)), fontsize=9)
-
-
-def frame(axis, low, high):
-    axis.set_xlim(low[0], high[0])
-    axis.set_ylim(low[1], high[1])
-    axis.set_zlim(low[2], high[2])
-    axis.set_box_aspect(high - low + 1e-9)
-    axis.view_init(elev=20, azim=-60)
-    axis.set_axis_off()
 
 
 def load(xyz_path):

@@ -1,6 +1,10 @@
 psx_add_executable(psx psx.cpp)
 target_include_directories(psx PRIVATE ${PROJECT_SOURCE_DIR}/benchmark/Point_set_processing_ext)
+# The figures of `psx pipeline` come from scripts/psx_figures.py: installed next to psx, found
+# in the source tree when run from the build tree.
+target_compile_definitions(psx PRIVATE PSX_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 install(TARGETS psx RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(FILES ${PROJECT_SOURCE_DIR}/scripts/psx_figures.py DESTINATION ${CMAKE_INSTALL_DATADIR}/Point_set_processing_ext)
 
 # The fuzz target of psx's input path (issue 8 §5). psx_fuzz_replay runs it, with any compiler,
 # on the files it is given: CTest gives it the committed corpus (seeds and the inputs that once
@@ -131,6 +135,18 @@ if(PSX_BUILD_TESTS)
   add_test(NAME psx_normals_bad_backend COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:psx> -DEXPECTED=2
            "-DARGS=normals;${bad}/ok.xyz;${bad}/out.ply;--backend;octree"
            -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit_code.cmake)
-  add_test(NAME psx_pipeline COMMAND psx pipeline --out ${CMAKE_CURRENT_BINARY_DIR}/pipeline_out)
-  set_tests_properties(psx_pipeline PROPERTIES PASS_REGULAR_EXPRESSION "wrote .*pipeline.ply")
+  # The demo's pipeline (issue 8 §1-2): the report's table and a rendered figure per stage; on
+  # the cube, VSA finds its 6 faces and the reconstruction closes.
+  add_test(NAME psx_pipeline COMMAND ${CMAKE_COMMAND} -DPSX=$<TARGET_FILE:psx> -DOUT=${CMAKE_CURRENT_BINARY_DIR}/pipeline_out
+           "-DEXPECT=| stage | what | seconds | metrics |;| reconstruction | polygonal surface;6 proxies;6 faces, closed;Figures rendered;![normals](stage1_normals_normal_error.png)"
+           "-DFILES=pipeline.ply;stage6_reconstruction.off;stage0_input_true_label.png;stage1_normals_normal_error.png;stage2_sizes_e_dim.png;stage3_denoised_feature.png;stage4_features_mu_dist.png;stage5_vsa_proxy.png;stage6_reconstruction.png"
+           -P ${CMAKE_CURRENT_SOURCE_DIR}/check_pipeline.cmake)
+  # A user's file: no ground truth, stages switched off, their parameters set.
+  add_test(NAME psx_pipeline_user_file COMMAND ${CMAKE_COMMAND} -DPSX=$<TARGET_FILE:psx> -DOUT=${CMAKE_CURRENT_BINARY_DIR}/pipeline_fandisk
+           "-DARGS=${PSX_DATA_DIR}/meshes/fandisk.off;--skip;denoise,features;--kappa;0.05;--k;12;--no-figures"
+           "-DEXPECT=No ground truth;| denoise | skipped: --skip denoise;| features | skipped;kappa 0.05;PCA, k = 12;Figures not rendered (--no-figures)"
+           "-DFILES=pipeline.ply;stage5_vsa.ply"
+           -P ${CMAKE_CURRENT_SOURCE_DIR}/check_pipeline.cmake)
+  add_test(NAME psx_pipeline_bad_stage COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:psx> -DEXPECTED=2
+           "-DARGS=pipeline;--skip;normals,colors" -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit_code.cmake)
 endif()

@@ -6,7 +6,7 @@
 //   psx density IN OUT [--weights uniform|tau|cov|arc|rbf] [--k 12] [--json]
 //   psx denoise IN OUT [--iterations 20] [--tau 0.3 | --auto] [--rho 0.95] [--sigmoid-a A --sigmoid-b B] [--json]
 //   psx compare IN REFERENCE [--sphere] [--json]
-//   psx pipeline [IN] [--out DIR]
+//   psx pipeline [IN] [--out DIR] [--skip STAGE,...] [--noise 0.2] [stage options] [--no-figures]
 //
 // Formats by extension (PLY/OFF/XYZ); per-point results as named PLY properties; progress on
 // stderr; exit codes: 0 ok, 2 usage error, 3 unreadable or invalid input, 4 computation failed.
@@ -44,6 +44,7 @@
 #include <iomanip>
 #include <iostream>
 #include <map>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -629,152 +630,366 @@ int run_compare(int argc, char** argv)
   return ok;
 }
 
-// The default model of the demo: a cube sampled on a 40 x 40 grid per face, with Gaussian noise
-// of 0.2 l_nn along the normals (the noisy cube of thesis §1.5.1).
-psx::Synthetic_point_set<Kernel> default_model()
+// The pipeline's report: one row per stage, the figures, and what was skipped and why.
+struct Pipeline_report
 {
-  auto cube = psx::generate_cube(40, 1.);
-  psx::add_gaussian_noise(cube, 0.2, psx::Noise_direction::along_normal, 2019);
-  return cube;
+  struct Row
+  {
+    std::string stage, what;
+    double seconds = 0.;
+    std::string metrics, figure;
+  };
+  std::vector<Row> rows;
+  std::vector<std::string> notes;
+  std::string figure_jobs; // the renderer's job list: points, png, property, title
+
+  // Times `body` (which returns the metrics text) as stage `stage`.
+  template <typename Body>
+  void run(const std::string& stage, const std::string& what, Body&& body)
+  {
+    progress("stage " + std::to_string(rows.size() + 1) + ": " + stage + " (" + what + ")");
+    const auto start = std::chrono::steady_clock::now();
+    Row row{stage, what, 0., body(), ""};
+    row.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    rows.push_back(row);
+  }
+  void skip(const std::string& stage, const std::string& why)
+  {
+    progress("stage " + std::to_string(rows.size() + 1) + ": " + stage + " skipped (" + why + ")");
+    rows.push_back(Row{stage, "skipped: " + why, 0., "", ""});
+  }
+  // A figure of the last stage: `points` colored by `property` ("-": none; "mesh" for an OFF).
+  void figure(const std::filesystem::path& points, const std::string& property, const std::string& title)
+  {
+    const std::string png = points.stem().string() + (property == "-" || property == "mesh" ? "" : "_" + property) + ".png";
+    figure_jobs += points.string() + "\t" + (points.parent_path() / png).string() + "\t" + property + "\t" + title + "\n";
+    rows.back().figure += (rows.back().figure.empty() ? "" : " ") + png;
+  }
+};
+
+// The renderer of figures (scripts/psx_figures.py): $PSX_FIGURES, else installed next to psx
+// (../share/Point_set_processing_ext), else the source tree's. Empty if none is found.
+std::string find_figure_renderer(const char* argv0)
+{
+  if(const char* given = std::getenv("PSX_FIGURES"))
+    return given;
+  std::error_code error;
+  const std::filesystem::path exe = std::filesystem::canonical(std::filesystem::path(argv0), error);
+  const std::vector<std::filesystem::path> candidates{
+    error ? std::filesystem::path() : exe.parent_path().parent_path() / "share" / "Point_set_processing_ext" / "psx_figures.py",
+    std::filesystem::path(PSX_SOURCE_DIR) / "scripts" / "psx_figures.py"};
+  for(const auto& c : candidates)
+    if(!c.empty() && std::filesystem::is_regular_file(c))
+      return c.string();
+  return {};
 }
+
+std::string shell_quoted(const std::string& text)
+{
+  std::string quoted = "'";
+  for(char c : text)
+    quoted += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return quoted + "'";
+}
+
+std::string fixed(double value, int digits = 3)
+{
+  std::ostringstream text;
+  text << std::setprecision(digits) << value;
+  return text.str();
+}
+
+// The stages of `psx pipeline`, in order; each can be skipped with --skip.
+const std::vector<std::string> pipeline_stages{"normals", "sizes", "denoise", "features", "vsa", "reconstruction"};
 
 int run_pipeline(int argc, char** argv)
 {
-  const Arguments args(argc, argv, 2, {"out", "k", "sigmoid-a", "sigmoid-b", "k-min", "k-max"}, {});
+  const Arguments args(argc, argv, 2,
+                       {"out", "skip", "noise", "k", "k-min", "k-max", "sigmoid-a", "sigmoid-b", "iterations", "tau",
+                        "kappa", "no-figures"},
+                       {"no-figures"});
   if(args.positional.size() > 1)
-    throw Failure(usage_error, "usage: psx pipeline [IN] [--out DIR]");
-  const auto start = std::chrono::steady_clock::now();
-  const std::filesystem::path out_dir = args.text("out", "out");
-  std::filesystem::create_directories(out_dir);
-
-  Point_set points;
-  std::vector<Vector> true_normals;
-  std::string input_name;
-  if(args.positional.empty()) {
-    const auto model = default_model();
-    input_name = "generated noisy cube (40 x 40 per face, sigma = 0.2 l_nn)";
-    auto label = points.add_property_map<int>("true_label", 0).first;
-    for(std::size_t i = 0; i < model.size(); ++i)
-      label[*points.insert(model.points[i])] = int(model.labels[i]);
-    true_normals = model.normals;
-  } else {
-    input_name = args.positional[0];
-    points = read_points(input_name);
+    throw Failure(usage_error, "usage: psx pipeline [IN] [--out DIR] [--skip STAGE,...] [--noise 0.2] [--k 16] "
+                               "[--k-min 6] [--k-max 20] [--sigmoid-a A] [--sigmoid-b B] [--iterations 20] "
+                               "[--tau T] [--kappa 0.1] [--no-figures]");
+  // Options first (exit code 2), then the input (3).
+  std::vector<std::string> skipped;
+  {
+    std::stringstream list(args.text("skip", ""));
+    for(std::string stage; std::getline(list, stage, ',');) {
+      if(std::find(pipeline_stages.begin(), pipeline_stages.end(), stage) == pipeline_stages.end())
+        throw Failure(usage_error, "--skip takes stages among normals,sizes,denoise,features,vsa,reconstruction; got '" +
+                                     stage + "'");
+      skipped.push_back(stage);
+    }
   }
+  const auto is_on = [&](const std::string& stage) {
+    return std::find(skipped.begin(), skipped.end(), stage) == skipped.end();
+  };
+  if(!args.positional.empty() && args.has("noise"))
+    throw Failure(usage_error, "--noise applies to the embedded model only (no IN)");
+  const double noise = args.number("noise", 0.2);
+  if(!(noise >= 0. && noise <= 10.))
+    throw Failure(usage_error, "--noise must be in [0, 10] (in units of the sample spacing)");
   const unsigned k = args.count("k", 16);
   if(k < 2)
     throw Failure(usage_error, "--k must be >= 2");
-
-  progress("stage 1/6: normals (PCA k = " + std::to_string(k) + " + MST orientation)");
-  if(points.has_normal_map())
-    points.remove_normal_map();
-  const std::size_t unoriented = estimate_normals(points, "pca", k, true);
-
-  std::ostringstream normal_report;
-  if(!true_normals.empty()) {
-    double sum = 0., worst = 0.;
-    std::size_t flipped = 0, i = 0;
-    for(auto it = points.begin(); it != points.end(); ++it, ++i) {
-      const Vector n = points.normal(*it);
-      const double c = n * true_normals[i] / std::sqrt(n.squared_length());
-      flipped += c < 0.;
-      const double deg = std::acos(std::min(1., std::abs(c))) * 180. / M_PI;
-      sum += deg;
-      worst = std::max(worst, deg);
-    }
-    normal_report << "normal error vs ground truth: mean " << std::setprecision(3) << sum / double(points.size())
-                  << " deg, max " << worst << " deg; " << flipped << " normals oriented inward\n";
+  const unsigned iterations = args.count("iterations", unsigned(psx::internal::defaults::nvt_iterations));
+  const double kappa = args.number("kappa", psx::internal::defaults::vsa_kappa);
+  if(!(kappa >= 0.))
+    throw Failure(usage_error, "--kappa must be >= 0 (inf: no split or merge)");
+  try {
+    psx::internal::nvt_options(args.has("tau") ? psx::parameters::number_of_iterations(iterations).nvt_tau(args.number("tau", 0.))
+                                               : psx::parameters::number_of_iterations(iterations).nvt_tau(0.3));
+    psx::internal::check_sigmoid(args.number("sigmoid-a", psx::internal::defaults::sigmoid_a),
+                                 args.number("sigmoid-b", psx::internal::defaults::sigmoid_b));
+  } catch(const std::invalid_argument& e) {
+    throw Failure(usage_error, std::string("psx: ") + e.what());
   }
+  if(args.count("k-min", 6) < 2 || args.count("k-max", 20) < args.count("k-min", 6))
+    throw Failure(usage_error, "--k-min must be >= 2 and --k-max >= --k-min");
+  const std::filesystem::path out_dir = args.text("out", "out");
+  std::filesystem::create_directories(out_dir);
+  const auto start = std::chrono::steady_clock::now();
 
-  progress("stage 2/6: NVT denoising (Algorithm 5, automatic tau)");
-  std::ostringstream denoise_report;
-  {
-    Mesh cube; // the generated model's surface, for the distances
+  // Stage 0: the input. The embedded model is a cube sampled on a 40 x 40 grid per face (the
+  // noisy cube of thesis §1.5.1), whose surface, normals and feature labels are the ground truth.
+  Point_set points;
+  std::vector<Vector> true_normals;
+  std::vector<Point> clean_points;
+  Mesh cube;
+  std::string input_name;
+  Pipeline_report report;
+  const bool has_truth = args.positional.empty();
+  if(has_truth) {
+    auto model = psx::generate_cube(40, 1.);
+    clean_points = model.points;
+    input_name = "the embedded cube (40 x 40 samples per face, side 1)";
+    report.run("noise", "Gaussian, along the normals", [&] {
+      if(noise > 0.)
+        psx::add_gaussian_noise(model, noise, psx::Noise_direction::along_normal, 2019);
+      auto label = points.add_property_map<int>("true_label", 0).first;
+      for(std::size_t i = 0; i < model.size(); ++i)
+        label[*points.insert(model.points[i])] = int(model.labels[i]);
+      return "sigma " + fixed(noise) + " l_nn, " + std::to_string(points.size()) + " points";
+    });
+    true_normals = model.normals;
     CGAL::make_hexahedron(Point(-0.5, -0.5, -0.5), Point(0.5, -0.5, -0.5), Point(0.5, 0.5, -0.5), Point(-0.5, 0.5, -0.5),
                           Point(-0.5, 0.5, 0.5), Point(-0.5, -0.5, 0.5), Point(0.5, -0.5, 0.5), Point(0.5, 0.5, 0.5), cube);
     CGAL::Polygon_mesh_processing::triangulate_faces(cube);
-    const double before = true_normals.empty() ? 0. : psx::distances_to_surface(points, cube).relative_mean();
-    auto feature = points.add_property_map<int>("feature", 0).first;
-    const psx::Nvt_denoising_summary denoised = psx::nvt_denoise_point_set<CGAL::Parallel_tag>(
-      points, psx::parameters::normal_map(points.normal_map())
-                .feature_map(feature)
-                .nvt_automatic_tau(true)
-                .callback(progress_bar("denoising")));
-    denoise_report << "denoising: " << denoised.iterations << " iterations, tau " << std::setprecision(3) << denoised.tau
-                   << " (automatic), rho " << denoised.rho << ", " << denoised.edges << " edge and " << denoised.corners
-                   << " corner points";
-    if(!true_normals.empty())
-      denoise_report << "; mean distance to the cube / diagonal " << before << " -> "
-                     << psx::distances_to_surface(points, cube).relative_mean() << ", MAD against the true normals "
-                     << psx::mean_angular_deviation(points.normals(), true_normals) << " deg";
-    denoise_report << "\n";
+  } else {
+    input_name = args.positional[0];
+    report.run("input", "read " + input_name, [&] {
+      points = read_points(input_name);
+      return std::to_string(points.size()) + " points" + (points.has_normal_map() ? " with normals" : "");
+    });
+    report.notes.push_back("No ground truth for a user's file: the normal errors, distances to the true surface, "
+                           "MAD and ROC AUC are skipped.");
   }
+  const auto write_stage = [&](const std::string& name) {
+    const std::filesystem::path path = out_dir / (name + ".ply");
+    write_points(path.string(), points);
+    return path;
+  };
+  report.figure(write_stage("stage0_input"), has_truth ? "true_label" : "-", "input");
+  const auto distance_to_cube = [&] { return psx::distances_to_surface(points, cube).relative_mean(); };
+  const double noisy_distance = has_truth ? distance_to_cube() : 0.;
 
-  progress("stage 3/6: VSA segmentation and polygonal reconstruction (§5.2, §5.3)");
-  std::ostringstream vsa_report;
-  const std::string vsa_off = (out_dir / "vsa.off").string();
-  {
-    auto proxy = points.add_property_map<int>("proxy", 0).first;
-    const psx::Vsa_segmentation segmentation = psx::vsa_segment_point_set<CGAL::Parallel_tag>(
-      points, psx::parameters::normal_map(points.normal_map()).proxy_map(proxy));
-    const psx::Vsa_reconstruction reconstruction = psx::vsa_reconstruct_surface(points, segmentation);
-    vsa_report << "VSA: " << segmentation.proxies.size() << " proxies after " << segmentation.floods << " floods ("
-               << psx::to_string(segmentation.stop) << "), "
-               << reconstruction.polygon_mesh.number_of_faces() << " faces, "
-               << (reconstruction.closed ? "closed" : "not closed") << ", "
-               << (reconstruction.self_intersecting ? "self-intersecting" : "no self-intersection");
-    if(reconstruction.is_polygon_mesh && CGAL::IO::write_polygon_mesh(vsa_off, reconstruction.polygon_mesh,
-                                                                      CGAL::parameters::stream_precision(17)))
-      vsa_report << "; wrote " << vsa_off;
-    vsa_report << "\n";
-  }
+  if(is_on("normals"))
+    report.run("normals", "PCA, k = " + std::to_string(k) + ", MST orientation", [&] {
+      if(points.has_normal_map())
+        points.remove_normal_map();
+      const std::size_t unoriented = estimate_normals(points, "pca", k, true);
+      std::string metrics = std::to_string(unoriented) + " not oriented";
+      if(has_truth) {
+        auto error = points.add_property_map<double>("normal_error", 0.).first;
+        double sum = 0., worst = 0.;
+        std::size_t inward = 0, i = 0;
+        for(auto it = points.begin(); it != points.end(); ++it, ++i) {
+          const Vector n = points.normal(*it);
+          const double c = n * true_normals[i] / std::sqrt(n.squared_length());
+          inward += c < 0.;
+          error[*it] = std::acos(std::min(1., std::abs(c))) * 180. / M_PI;
+          sum += error[*it];
+          worst = std::max(worst, error[*it]);
+        }
+        metrics += "; error against the true normals: mean " + fixed(sum / double(points.size())) + " deg, max " +
+                   fixed(worst) + " deg, " + std::to_string(inward) + " inward";
+      }
+      return metrics;
+    });
+  else if(!points.has_normal_map())
+    throw Failure(usage_error, "--skip normals needs an input with normals");
+  else
+    report.skip("normals", "--skip normals: the input's normals are kept");
+  if(report.rows.back().stage == "normals" && report.rows.back().seconds > 0.)
+    report.figure(write_stage("stage1_normals"), has_truth ? "normal_error" : "-", "normals (error in degrees)");
 
-  progress("stage 4/6: shape-aware neighborhood sizes");
-  const Sizes_summary summary = add_shape_aware_sizes(points, args);
+  if(is_on("sizes")) {
+    Sizes_summary summary;
+    report.run("sizes", "shape-aware neighborhood sizes (§1.5)", [&] {
+      summary = add_shape_aware_sizes(points, args);
+      const auto d = summary.sizes.e_dim_statistics(), l = summary.sizes.e_lambda_statistics();
+      return "mean E^dim " + fixed(d.mean) + ", mean E^lambda " + fixed(l.mean) + ", " +
+             std::to_string(summary.sizes.failed_points.size()) + " points without a size";
+    });
+    std::ofstream(out_dir / "summary.json") << summary.json << "\n";
+    report.figure(write_stage("stage2_sizes"), "e_dim", "eigen-entropy E^dim at the chosen size");
+  } else
+    report.skip("sizes", "--skip sizes");
 
-  progress("stage 5/6: MLS feature measures (automatic radius, degree 2)");
-  const psx::Mls_feature_measures features = psx::compute_mls_feature_measures<CGAL::Parallel_tag>(
-    points, psx::parameters::callback(progress_bar("features")));
-  const std::vector<std::pair<std::string, const std::vector<double>*>> measures{
-    {"mu_2rad", &features.normalized.two_radii},
-    {"mu_double", &features.normalized.double_projection},
-    {"mu_dist", &features.normalized.distance},
-    {"mu_func", &features.normalized.functional}};
-  std::ostringstream feature_report;
-  feature_report << "MLS features: r = " << std::setprecision(4) << features.radius << ", r2 = " << features.second_radius;
-  std::vector<bool> is_feature;
-  if(!true_normals.empty()) {
-    auto label = points.property_map<int>("true_label").first;
-    for(auto it = points.begin(); it != points.end(); ++it)
-      is_feature.push_back(label[*it] != int(psx::Feature_label::face));
-    feature_report << "; ROC AUC against the true edges and corners:";
-  }
-  for(const auto& [name, values] : measures) {
-    auto property = points.add_property_map<double>(name, 0.).first;
-    std::size_t i = 0;
-    for(auto it = points.begin(); it != points.end(); ++it, ++i)
-      property[*it] = (*values)[i];
-    if(!is_feature.empty())
-      feature_report << " " << name << " " << std::setprecision(3) << psx::roc_auc(*values, is_feature);
-  }
-  feature_report << "\n";
+  if(is_on("denoise")) {
+    report.run("denoise", "NVT, Algorithm 5, " + std::string(args.has("tau") ? "tau " + args.text("tau", "") : "automatic tau"),
+               [&] {
+                 auto feature = points.add_property_map<int>("feature", 0).first;
+                 const auto np = psx::parameters::normal_map(points.normal_map())
+                                   .feature_map(feature)
+                                   .number_of_iterations(iterations)
+                                   .callback(progress_bar("denoising"));
+                 const psx::Nvt_denoising_summary d =
+                   args.has("tau") ? psx::nvt_denoise_point_set<CGAL::Parallel_tag>(points, np.nvt_tau(args.number("tau", 0.)))
+                                   : psx::nvt_denoise_point_set<CGAL::Parallel_tag>(points, np.nvt_automatic_tau(true));
+                 std::string metrics = std::to_string(d.iterations) + " iterations, tau " + fixed(d.tau) + ", rho " +
+                                       fixed(d.rho) + ", " + std::to_string(d.edges) + " edge and " +
+                                       std::to_string(d.corners) + " corner points";
+                 if(has_truth)
+                   metrics += "; mean distance to the true cube / diagonal " + fixed(noisy_distance) + " -> " +
+                              fixed(distance_to_cube()) + ", MAD against the true normals " +
+                              fixed(psx::mean_angular_deviation(points.normals(), true_normals)) + " deg";
+                 return metrics;
+               });
+    report.figure(write_stage("stage3_denoised"), "feature", "denoised: 0 flat, 1 edge, 2 corner");
+  } else
+    report.skip("denoise", "--skip denoise");
 
-  progress("stage 6/6: writing results");
+  if(is_on("features")) {
+    report.run("features", "MLS feature measures (ch. 7), automatic radius, degree 2", [&] {
+      const psx::Mls_feature_measures features = psx::compute_mls_feature_measures<CGAL::Parallel_tag>(
+        points, psx::parameters::callback(progress_bar("features")));
+      const std::vector<std::pair<std::string, const std::vector<double>*>> measures{
+        {"mu_2rad", &features.normalized.two_radii},
+        {"mu_double", &features.normalized.double_projection},
+        {"mu_dist", &features.normalized.distance},
+        {"mu_func", &features.normalized.functional}};
+      std::vector<bool> is_feature;
+      if(has_truth) {
+        auto label = points.property_map<int>("true_label").first;
+        for(auto it = points.begin(); it != points.end(); ++it)
+          is_feature.push_back(label[*it] != int(psx::Feature_label::face));
+      }
+      std::string metrics = "r " + fixed(features.radius, 4) + ", r2 " + fixed(features.second_radius, 4) + ", " +
+                            std::to_string(features.not_projected) + " not projected" +
+                            (has_truth ? "; ROC AUC against the true edges and corners:" : "");
+      for(const auto& [name, values] : measures) {
+        auto property = points.add_property_map<double>(name, 0.).first;
+        std::size_t i = 0;
+        for(auto it = points.begin(); it != points.end(); ++it, ++i)
+          property[*it] = (*values)[i];
+        if(has_truth)
+          metrics += " " + name + " " + fixed(psx::roc_auc(*values, is_feature));
+      }
+      return metrics;
+    });
+    const auto path = write_stage("stage4_features");
+    report.figure(path, "mu_dist", "MLS feature measure mu_dist (7.4)");
+    report.figure(path, "mu_2rad", "MLS feature measure mu_2rad (7.1)");
+  } else
+    report.skip("features", "--skip features");
+
+  std::optional<psx::Vsa_segmentation> segmentation;
+  if(is_on("vsa")) {
+    report.run("vsa", "variational shape approximation (§5.2), kappa " + fixed(kappa), [&] {
+      auto proxy = points.add_property_map<int>("proxy", 0).first;
+      segmentation = psx::vsa_segment_point_set<CGAL::Parallel_tag>(
+        points, psx::parameters::normal_map(points.normal_map()).proxy_map(proxy).vsa_kappa(kappa)
+                  .callback(progress_bar("flooding")));
+      return std::to_string(segmentation->proxies.size()) + " proxies after " + std::to_string(segmentation->floods) +
+             " floods (" + psx::to_string(segmentation->stop) + "), energy " + fixed(segmentation->energy) +
+             (has_truth ? " (the cube has 6 faces)" : "");
+    });
+    report.figure(write_stage("stage5_vsa"), "proxy", "VSA segmentation: one color per proxy");
+  } else
+    report.skip("vsa", "--skip vsa");
+
+  if(is_on("reconstruction") && segmentation) {
+    const std::filesystem::path off = out_dir / "stage6_reconstruction.off";
+    bool written = false;
+    report.run("reconstruction", "polygonal surface from the proxies (§5.3)", [&] {
+      const psx::Vsa_reconstruction r = psx::vsa_reconstruct_surface(points, *segmentation);
+      written = r.is_polygon_mesh &&
+                CGAL::IO::write_polygon_mesh(off.string(), r.polygon_mesh, CGAL::parameters::stream_precision(17));
+      std::string metrics = std::to_string(r.polygon_mesh.number_of_faces()) + " faces, " +
+                            (r.closed ? "closed" : "not closed") + ", " +
+                            (r.self_intersecting ? "self-intersecting" : "no self-intersection") + ", " +
+                            std::to_string(r.dropped_proxies.size()) + " proxies dropped";
+      if(has_truth && r.is_polygon_mesh && !CGAL::is_empty(r.triangle_mesh)) {
+        const psx::Distance_statistics d = psx::distances_to_surface(clean_points, r.triangle_mesh);
+        metrics += "; clean model to the reconstruction / diagonal: mean " + fixed(d.relative_mean()) + ", max " +
+                   fixed(d.relative_max());
+      }
+      return metrics;
+    });
+    if(written)
+      report.figure(off, "mesh", "reconstruction: one polygon per proxy");
+  } else
+    report.skip("reconstruction", segmentation ? "--skip reconstruction" : "needs the vsa stage");
+
+  progress("writing results and figures");
   const std::string ply = (out_dir / "pipeline.ply").string();
   write_points(ply, points);
-  std::ofstream(out_dir / "summary.json") << summary.json << "\n";
+  std::string figures_status = "not rendered (--no-figures)";
+  if(!args.has("no-figures")) {
+    const std::string renderer = find_figure_renderer(argv[0]);
+    const std::filesystem::path jobs = out_dir / "figures.tsv", log = out_dir / "figures.log";
+    std::ofstream(jobs) << report.figure_jobs;
+    // Debian's interpreter, which has python3-matplotlib, before another python3 on the PATH.
+    const char* given_python = std::getenv("PSX_PYTHON");
+    const std::string python =
+      given_python ? given_python : std::filesystem::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
+    const std::string command = shell_quoted(python) + " " + shell_quoted(renderer) + " --jobs " +
+                                shell_quoted(jobs.string()) + " > " + shell_quoted(log.string()) + " 2>&1";
+    if(renderer.empty())
+      figures_status = "not rendered: scripts/psx_figures.py not found (set PSX_FIGURES)";
+    else if(std::system(command.c_str()) != 0)
+      figures_status = "not rendered: the renderer failed (python3 with matplotlib needed; see " + log.string() + ")";
+    else
+      figures_status = "rendered by " + renderer;
+    if(figures_status.rfind("rendered", 0) != 0)
+      std::cerr << "psx: warning: figures " << figures_status << "\n";
+  }
+  const bool rendered = figures_status.rfind("rendered", 0) == 0;
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
-  std::cout << "psx pipeline (Point_set_processing_ext " << CGAL_POINT_SET_PROCESSING_EXT_VERSION_MAJOR << "."
-            << CGAL_POINT_SET_PROCESSING_EXT_VERSION_MINOR << "." << CGAL_POINT_SET_PROCESSING_EXT_VERSION_PATCH << ")\n"
-            << "input: " << input_name << ", " << points.size() << " points\n"
-            << "normals: PCA k = " << k << ", MST orientation (" << unoriented << " not oriented)\n"
-            << normal_report.str() << denoise_report.str() << vsa_report.str()
-            << "shape-aware sizes: " << summary.json << "\n"
-            << feature_report.str()
-            << "wrote " << ply << " (properties nx ny nz feature proxy k_dim k_lambda e_dim e_lambda mu_2rad mu_double mu_dist mu_func"
-            << (true_normals.empty() ? "" : " true_label") << ") and " << (out_dir / "summary.json").string()
-            << " in " << std::setprecision(2) << seconds << " s\n";
+  std::ofstream md(out_dir / "report.md");
+  md << "# psx pipeline report\n\n"
+     << "Point_set_processing_ext " << CGAL_POINT_SET_PROCESSING_EXT_VERSION_MAJOR << "."
+     << CGAL_POINT_SET_PROCESSING_EXT_VERSION_MINOR << "." << CGAL_POINT_SET_PROCESSING_EXT_VERSION_PATCH
+     << ". Input: " << input_name << ", " << points.size() << " points. Total " << fixed(seconds, 3) << " s.\n\n"
+     << "| stage | what | seconds | metrics |\n|---|---|---|---|\n";
+  for(const auto& row : report.rows)
+    md << "| " << row.stage << " | " << row.what << " | " << (row.seconds > 0. ? fixed(row.seconds, 3) : "-") << " | "
+       << (row.metrics.empty() ? "-" : row.metrics) << " |\n";
+  md << "\n";
+  for(const auto& note : report.notes)
+    md << note << "\n\n";
+  md << "Figures " << figures_status << ".\n\n";
+  if(rendered)
+    for(const auto& row : report.rows)
+      if(!row.figure.empty()) {
+        md << "## " << row.stage << "\n\n";
+        std::stringstream pngs(row.figure);
+        for(std::string png; pngs >> png;)
+          md << "![" << row.stage << "](" << png << ")\n";
+        md << "\n";
+      }
+  md << "Files: pipeline.ply (every stage's properties on the final points), stageN_*.ply (each stage's output), "
+        "stage6_reconstruction.off, summary.json.\n";
+  md.close();
+
+  std::cout << "psx pipeline: " << input_name << ", " << points.size() << " points\n";
+  for(const auto& row : report.rows)
+    std::cout << "  " << row.stage << ": " << (row.metrics.empty() ? row.what : row.metrics) << "\n";
+  std::cout << "wrote " << (out_dir / "report.md").string() << " and " << ply << " in " << fixed(seconds, 2) << " s\n";
   return ok;
 }
 
@@ -849,7 +1064,9 @@ void print_usage()
                "  compare IN REFERENCE [--sphere] [--json]\n"
                "  vsa IN OUT.off [--kappa 0.1] [--initial-proxies 1] [--seed 0] [--max-iterations 100]\n"
                "                 [--labels LABELS.ply] [--json]\n"
-               "  pipeline [IN] [--out DIR]\n"
+               "  pipeline [IN] [--out DIR] [--skip normals,sizes,denoise,features,vsa,reconstruction]\n"
+               "           [--noise 0.2] [--k 16] [--k-min 6] [--k-max 20] [--sigmoid-a A] [--sigmoid-b B]\n"
+               "           [--iterations 20] [--tau T] [--kappa 0.1] [--no-figures]\n"
                "  grid-study [--sets 70] [--placements 30] [--json]\n"
                "  grid-bench [--points 1000000] [--json]\n";
 }

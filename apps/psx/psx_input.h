@@ -74,7 +74,9 @@ inline void require_valid_points(const Point_set& points, const std::string& nam
 //   double, of another type than the others, or declared twice: the reader reads all six with
 //   the type of x and dereferences a null property otherwise;
 // - an element count above the bytes after the header: every item takes at least one byte, and
-//   the reader reserves memory for the count ("element vertex 10^12" over a few bytes).
+//   the reader reserves memory for the count ("element vertex 10^12" over a few bytes);
+// - a byte that is not printable ASCII in the header (a name with a NUL inside reaches the
+//   reader's lookup by C string cut short, which then finds a property of another type).
 // Returns whether the body is ASCII.
 inline bool check_ply_header(const std::string& bytes, const std::string& name)
 {
@@ -90,6 +92,10 @@ inline bool check_ply_header(const std::string& bytes, const std::string& name)
     std::vector<std::pair<std::string, std::string>> properties; // name, type ("list" for lists)
   };
   std::vector<Element> elements;
+  const std::size_t header_end = bytes.find("end_header");
+  const auto printable = [](unsigned char c) { return (c >= 0x20 && c < 0x7f) || c == '\n' || c == '\r' || c == '\t'; };
+  if(!std::all_of(bytes.begin(), bytes.begin() + std::ptrdiff_t(std::min(header_end, bytes.size())), printable))
+    refuse("the PLY header holds bytes that are not printable ASCII");
   std::istringstream header(bytes);
   std::string line;
   bool ascii = true, ended = false;

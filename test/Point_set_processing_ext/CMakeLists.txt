@@ -27,3 +27,10 @@ add_test(NAME install_and_consume
     -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DBINARY_DIR=${PROJECT_BINARY_DIR}
     -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install_test
     -P ${CMAKE_CURRENT_SOURCE_DIR}/install_and_consume.cmake)
+
+# The figure renderer (scripts/psx_figures.py, issue 8 §2): a small labelled point set from ASCII
+# and binary PLY, and a mesh, rendered and checked pixel by pixel for the label colors.
+set(PSX_PYTHON /usr/bin/python3 CACHE FILEPATH "Python with matplotlib (python3-matplotlib)")
+add_test(NAME figures_render_small
+         COMMAND ${PSX_PYTHON} ${PROJECT_SOURCE_DIR}/test/figures/check_figure.py ${PROJECT_SOURCE_DIR}/scripts
+                 ${CMAKE_CURRENT_BINARY_DIR}/figures)

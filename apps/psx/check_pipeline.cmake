@@ -1,0 +1,28 @@
+# Runs `psx pipeline` with ARGS into OUT and checks its report: exit code 0, every string of
+# EXPECT (a list) in OUT/report.md, and every file of FILES (a list, relative to OUT) present,
+# PNG files with a PNG signature.
+#   cmake -DPSX=psx -DOUT=dir "-DARGS=..." "-DEXPECT=...;..." "-DFILES=...;..." -P check_pipeline.cmake
+file(REMOVE_RECURSE ${OUT})
+execute_process(COMMAND ${PSX} pipeline ${ARGS} --out ${OUT} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "psx pipeline exited with ${rc}\n${out}\n${err}")
+endif()
+file(READ ${OUT}/report.md report)
+foreach(text ${EXPECT})
+  string(FIND "${report}" "${text}" at)
+  if(at EQUAL -1)
+    message(FATAL_ERROR "report.md lacks '${text}':\n${report}")
+  endif()
+endforeach()
+foreach(name ${FILES})
+  if(NOT EXISTS ${OUT}/${name})
+    message(FATAL_ERROR "psx pipeline did not write ${name}:\n${report}")
+  endif()
+  if(name MATCHES "\\.png$")
+    file(READ ${OUT}/${name} signature LIMIT 8 HEX)
+    if(NOT signature STREQUAL "89504e470d0a1a0a")
+      message(FATAL_ERROR "${name} is not a PNG (${signature})")
+    endif()
+  endif()
+endforeach()
+message(STATUS "report.md and the files as expected:\n${out}")
