@@ -18,6 +18,7 @@ option(PSX_BUILD_BENCHMARKS "Build the benchmarks and studies" ON)
 option(PSX_BUILD_APPS "Build the psx command line tool" ON)
 option(PSX_BUILD_DOC "Add the doc target (Doxygen)" ON)
 option(PSX_SANITIZERS "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(PSX_THREAD_SANITIZER "Build everything with ThreadSanitizer (the Parallel_tag paths)" OFF)
 option(PSX_FUZZ "Build the libFuzzer target psx_fuzz (clang only; scripts/fuzz)" OFF)
 
 set(CMAKE_CXX_STANDARD 17)
@@ -45,6 +46,10 @@ target_compile_definitions(Point_set_processing_ext INTERFACE CGAL_EIGEN3_ENABLE
 if(PSX_SANITIZERS)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
   add_link_options(-fsanitize=address,undefined)
+endif()
+if(PSX_THREAD_SANITIZER)
+  add_compile_options(-fsanitize=thread -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=thread)
 endif()
 
 # Where scripts/setup unpacked CGAL's sample data (data/meshes, data/points_3).

@@ -34,3 +34,8 @@ set(PSX_PYTHON /usr/bin/python3 CACHE FILEPATH "Python with matplotlib (python3-
 add_test(NAME figures_render_small
          COMMAND ${PSX_PYTHON} ${PROJECT_SOURCE_DIR}/test/figures/check_figure.py ${PROJECT_SOURCE_DIR}/scripts
                  ${CMAKE_CURRENT_BINARY_DIR}/figures)
+
+# The manual's main page lists every example (each built and run above) and every named parameter.
+add_test(NAME doc_lists_every_example_and_parameter
+         COMMAND ${CMAKE_COMMAND} -DSOURCE=${PROJECT_SOURCE_DIR}
+                 -P ${PROJECT_SOURCE_DIR}/doc/Point_set_processing_ext/check_doc_lists.cmake)
