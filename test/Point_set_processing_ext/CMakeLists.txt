@@ -17,7 +17,8 @@ psx_add_executable(psx_tests
   test_nvt_denoise_point_set.cpp
   test_quality_metrics.cpp
   test_point_set_shape_approximation.cpp
-  test_neighborhood_grid.cpp)
+  test_neighborhood_grid.cpp
+  test_cancellation.cpp)
 target_link_libraries(psx_tests PRIVATE Catch2::Catch2)
 catch_discover_tests(psx_tests)
 
