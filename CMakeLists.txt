@@ -48,7 +48,10 @@ if(PSX_SANITIZERS)
   add_link_options(-fsanitize=address,undefined)
 endif()
 if(PSX_THREAD_SANITIZER)
+  # The package's Parallel_tag loops on std::thread (see internal/parallel_chunks.h); TBB's own
+  # races are suppressed at run time (cmake/tsan.supp).
   add_compile_options(-fsanitize=thread -fno-omit-frame-pointer)
+  add_compile_definitions(CGAL_POINT_SET_PROCESSING_EXT_STD_THREADS)
   add_link_options(-fsanitize=thread)
 endif()
 

@@ -80,11 +80,13 @@ inline void require_valid_points(const Point_set& points, const std::string& nam
 // Returns whether the body is ASCII.
 inline bool check_ply_header(const std::string& bytes, const std::string& name)
 {
-  if(bytes.rfind("ply", 0) != 0)
-    return true; // not a PLY header at all: CGAL's reader refuses it
   const auto refuse = [&name](const std::string& why) {
     throw Failure(input_error, "psx: invalid input " + name + ": " + why);
   };
+  // The magic line exactly: CGAL's reader skips leading whitespace ("\vply" passes it), and a
+  // header it accepts must pass the checks below.
+  if(bytes.rfind("ply\n", 0) != 0 && bytes.rfind("ply\r\n", 0) != 0)
+    refuse("not a PLY file (its first line must be 'ply')");
   struct Element
   {
     std::string name;

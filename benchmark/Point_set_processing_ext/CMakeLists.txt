@@ -12,6 +12,7 @@ psx_add_executable(vsa_studies vsa_studies.cpp)
 psx_add_executable(vsa_benchmark vsa_benchmark.cpp)
 psx_add_executable(grid_benchmark grid_benchmark.cpp)
 psx_add_executable(grid_studies grid_studies.cpp)
+psx_add_executable(scaling_benchmark scaling_benchmark.cpp)
 # PCL is the MLS reference of the benchmark only (libpcl-dev); without it the benchmark compares
 # with CGAL's jet smoothing alone.
 # Found by hand: PCL's CMake package configures VTK, whose targets fail on this system.
@@ -38,6 +39,8 @@ endif()
 
 if(PSX_BUILD_TESTS)
   # Smoke runs on small inputs: the programs work; the figures come from full runs (README).
+  add_test(NAME benchmark_scaling_smoke COMMAND scaling_benchmark --points 4000 --factor 2 --json)
+  set_tests_properties(benchmark_scaling_smoke PROPERTIES PASS_REGULAR_EXPRESSION "\"function\": \"nvt_one_iteration\"")
   add_test(NAME benchmark_neighborhood_smoke COMMAND neighborhood_benchmark --points 20000 --json)
   set_tests_properties(benchmark_neighborhood_smoke PROPERTIES
     PASS_REGULAR_EXPRESSION "\"knn16_vs_cgal_random\": [0-9.]+.*\"two_thread_speedup\": [0-9.]+")

@@ -107,7 +107,11 @@ public:
     m_tree = std::make_unique<Tree>(boost::counting_iterator<std::uint32_t>(0),
                                     boost::counting_iterator<std::uint32_t>(std::uint32_t(n)), Splitter(bucket_size),
                                     Traits(Point_map(std::as_const(m_sorted_points).data())));
+#ifdef CGAL_POINT_SET_PROCESSING_EXT_STD_THREADS
+    m_tree->template build<CGAL::Sequential_tag>(); // the TSan build checks the package's threads, not CGAL's
+#else
     m_tree->template build<ConcurrencyTag>();
+#endif
   }
 
   Kd_tree_search(Kd_tree_search&&) = default;            ///< movable (the tree stays valid)

@@ -9,9 +9,15 @@
 #include <algorithm>
 #include <atomic>
 #include <cstddef>
+#include <exception>
 #include <functional>
 #include <mutex>
 #include <type_traits>
+
+#ifdef CGAL_POINT_SET_PROCESSING_EXT_STD_THREADS
+#include <thread>
+#include <vector>
+#endif
 
 #ifdef CGAL_LINKED_WITH_TBB
 #include <tbb/blocked_range.h>
@@ -58,7 +64,35 @@ bool for_each_chunk(std::size_t n, Body&& body,
     }
   };
 
-#ifdef CGAL_LINKED_WITH_TBB
+#if defined(CGAL_POINT_SET_PROCESSING_EXT_STD_THREADS)
+  // The ThreadSanitizer build (PSX_THREAD_SANITIZER): plain threads instead of TBB, because
+  // TSan sees the start and join of a std::thread but not the synchronization inside an
+  // uninstrumented libtbb, and would report every hand-over of data as a race.
+  if constexpr(std::is_same<ConcurrencyTag, CGAL::Parallel_tag>::value) {
+    const std::size_t nb_threads = (std::min)(nb_chunks, std::size_t((std::max)(2u, std::thread::hardware_concurrency())));
+    std::atomic<std::size_t> next_chunk(0);
+    std::exception_ptr failure;
+    std::mutex failure_mutex;
+    std::vector<std::thread> workers;
+    for(std::size_t t = 0; t < nb_threads; ++t)
+      workers.emplace_back([&] {
+        try {
+          for(std::size_t c = next_chunk++; c < nb_chunks; c = next_chunk++)
+            run_chunk(c);
+        } catch(...) {
+          std::lock_guard<std::mutex> lock(failure_mutex);
+          if(!failure)
+            failure = std::current_exception();
+          cancelled = true;
+        }
+      });
+    for(std::thread& worker : workers)
+      worker.join();
+    if(failure)
+      std::rethrow_exception(failure);
+    return !cancelled;
+  }
+#elif defined(CGAL_LINKED_WITH_TBB)
   if constexpr(std::is_same<ConcurrencyTag, CGAL::Parallel_tag>::value) {
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, nb_chunks, 1),
                       [&](const tbb::blocked_range<std::size_t>& r) {

@@ -1,0 +1,167 @@
+// Time and memory from N to 10 N points (issue 8 §5) for PCA normals, shape-aware neighborhood
+// sizes, directional density weights, one NVT denoising iteration and VSA, on random samples of
+// a torus with exact normals.
+//
+//   scaling_benchmark [--points 1000000] [--factor 10] [--threads 2] [--json]
+//
+// Per function and size: seconds (one run), and the peak resident memory the call added, in
+// bytes per point (Linux: the peak is reset through /proc/self/clear_refs before each call, and
+// the input is allocated before). The ratio columns are time(10 N) / time(N) and the same for
+// memory: linear growth gives 10. VSA runs a fixed number of floods, so both sizes do the same
+// number of passes.
+#include <CGAL/Point_set_processing_ext/Point_set_shape_approximation.h>
+#include <CGAL/Point_set_processing_ext/directional_density_weights.h>
+#include <CGAL/Point_set_processing_ext/estimate_pca_normals.h>
+#include <CGAL/Point_set_processing_ext/nvt_denoise_point_set.h>
+#include <CGAL/Point_set_processing_ext/shape_aware_neighborhoods.h>
+#include <CGAL/Point_set_processing_ext/synthetic_point_sets.h>
+
+#include <CGAL/Point_set_3.h>
+
+#include <tbb/global_control.h>
+
+#include <chrono>
+#include <fstream>
+#include <functional>
+#include <iomanip>
+#include <iostream>
+#include <string>
+#include <vector>
+
+namespace psx = CGAL::Point_set_processing_ext;
+using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
+using Point_set = CGAL::Point_set_3<Kernel::Point_3>;
+
+namespace {
+
+// A field of /proc/self/status in bytes ("VmRSS", "VmHWM"), or 0 where there is none.
+double status_bytes(const std::string& field)
+{
+  std::ifstream status("/proc/self/status");
+  for(std::string line; std::getline(status, line);)
+    if(line.rfind(field + ":", 0) == 0)
+      return 1024. * std::stod(line.substr(field.size() + 1)); // kB
+  return 0.;
+}
+
+void reset_peak_memory() { std::ofstream("/proc/self/clear_refs") << "5"; }
+
+struct Measure
+{
+  double seconds = 0.;
+  double bytes_per_point = 0.;
+};
+
+// Times `body` and measures the peak memory it adds above the resident memory before it.
+Measure measure(std::size_t n, const std::function<void()>& body)
+{
+  reset_peak_memory();
+  const double before = status_bytes("VmRSS");
+  const auto start = std::chrono::steady_clock::now();
+  body();
+  Measure m;
+  m.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  m.bytes_per_point = std::max(0., status_bytes("VmHWM") - before) / double(n);
+  return m;
+}
+
+constexpr std::size_t vsa_floods = 5;
+
+std::vector<std::pair<std::string, Measure>> run_all(std::size_t n)
+{
+  const auto torus = psx::generate_torus(n, 1., 0.4, 11);
+  Point_set points;
+  points.add_normal_map();
+  points.reserve(n);
+  for(std::size_t i = 0; i < n; ++i)
+    points.insert(torus.points[i], torus.normals[i]);
+  const auto normal_map = points.normal_map();
+  std::vector<std::pair<std::string, Measure>> results;
+
+  auto scratch = points.add_property_map<Kernel::Vector_3>("scratch_normal", CGAL::NULL_VECTOR).first; // PCA writes here, not over the exact normals
+  results.emplace_back("pca_normals_k16", measure(n, [&] {
+                         psx::estimate_pca_normals<CGAL::Parallel_tag>(points, 16, psx::parameters::normal_map(scratch));
+                       }));
+  points.remove_property_map(scratch);
+  results.emplace_back("shape_aware_sizes", measure(n, [&] {
+                         const auto sizes = psx::select_shape_aware_neighborhood_sizes<CGAL::Parallel_tag>(
+                           points, psx::parameters::normal_map(normal_map));
+                         if(sizes.k_dim.size() != n)
+                           throw std::runtime_error("shape-aware sizes incomplete");
+                       }));
+  results.emplace_back("density_weights_rbf", measure(n, [&] {
+                         const auto search = psx::make_kd_tree_search<CGAL::Parallel_tag>(points);
+                         const auto weights = psx::compute_directional_density_weights<CGAL::Parallel_tag>(search);
+                         if(weights.frames.size() != n)
+                           throw std::runtime_error("density weights incomplete");
+                       }));
+  results.emplace_back("vsa_5_floods", measure(n, [&] {
+                         const auto segmentation = psx::vsa_segment_point_set<CGAL::Parallel_tag>(
+                           points, psx::parameters::normal_map(normal_map).number_of_iterations(long(vsa_floods)));
+                         if(segmentation.labels.size() != n)
+                           throw std::runtime_error("VSA incomplete");
+                       }));
+  // Last: it moves the points.
+  results.emplace_back("nvt_one_iteration", measure(n, [&] {
+                         psx::nvt_denoise_point_set<CGAL::Parallel_tag>(
+                           points, psx::parameters::normal_map(normal_map).number_of_iterations(1));
+                       }));
+  return results;
+}
+
+} // namespace
+
+int main(int argc, char** argv)
+{
+  std::size_t points = 1000000, factor = 10;
+  int threads = 2;
+  bool json = false;
+  for(int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if(a == "--points" && i + 1 < argc)
+      points = std::stoul(argv[++i]);
+    else if(a == "--factor" && i + 1 < argc)
+      factor = std::stoul(argv[++i]);
+    else if(a == "--threads" && i + 1 < argc)
+      threads = std::stoi(argv[++i]);
+    else if(a == "--json")
+      json = true;
+    else {
+      std::cerr << "usage: scaling_benchmark [--points 1000000] [--factor 10] [--threads 2] [--json]\n";
+      return 2;
+    }
+  }
+  if(points < 1000 || factor < 2 || threads < 1) {
+    std::cerr << "scaling_benchmark: --points >= 1000, --factor >= 2 and --threads >= 1\n";
+    return 2;
+  }
+  tbb::global_control control(tbb::global_control::max_allowed_parallelism, std::size_t(threads));
+  const auto small = run_all(points);
+  const auto large = run_all(points * factor);
+  if(json) {
+    std::cout << "{\"points\": " << points << ", \"factor\": " << factor << ", \"threads\": " << threads
+              << ", \"results\": [";
+    for(std::size_t f = 0; f < small.size(); ++f)
+      std::cout << (f ? ", " : "") << "{\"function\": \"" << small[f].first << "\", \"seconds\": ["
+                << small[f].second.seconds << ", " << large[f].second.seconds << "], \"bytes_per_point\": ["
+                << small[f].second.bytes_per_point << ", " << large[f].second.bytes_per_point << "], \"time_ratio\": "
+                << large[f].second.seconds / small[f].second.seconds << "}";
+    std::cout << "]}\n";
+    return 0;
+  }
+  std::cout << "scaling from " << points << " to " << points * factor << " points on a torus, " << threads
+            << " threads\n"
+            << std::left << std::setw(22) << "function" << std::right << std::setw(10) << "s (N)" << std::setw(12)
+            << "s (" << factor << "N)" << std::setw(9) << "ratio" << std::setw(12) << "B/pt (N)" << std::setw(13)
+            << "B/pt (10N)" << std::setw(12) << "mem ratio\n";
+  for(std::size_t f = 0; f < small.size(); ++f) {
+    const Measure& s = small[f].second;
+    const Measure& l = large[f].second;
+    std::cout << std::left << std::setw(22) << small[f].first << std::right << std::fixed << std::setprecision(2)
+              << std::setw(10) << s.seconds << std::setw(14) << l.seconds << std::setw(9) << l.seconds / s.seconds
+              << std::setprecision(0) << std::setw(12) << s.bytes_per_point << std::setw(13) << l.bytes_per_point
+              << std::setprecision(2) << std::setw(11)
+              << (s.bytes_per_point > 0. ? double(factor) * l.bytes_per_point / s.bytes_per_point : 0.) << "\n";
+  }
+  return 0;
+}
