@@ -76,7 +76,9 @@ inline void require_valid_points(const Point_set& points, const std::string& nam
 // - an element count above the bytes after the header: every item takes at least one byte, and
 //   the reader reserves memory for the count ("element vertex 10^12" over a few bytes);
 // - a byte that is not printable ASCII in the header (a name with a NUL inside reaches the
-//   reader's lookup by C string cut short, which then finds a property of another type).
+//   reader's lookup by C string cut short, which then finds a property of another type);
+// - two vertex elements ("vertex" and "vertices"): the reader fills the points from both, and
+//   looks the first one's properties up in the second.
 // Returns whether the body is ASCII.
 inline bool check_ply_header(const std::string& bytes, const std::string& name)
 {
@@ -94,14 +96,15 @@ inline bool check_ply_header(const std::string& bytes, const std::string& name)
     std::vector<std::pair<std::string, std::string>> properties; // name, type ("list" for lists)
   };
   std::vector<Element> elements;
-  const std::size_t header_end = bytes.find("end_header");
-  const auto printable = [](unsigned char c) { return (c >= 0x20 && c < 0x7f) || c == '\n' || c == '\r' || c == '\t'; };
-  if(!std::all_of(bytes.begin(), bytes.begin() + std::ptrdiff_t(std::min(header_end, bytes.size())), printable))
-    refuse("the PLY header holds bytes that are not printable ASCII");
+  const auto printable = [](unsigned char c) { return (c >= 0x20 && c < 0x7f) || c == '\r' || c == '\t'; };
+  // Line by line as CGAL's reader reads it: the header ends at the first line whose first word
+  // is end_header, and everything before is checked, whatever it holds.
   std::istringstream header(bytes);
   std::string line;
   bool ascii = true, ended = false;
   while(!ended && std::getline(header, line)) {
+    if(!std::all_of(line.begin(), line.end(), printable))
+      refuse("the PLY header holds bytes that are not printable ASCII");
     std::istringstream words(line);
     std::string keyword;
     words >> keyword;
@@ -114,9 +117,10 @@ inline bool check_ply_header(const std::string& bytes, const std::string& name)
       words >> element.name >> element.count;
       if(!words || !(element.count >= 0.) || element.count != std::floor(element.count))
         refuse("PLY element '" + element.name + "' has no valid count");
+      const auto is_vertex = [](const std::string& name) { return name == "vertex" || name == "vertices"; };
       for(const Element& e : elements)
-        if(e.name == element.name)
-          refuse("PLY element '" + element.name + "' declared twice");
+        if(e.name == element.name || (is_vertex(e.name) && is_vertex(element.name)))
+          refuse("PLY element '" + element.name + "' declared twice (the reader takes vertex and vertices as one)");
       elements.push_back(element);
     } else if(keyword == "property") {
       if(elements.empty())
