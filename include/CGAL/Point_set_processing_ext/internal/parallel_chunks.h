@@ -56,7 +56,9 @@ bool for_each_chunk(std::size_t n, Body&& body,
     const std::size_t begin = chunk * chunk_size;
     const std::size_t end = (std::min)(n, begin + chunk_size);
     body(begin, end);
-    const std::size_t done = nb_done.fetch_add(end - begin) + (end - begin);
+    // Relaxed: the count only feeds the progress report, and a stronger order would hide races
+    // between chunks from ThreadSanitizer.
+    const std::size_t done = nb_done.fetch_add(end - begin, std::memory_order_relaxed) + (end - begin);
     if(callback) {
       std::lock_guard<std::mutex> lock(callback_mutex);
       if(!callback(double(done) / double(n)))
@@ -77,7 +79,8 @@ bool for_each_chunk(std::size_t n, Body&& body,
     for(std::size_t t = 0; t < nb_threads; ++t)
       workers.emplace_back([&] {
         try {
-          for(std::size_t c = next_chunk++; c < nb_chunks; c = next_chunk++)
+          const auto take = [&] { return next_chunk.fetch_add(1, std::memory_order_relaxed); }; // as above
+          for(std::size_t c = take(); c < nb_chunks; c = take())
             run_chunk(c);
         } catch(...) {
           std::lock_guard<std::mutex> lock(failure_mutex);
