@@ -50,6 +50,7 @@ struct Measure
 {
   double seconds = 0.;
   double bytes_per_point = 0.;
+  std::string detail; // what the run did, where it can differ between sizes
 };
 
 // Times `body` and measures the peak memory it adds above the resident memory before it.
@@ -95,12 +96,16 @@ std::vector<std::pair<std::string, Measure>> run_all(std::size_t n)
                          if(weights.frames.size() != n)
                            throw std::runtime_error("density weights incomplete");
                        }));
+  std::string vsa_detail;
   results.emplace_back("vsa_5_floods", measure(n, [&] {
                          const auto segmentation = psx::vsa_segment_point_set<CGAL::Parallel_tag>(
                            points, psx::parameters::normal_map(normal_map).number_of_iterations(long(vsa_floods)));
                          if(segmentation.labels.size() != n)
                            throw std::runtime_error("VSA incomplete");
+                         vsa_detail = std::to_string(segmentation.proxies.size()) + " proxies, " +
+                                      std::to_string(segmentation.floods) + " floods";
                        }));
+  results.back().second.detail = vsa_detail;
   // Last: it moves the points.
   results.emplace_back("nvt_one_iteration", measure(n, [&] {
                          psx::nvt_denoise_point_set<CGAL::Parallel_tag>(
@@ -145,7 +150,8 @@ int main(int argc, char** argv)
       std::cout << (f ? ", " : "") << "{\"function\": \"" << small[f].first << "\", \"seconds\": ["
                 << small[f].second.seconds << ", " << large[f].second.seconds << "], \"bytes_per_point\": ["
                 << small[f].second.bytes_per_point << ", " << large[f].second.bytes_per_point << "], \"time_ratio\": "
-                << large[f].second.seconds / small[f].second.seconds << "}";
+                << large[f].second.seconds / small[f].second.seconds << ", \"detail\": [\"" << small[f].second.detail
+                << "\", \"" << large[f].second.detail << "\"]}";
     std::cout << "]}\n";
     return 0;
   }
@@ -161,7 +167,8 @@ int main(int argc, char** argv)
               << std::setw(10) << s.seconds << std::setw(14) << l.seconds << std::setw(9) << l.seconds / s.seconds
               << std::setprecision(0) << std::setw(12) << s.bytes_per_point << std::setw(13) << l.bytes_per_point
               << std::setprecision(2) << std::setw(11)
-              << (s.bytes_per_point > 0. ? double(factor) * l.bytes_per_point / s.bytes_per_point : 0.) << "\n";
+              << (s.bytes_per_point > 0. ? double(factor) * l.bytes_per_point / s.bytes_per_point : 0.)
+              << (s.detail.empty() ? "" : "   " + s.detail + " / " + l.detail) << "\n";
   }
   return 0;
 }
