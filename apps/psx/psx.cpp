@@ -739,14 +739,15 @@ int run_pipeline(int argc, char** argv)
   if(!(kappa >= 0.))
     throw Failure(usage_error, "--kappa must be >= 0 (inf: no split or merge)");
   try {
-    psx::internal::nvt_options(args.has("tau") ? psx::parameters::number_of_iterations(iterations).nvt_tau(args.number("tau", 0.))
-                                               : psx::parameters::number_of_iterations(iterations).nvt_tau(0.3));
+    psx::internal::nvt_options(psx::parameters::number_of_iterations(iterations)
+                                 .nvt_tau(args.number("tau", psx::internal::defaults::nvt_tau)));
     psx::internal::check_sigmoid(args.number("sigmoid-a", psx::internal::defaults::sigmoid_a),
                                  args.number("sigmoid-b", psx::internal::defaults::sigmoid_b));
   } catch(const std::invalid_argument& e) {
     throw Failure(usage_error, std::string("psx: ") + e.what());
   }
-  if(args.count("k-min", 6) < 2 || args.count("k-max", 20) < args.count("k-min", 6))
+  const unsigned k_min = args.count("k-min", unsigned(psx::internal::defaults::k_min));
+  if(k_min < 2 || args.count("k-max", unsigned(psx::internal::defaults::k_max)) < k_min)
     throw Failure(usage_error, "--k-min must be >= 2 and --k-max >= --k-min");
   const std::filesystem::path out_dir = args.text("out", "out");
   std::filesystem::create_directories(out_dir);
@@ -795,21 +796,21 @@ int run_pipeline(int argc, char** argv)
   const auto distance_to_cube = [&] { return psx::distances_to_surface(points, cube).relative_mean(); };
   const double noisy_distance = has_truth ? distance_to_cube() : 0.;
 
-  if(is_on("normals"))
+  if(is_on("normals")) {
     report.run("normals", "PCA, k = " + std::to_string(k) + ", MST orientation", [&] {
       if(points.has_normal_map())
         points.remove_normal_map();
       const std::size_t unoriented = estimate_normals(points, "pca", k, true);
       std::string metrics = std::to_string(unoriented) + " not oriented";
       if(has_truth) {
+        // The error up to orientation, and the normals MST turned inward counted apart.
+        const std::vector<double> degrees = psx::angular_deviations(points.normals(), true_normals);
         auto error = points.add_property_map<double>("normal_error", 0.).first;
         double sum = 0., worst = 0.;
         std::size_t inward = 0, i = 0;
         for(auto it = points.begin(); it != points.end(); ++it, ++i) {
-          const Vector n = points.normal(*it);
-          const double c = n * true_normals[i] / std::sqrt(n.squared_length());
-          inward += c < 0.;
-          error[*it] = std::acos(std::min(1., std::abs(c))) * 180. / M_PI;
+          inward += degrees[i] > 90.;
+          error[*it] = std::min(degrees[i], 180. - degrees[i]);
           sum += error[*it];
           worst = std::max(worst, error[*it]);
         }
@@ -818,12 +819,11 @@ int run_pipeline(int argc, char** argv)
       }
       return metrics;
     });
-  else if(!points.has_normal_map())
+    report.figure(write_stage("stage1_normals"), has_truth ? "normal_error" : "-", "normals (error in degrees)");
+  } else if(!points.has_normal_map())
     throw Failure(usage_error, "--skip normals needs an input with normals");
   else
     report.skip("normals", "--skip normals: the input's normals are kept");
-  if(report.rows.back().stage == "normals" && report.rows.back().seconds > 0.)
-    report.figure(write_stage("stage1_normals"), has_truth ? "normal_error" : "-", "normals (error in degrees)");
 
   if(is_on("sizes")) {
     Sizes_summary summary;
