@@ -2,13 +2,21 @@
 // sizes, directional density weights, one NVT denoising iteration and VSA, on random samples of
 // a torus with exact normals.
 //
-//   scaling_benchmark [--points 1000000] [--factor 10] [--threads 2] [--json]
+//   scaling_benchmark [--points 1000000] [--factor 10] [--threads 2] [--only NAME,...] [--json]
 //
 // Per function and size: seconds (one run), and the peak resident memory the call added, in
 // bytes per point (Linux: the peak is reset through /proc/self/clear_refs before each call, and
 // the input is allocated before). The ratio columns are time(10 N) / time(N) and the same for
 // memory: linear growth gives 10. VSA runs a fixed number of floods, so both sizes do the same
-// number of passes.
+// number of passes. --only runs the named functions alone (names as printed).
+//
+// Page faults: glibc maps arrays above 32 MiB afresh on every allocation and may serve smaller
+// ones from memory freed earlier, so at 10 N every array is faulted in page by page while at N
+// many are not. Where faults are slow (a virtual machine with 4 KiB pages: the first line
+// printed says how slow) that alone can push a ratio above 10. Running with
+//   GLIBC_TUNABLES=glibc.malloc.hugetlb=1 scaling_benchmark ...
+// (glibc 2.35 on, transparent huge pages on "madvise" or "always") faults 2 MiB at a time and
+// shows the algorithms' own growth.
 #include <CGAL/Point_set_processing_ext/Point_set_shape_approximation.h>
 #include <CGAL/Point_set_processing_ext/directional_density_weights.h>
 #include <CGAL/Point_set_processing_ext/estimate_pca_normals.h>
@@ -20,11 +28,17 @@
 
 #include <tbb/global_control.h>
 
+#include <algorithm>
 #include <chrono>
 #include <fstream>
 #include <functional>
 #include <iomanip>
 #include <iostream>
+#include <memory>
+#include <sstream>
+#ifdef __GLIBC__
+#include <malloc.h>
+#endif
 #include <string>
 #include <vector>
 
@@ -44,7 +58,31 @@ double status_bytes(const std::string& field)
   return 0.;
 }
 
-void reset_peak_memory() { std::ofstream("/proc/self/clear_refs") << "5"; }
+// Hands the memory the allocator keeps free back to the system, then restarts the peak count:
+// the resident memory is then what is live, and a call's peak above it is what the call added
+// (without the trim, a call reusing memory an earlier one freed looked cheaper at 10^6 points,
+// where arrays stay on the heap, than at 10^7, where glibc maps every array afresh).
+void reset_peak_memory()
+{
+#ifdef __GLIBC__
+  malloc_trim(0);
+#endif
+  std::ofstream("/proc/self/clear_refs") << "5";
+}
+
+// Seconds per GiB to touch fresh memory, one byte a page: the page-fault cost, which weighs on
+// the large size alone when the small one reuses memory (on a virtual machine with 4 KiB pages
+// it can be three seconds per GiB; with transparent huge pages, see the top, a tenth of that).
+double first_touch_seconds_per_gib()
+{
+  constexpr std::size_t bytes = std::size_t(256) << 20;
+  const auto start = std::chrono::steady_clock::now();
+  std::unique_ptr<volatile char[]> block(new volatile char[bytes]);
+  for(std::size_t i = 0; i < bytes; i += 4096)
+    block[i] = 1;
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() * double(1 << 30) /
+         double(bytes);
+}
 
 struct Measure
 {
@@ -68,7 +106,10 @@ Measure measure(std::size_t n, const std::function<void()>& body)
 
 constexpr std::size_t vsa_floods = 5;
 
-std::vector<std::pair<std::string, Measure>> run_all(std::size_t n)
+const std::vector<std::string> function_names = {"pca_normals_k16", "shape_aware_sizes", "density_weights_rbf",
+                                                  "vsa_5_floods", "nvt_one_iteration"};
+
+std::vector<std::pair<std::string, Measure>> run_all(std::size_t n, const std::vector<std::string>& only)
 {
   const auto torus = psx::generate_torus(n, 1., 0.4, 11);
   Point_set points;
@@ -78,39 +119,43 @@ std::vector<std::pair<std::string, Measure>> run_all(std::size_t n)
     points.insert(torus.points[i], torus.normals[i]);
   const auto normal_map = points.normal_map();
   std::vector<std::pair<std::string, Measure>> results;
+  const auto run = [&](const std::string& name, const std::function<void()>& body) {
+    if(only.empty() || std::find(only.begin(), only.end(), name) != only.end())
+      results.emplace_back(name, measure(n, body));
+  };
 
   auto scratch = points.add_property_map<Kernel::Vector_3>("scratch_normal", CGAL::NULL_VECTOR).first; // PCA writes here, not over the exact normals
-  results.emplace_back("pca_normals_k16", measure(n, [&] {
-                         psx::estimate_pca_normals<CGAL::Parallel_tag>(points, 16, psx::parameters::normal_map(scratch));
-                       }));
+  run("pca_normals_k16",
+      [&] { psx::estimate_pca_normals<CGAL::Parallel_tag>(points, 16, psx::parameters::normal_map(scratch)); });
   points.remove_property_map(scratch);
-  results.emplace_back("shape_aware_sizes", measure(n, [&] {
+  run("shape_aware_sizes", [&] {
                          const auto sizes = psx::select_shape_aware_neighborhood_sizes<CGAL::Parallel_tag>(
                            points, psx::parameters::normal_map(normal_map));
                          if(sizes.k_dim.size() != n)
                            throw std::runtime_error("shape-aware sizes incomplete");
-                       }));
-  results.emplace_back("density_weights_rbf", measure(n, [&] {
+                       });
+  run("density_weights_rbf", [&] {
                          const auto search = psx::make_kd_tree_search<CGAL::Parallel_tag>(points);
                          const auto weights = psx::compute_directional_density_weights<CGAL::Parallel_tag>(search);
                          if(weights.frames.size() != n)
                            throw std::runtime_error("density weights incomplete");
-                       }));
+                       });
   std::string vsa_detail;
-  results.emplace_back("vsa_5_floods", measure(n, [&] {
+  run("vsa_5_floods", [&] {
                          const auto segmentation = psx::vsa_segment_point_set<CGAL::Parallel_tag>(
                            points, psx::parameters::normal_map(normal_map).number_of_iterations(long(vsa_floods)));
                          if(segmentation.labels.size() != n)
                            throw std::runtime_error("VSA incomplete");
                          vsa_detail = std::to_string(segmentation.proxies.size()) + " proxies, " +
                                       std::to_string(segmentation.floods) + " floods";
-                       }));
-  results.back().second.detail = vsa_detail;
+                       });
+  if(!vsa_detail.empty())
+    results.back().second.detail = vsa_detail;
   // Last: it moves the points.
-  results.emplace_back("nvt_one_iteration", measure(n, [&] {
+  run("nvt_one_iteration", [&] {
                          psx::nvt_denoise_point_set<CGAL::Parallel_tag>(
                            points, psx::parameters::normal_map(normal_map).number_of_iterations(1));
-                       }));
+                       });
   return results;
 }
 
@@ -121,6 +166,7 @@ int main(int argc, char** argv)
   std::size_t points = 1000000, factor = 10;
   int threads = 2;
   bool json = false;
+  std::vector<std::string> only;
   for(int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if(a == "--points" && i + 1 < argc)
@@ -129,10 +175,21 @@ int main(int argc, char** argv)
       factor = std::stoul(argv[++i]);
     else if(a == "--threads" && i + 1 < argc)
       threads = std::stoi(argv[++i]);
+    else if(a == "--only" && i + 1 < argc) {
+      std::stringstream list(argv[++i]);
+      for(std::string name; std::getline(list, name, ',');) {
+        if(std::find(function_names.begin(), function_names.end(), name) == function_names.end()) {
+          std::cerr << "scaling_benchmark: unknown function '" << name << "'\n";
+          return 2;
+        }
+        only.push_back(name);
+      }
+    }
     else if(a == "--json")
       json = true;
     else {
-      std::cerr << "usage: scaling_benchmark [--points 1000000] [--factor 10] [--threads 2] [--json]\n";
+      std::cerr << "usage: scaling_benchmark [--points 1000000] [--factor 10] [--threads 2] [--only NAME,...] "
+                   "[--json]\n";
       return 2;
     }
   }
@@ -141,11 +198,11 @@ int main(int argc, char** argv)
     return 2;
   }
   tbb::global_control control(tbb::global_control::max_allowed_parallelism, std::size_t(threads));
-  const auto small = run_all(points);
-  const auto large = run_all(points * factor);
+  const auto small = run_all(points, only);
+  const auto large = run_all(points * factor, only);
   if(json) {
     std::cout << "{\"points\": " << points << ", \"factor\": " << factor << ", \"threads\": " << threads
-              << ", \"results\": [";
+              << ", \"first_touch_s_per_gib\": " << first_touch_seconds_per_gib() << ", \"results\": [";
     for(std::size_t f = 0; f < small.size(); ++f)
       std::cout << (f ? ", " : "") << "{\"function\": \"" << small[f].first << "\", \"seconds\": ["
                 << small[f].second.seconds << ", " << large[f].second.seconds << "], \"bytes_per_point\": ["
@@ -156,10 +213,11 @@ int main(int argc, char** argv)
     return 0;
   }
   std::cout << "scaling from " << points << " to " << points * factor << " points on a torus, " << threads
-            << " threads\n"
+            << " threads; first touch of fresh memory " << std::setprecision(2) << first_touch_seconds_per_gib()
+            << " s/GiB\n"
             << std::left << std::setw(22) << "function" << std::right << std::setw(10) << "s (N)" << std::setw(12)
             << "s (" << factor << "N)" << std::setw(9) << "ratio" << std::setw(12) << "B/pt (N)" << std::setw(13)
-            << "B/pt (10N)" << std::setw(12) << "mem ratio\n";
+            << "B/pt (" << factor << "N)" << std::setw(12) << "mem ratio\n";
   for(std::size_t f = 0; f < small.size(); ++f) {
     const Measure& s = small[f].second;
     const Measure& l = large[f].second;

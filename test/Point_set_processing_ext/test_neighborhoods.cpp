@@ -239,8 +239,20 @@ TEST_CASE("batch neighborhoods equal single queries, sequential and parallel", "
     const auto sequential = psx::compute_neighborhoods<CGAL::Sequential_tag>(search, definition);
     const auto parallel = psx::compute_neighborhoods<CGAL::Parallel_tag>(search, definition);
     REQUIRE(sequential.size() == points.size());
-    REQUIRE(parallel.m_indices == sequential.m_indices);
-    REQUIRE(parallel.m_offsets == sequential.m_offsets);
+    REQUIRE(parallel.total_size() == sequential.total_size());
+    std::size_t expected_first = 0; // the lists follow each other in row order
+    for(std::uint32_t i : sequential.order()) {
+      REQUIRE(sequential.first_entry(i) == expected_first);
+      expected_first += sequential.neighbors(i).size();
+    }
+    REQUIRE(expected_first == sequential.total_size());
+    for(std::size_t i = 0; i < points.size(); ++i) {
+      const auto p = parallel.neighbors(i), s = sequential.neighbors(i);
+      REQUIRE(parallel.first_entry(i) == sequential.first_entry(i));
+      REQUIRE(std::vector<std::uint32_t>(p.begin(), p.end()) == std::vector<std::uint32_t>(s.begin(), s.end()));
+      for(std::size_t j = 0; j < p.size(); ++j)
+        REQUIRE(p.squared_distance(j) == s.squared_distance(j));
+    }
     std::vector<psx::Neighbor> single;
     for(std::size_t i = 0; i < points.size(); i += 97) {
       psx::find_neighbors(search, i, definition, single);

@@ -178,6 +178,7 @@ public:
     m_weights = std::move(weights);
     build_graph(neighborhoods);
     m_labels.assign(n, unassigned);
+    m_flood.resize(n);
   }
 
   /// Number of points.
@@ -233,35 +234,45 @@ public:
     require_proxies();
     using Entry = std::tuple<double, std::uint32_t, std::uint32_t>; // error, point, proxy
     std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> queue;
-    std::fill(m_labels.begin(), m_labels.end(), unassigned);
-    // The best (error, proxy) queued for each unassigned point. A point is taken by its best
-    // entry, so a worse one need not be queued at all: this keeps the queue near one entry per
-    // point instead of one per edge, and takes the same points in the same order.
-    m_best_queued.assign(size(), {std::numeric_limits<double>::infinity(), unassigned});
+    // Each point's label during the flood, and the proxy of the best (error, proxy) queued for
+    // it while unassigned. A point is taken by its best entry, so a worse one need not be
+    // queued at all: this keeps the queue near one entry per point instead of one per edge, and
+    // takes the same points in the same order.
+    for(Flood_state& state : m_flood)
+      state = Flood_state{unassigned, unassigned};
     const auto push_neighbors = [&](std::uint32_t p, std::uint32_t proxy) {
       for(std::size_t e = m_graph_offsets[p]; e < m_graph_offsets[p + 1]; ++e) {
         const std::uint32_t q = m_graph[e];
-        if(m_labels[q] != unassigned)
+        Flood_state& state = m_flood[q];
+        if(state.label != unassigned)
           continue;
-        const std::pair<double, std::uint32_t> candidate(squared_deviation(q, m_proxies[proxy].normal), proxy);
-        if(candidate < m_best_queued[q]) {
-          m_best_queued[q] = candidate;
-          queue.emplace(candidate.first, q, proxy);
+        const double error = squared_deviation(q, m_proxies[proxy].normal);
+        // The best entry's error is recomputed rather than stored: the normal is read anyway,
+        // and the state stays 8 bytes a point (see Flood_state).
+        if(state.best_proxy == unassigned ||
+           std::make_pair(error, proxy) <
+             std::make_pair(squared_deviation(q, m_proxies[state.best_proxy].normal), state.best_proxy)) {
+          state.best_proxy = proxy;
+          queue.emplace(error, q, proxy);
         }
       }
     };
     for(std::uint32_t i = 0; i < m_proxies.size(); ++i)
-      m_labels[m_proxies[i].seed] = i;
+      m_flood[m_proxies[i].seed].label = i;
     for(std::uint32_t i = 0; i < m_proxies.size(); ++i)
       push_neighbors(std::uint32_t(m_proxies[i].seed), i);
     while(!queue.empty()) {
       const std::uint32_t p = std::get<1>(queue.top()), proxy = std::get<2>(queue.top());
       queue.pop();
-      if(m_labels[p] != unassigned)
+      if(m_flood[p].label != unassigned)
         continue;
-      m_labels[p] = proxy;
+      m_flood[p].label = proxy;
+      if(!queue.empty())
+        prefetch_neighbors(std::get<1>(queue.top()));
       push_neighbors(p, proxy);
     }
+    for(std::size_t j = 0; j < size(); ++j)
+      m_labels[j] = m_flood[j].label;
     m_adjacent.clear();
     for(std::uint32_t p = 0; p < size(); ++p)
       for(std::size_t e = m_graph_offsets[p]; e < m_graph_offsets[p + 1]; ++e) {
@@ -550,6 +561,23 @@ private:
     return h;
   }
 
+  // Asks for the data push_neighbors() reads about the neighbors of `p`: the flood's front is
+  // long (the order of sqrt(n) points) and its points come out of the queue in no spatial
+  // order, so these reads miss the cache; fetched one pop ahead, they arrive while the current
+  // point is handled (five floods with their updates ran a tenth faster at 10^6 and 10^7 points).
+  void prefetch_neighbors(std::uint32_t p) const
+  {
+#if defined(__GNUC__) || defined(__clang__)
+    for(std::size_t e = m_graph_offsets[p]; e < m_graph_offsets[p + 1]; ++e) {
+      const std::uint32_t q = m_graph[e];
+      __builtin_prefetch(&m_flood[q]);
+      __builtin_prefetch(&m_normals[q]);
+    }
+#else
+    (void)p;
+#endif
+  }
+
   void require_proxies() const
   {
     internal::require(!m_proxies.empty(), "seeds", "set by a seeding call first", "none");
@@ -723,7 +751,17 @@ private:
   std::vector<std::uint32_t> m_labels;
   std::vector<Vsa_proxy> m_proxies;
   std::vector<std::pair<std::uint32_t, std::uint32_t>> m_adjacent;
-  std::vector<std::pair<double, std::uint32_t>> m_best_queued; // scratch of flood()
+  // The flood's per-point state. It is apart from the normals and kept small: the flood's front
+  // holds the order of sqrt(n) points, taken in no spatial order, and what each step reads of
+  // its neighbors decides how much of the front stays in the cache (at 10^7 points on one
+  // thread, a first flood took 5.6 s with 16 bytes of (error, proxy) in place of best_proxy,
+  // 4.5 s with this; packing the normals in too gained nothing measurable).
+  struct Flood_state
+  {
+    std::uint32_t label;      // proxy, or unassigned
+    std::uint32_t best_proxy; // of the best entry queued, or unassigned
+  };
+  std::vector<Flood_state> m_flood;
   std::size_t m_floods = 0;
   /// \endcond
 };
@@ -758,6 +796,10 @@ struct Vsa_segmentation
 /// \ingroup PkgPointSetProcessingExtVsa
 /// Segments a point set with normals into flat proxies: variational shape approximation on
 /// point sets with split and merge (thesis §5.2.2-§5.2.4), seeded at random.
+///
+/// The points are numbered along a spatial order (`internal::spatial_order()`, the same with
+/// either tag) while they are segmented, so the random seeds and the flood's ties follow that
+/// numbering; everything returned is in the input's numbering.
 ///
 /// \tparam ConcurrencyTag `CGAL::Sequential_tag` or `CGAL::Parallel_tag` (the neighborhood
 ///         queries; the flood itself is sequential)
@@ -818,6 +860,13 @@ Vsa_segmentation vsa_segment_point_set(const PointRange& points, const NamedPara
   for(std::size_t i = 0; i < positions.size(); ++i)
     internal::require_finite_point(positions[i], i);
 
+  // The approximation numbers the points along a spatial order, not the input's: a flood then
+  // walks memory the way it walks the surface. On a shuffled input the input's numbering made
+  // every graph step a cache miss, and the time from 10^6 to 10^7 points grew 16.6 times.
+  const std::vector<std::uint32_t> order = internal::spatial_order<ConcurrencyTag>(positions);
+  positions = internal::permuted(positions, order);
+  normals = internal::permuted(normals, order);
+
   const Kd_tree_search<Kernel> search(positions, internal::defaults::bucket_size, ConcurrencyTag());
   const Neighborhoods neighborhoods = compute_neighborhoods<ConcurrencyTag>(search, definition);
   std::vector<double> weights;
@@ -846,8 +895,12 @@ Vsa_segmentation vsa_segment_point_set(const PointRange& points, const NamedPara
   approximation.initialize_random_seeds(m, seed);
   Vsa_segmentation result;
   result.stop = approximation.run(std::size_t(max_floods), callback);
-  result.labels = approximation.labels();
+  result.labels.resize(positions.size());
+  for(std::size_t s = 0; s < order.size(); ++s)
+    result.labels[order[s]] = approximation.labels()[s];
   result.proxies = approximation.proxies();
+  for(Vsa_proxy& proxy : result.proxies)
+    proxy.seed = order[proxy.seed];
   result.adjacency = approximation.adjacency();
   result.energy = approximation.energy();
   result.floods = approximation.floods();

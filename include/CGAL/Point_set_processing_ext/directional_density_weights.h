@@ -352,7 +352,7 @@ struct Directional_density_weights
   /// The weights of the neighbors of point `i`, in the order of `neighborhoods.neighbors(i)`.
   const double* weights_of(std::size_t i) const
   {
-    return weights.data() + (neighborhoods.neighbors(i).index_begin - neighborhoods.m_indices.data());
+    return weights.data() + neighborhoods.first_entry(i);
   }
 };
 
@@ -410,7 +410,7 @@ Directional_density_weights compute_directional_density_weights(const NeighborSe
       result.frames[i] = internal::tangent_frame(neighbors.size(), offset_at);
       internal::density_weights(result.frames[i], neighbors.size(), offset_at,
                                 [&](std::size_t j) { return neighbors.index(j); }, options, scratch, sigma);
-      std::copy(sigma.begin(), sigma.end(), result.weights.begin() + std::ptrdiff_t(result.neighborhoods.m_offsets[row]));
+      std::copy(sigma.begin(), sigma.end(), result.weights.begin() + std::ptrdiff_t(result.neighborhoods.first_entry(i)));
     }
   });
   return result;

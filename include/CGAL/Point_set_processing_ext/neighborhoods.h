@@ -442,11 +442,14 @@ using Uninitialized_vector = std::vector<T, Uninitialized_allocator<T>>;
 /// \endcond
 
 /// \ingroup PkgPointSetProcessingExtNeighborhoods
-/// The neighborhoods of all points, stored flat (compressed rows): for algorithms that reuse them
+/// The neighborhoods of all points, stored as compressed rows: for algorithms that reuse them
 /// across iterations. `neighbors(i)` is the list of point `i` (input index), sorted by `closer()`.
 ///
 /// Rows are laid out in the back end's `spatial_order()`, the order they are computed in, so
 /// that writing them is sequential; loops that visit points in `order()` read them sequentially.
+/// Lists of one size are one array; lists of varying sizes stay in the blocks of rows they were
+/// computed in (no copy into one array: that copy doubled the peak memory and, at 10^7 points,
+/// cost seconds of first-touch page faults).
 class Neighborhoods
 {
 public:
@@ -468,26 +471,39 @@ public:
 
   std::size_t size() const { return m_row_of.size(); } ///< number of points
   bool empty() const { return size() == 0; } ///< true for a default-built or cancelled result
-  std::size_t total_size() const { return m_indices.size(); } ///< sum of all list sizes
+  std::size_t total_size() const { return m_offsets.empty() ? 0 : m_offsets.back(); } ///< sum of all list sizes
 
   /// The neighbors of point `i` (input index).
   Range neighbors(std::size_t i) const
   {
     const std::size_t row = m_row_of[i];
-    const std::size_t b = m_offsets[row];
-    return Range{m_indices.data() + b, m_squared_distances.data() + b, m_offsets[row + 1] - b};
+    const Block& block = m_blocks[row / m_rows_per_block];
+    const std::size_t b = m_offsets[row] - block.first_entry;
+    return Range{block.indices.data() + b, block.squared_distances.data() + b, m_offsets[row + 1] - m_offsets[row]};
   }
+
+  /// Where the list of point `i` starts in the concatenation of all lists, rows in `order()`:
+  /// per-neighbor data (one value per entry, `total_size()` in all) is laid out by it.
+  std::size_t first_entry(std::size_t i) const { return m_offsets[m_row_of[i]]; }
 
   /// Input indices in row order: visiting points in this order reads the lists sequentially.
   const std::vector<std::uint32_t>& order() const { return m_order; }
 
   /// \cond SKIP_IN_MANUAL
+  // The lists of rows [b * m_rows_per_block, (b + 1) * m_rows_per_block) are in m_blocks[b],
+  // from entry first_entry on.
+  struct Block
+  {
+    std::size_t first_entry = 0;
+    internal::Uninitialized_vector<std::uint32_t> indices;
+    internal::Uninitialized_vector<double> squared_distances;
+  };
   // All filled by the workers right after allocation (uninitialized: no serial zero fill).
   std::vector<std::uint32_t> m_order;                    // row -> input index
   internal::Uninitialized_vector<std::uint32_t> m_row_of; // input index -> row
   internal::Uninitialized_vector<std::size_t> m_offsets;  // row -> first entry, size() + 1 entries
-  internal::Uninitialized_vector<std::uint32_t> m_indices;
-  internal::Uninitialized_vector<double> m_squared_distances;
+  std::vector<Block> m_blocks;
+  std::size_t m_rows_per_block = 1;
   /// \endcond
 };
 
@@ -524,38 +540,37 @@ Neighborhoods compute_neighborhoods(const NeighborSearch& search, const Neighbor
   result.m_offsets[0] = 0;
 
   if(definition.has_fixed_size()) {
-    // Every list has min(k, n - 1) entries: write in place, no second pass.
+    // Every list has min(k, n - 1) entries: one block, written in place, no second pass.
     const std::size_t k = fixed_size;
-    result.m_indices.resize(n * k);
-    result.m_squared_distances.resize(n * k);
+    result.m_rows_per_block = (std::max)(n, std::size_t(1));
+    Neighborhoods::Block& block = result.m_blocks.emplace_back();
+    block.indices.resize(n * k);
+    block.squared_distances.resize(n * k);
     // Rows are in spatial order: row = s, no lookup of m_row_of (a cache miss per point).
     const bool complete = internal::for_each_neighborhood_in_spatial_order<ConcurrencyTag>(
       search, definition,
       [&](std::size_t row, std::size_t, const std::vector<Neighbor>& neighbors) {
         for(std::size_t j = 0; j < k; ++j) {
-          result.m_indices[row * k + j] = neighbors[j].index;
-          result.m_squared_distances[row * k + j] = neighbors[j].squared_distance;
+          block.indices[row * k + j] = neighbors[j].index;
+          block.squared_distances[row * k + j] = neighbors[j].squared_distance;
         }
       },
       callback);
     return complete ? result : Neighborhoods();
   }
 
-  // Variable sizes: each block keeps its lists, then one prefix sum places them. The blocks keep
-  // indices and distances apart, as the result does, so that placing them is two plain copies;
-  // room for 16 neighbors per point is reserved up front, which spares most of the regrowth.
+  // Variable sizes: each block of rows keeps the lists it computed, indices and distances apart;
+  // one prefix sum over the sizes then gives every row its place. Room for 16 neighbors per
+  // point is reserved up front, which spares most of the regrowth, and a block that grew well
+  // beyond its lists is trimmed at once, so that at most one block per thread holds slack.
   const std::size_t chunk = internal::default_chunk_size;
-  struct Block
-  {
-    std::vector<std::uint32_t> indices;
-    std::vector<double> squared_distances;
-  };
-  std::vector<Block> blocks((n + chunk - 1) / chunk);
+  result.m_rows_per_block = chunk;
+  result.m_blocks.resize((n + chunk - 1) / chunk);
   const bool complete = internal::for_each_chunk<ConcurrencyTag>(
     n,
     [&](std::size_t begin, std::size_t end) {
       std::vector<Neighbor> neighbors;
-      Block& block = blocks[begin / chunk];
+      Neighborhoods::Block& block = result.m_blocks[begin / chunk];
       block.indices.reserve(16 * (end - begin));
       block.squared_distances.reserve(16 * (end - begin));
       for(std::size_t row = begin; row < end; ++row) {
@@ -566,25 +581,18 @@ Neighborhoods compute_neighborhoods(const NeighborSearch& search, const Neighbor
           block.squared_distances.push_back(nb.squared_distance);
         }
       }
+      if(4 * block.indices.capacity() > 5 * block.indices.size()) {
+        block.indices.shrink_to_fit();
+        block.squared_distances.shrink_to_fit();
+      }
     },
     callback, chunk);
   if(!complete)
     return Neighborhoods();
   for(std::size_t row = 0; row < n; ++row)
     result.m_offsets[row + 1] += result.m_offsets[row];
-  result.m_indices.resize(result.m_offsets[n]);
-  result.m_squared_distances.resize(result.m_offsets[n]);
-  internal::for_each_chunk<ConcurrencyTag>(
-    n,
-    [&](std::size_t begin, std::size_t) {
-      Block& block = blocks[begin / chunk];
-      const std::size_t w = result.m_offsets[begin];
-      std::copy(block.indices.begin(), block.indices.end(), result.m_indices.begin() + std::ptrdiff_t(w));
-      std::copy(block.squared_distances.begin(), block.squared_distances.end(),
-                result.m_squared_distances.begin() + std::ptrdiff_t(w));
-      block = Block(); // freed as soon as placed: the peak stays near one copy
-    },
-    {}, chunk);
+  for(std::size_t b = 0; b < result.m_blocks.size(); ++b)
+    result.m_blocks[b].first_entry = result.m_offsets[b * chunk];
   return result;
 }
 

@@ -126,6 +126,18 @@ std::vector<std::uint32_t> spatial_order(const std::vector<Point_3>& points)
   return order;
 }
 
+/// `values` renumbered by `order` (a permutation of its indices, e.g. a `spatial_order()`):
+/// element s of the result is `values[order[s]]`.
+template <typename T>
+std::vector<T> permuted(const std::vector<T>& values, const std::vector<std::uint32_t>& order)
+{
+  std::vector<T> result;
+  result.reserve(order.size());
+  for(std::uint32_t i : order)
+    result.push_back(values[i]);
+  return result;
+}
+
 } // namespace internal
 } // namespace Point_set_processing_ext
 } // namespace CGAL
