@@ -540,11 +540,14 @@ private:
     return std::array<double, 3>{v[0] * scale, v[1] * scale, v[2] * scale};
   }
 
-  double squared_deviation(std::size_t j, const std::array<double, 3>& normal) const
+  static double squared_deviation(const std::array<double, 3>& n, const std::array<double, 3>& normal)
   {
-    const auto& n = m_normals[j];
     const double d0 = n[0] - normal[0], d1 = n[1] - normal[1], d2 = n[2] - normal[2];
     return d0 * d0 + d1 * d1 + d2 * d2; // ||n_j - N_i||²
+  }
+  double squared_deviation(std::size_t j, const std::array<double, 3>& normal) const
+  {
+    return squared_deviation(m_normals[j], normal);
   }
 
   // SplitMix64 over the labels and the number of proxies.
@@ -588,39 +591,48 @@ private:
   {
     const std::size_t n = size();
     // Both directions of every listed edge into per-point rows, then each row sorted and made
-    // unique: linear in the edges but for the short row sorts.
-    std::vector<std::size_t> degree(n + 1, 0);
+    // unique and moved down over the duplicates: linear in the edges but for the short row
+    // sorts, in one array (a second one for the unique rows cost a fresh copy of the graph).
+    std::vector<std::size_t>& start = m_graph_offsets;
+    start.assign(n + 1, 0);
     for(std::uint32_t i = 0; i < n; ++i) {
       const auto nbrs = neighborhoods.neighbors(i);
       for(std::size_t j = 0; j < nbrs.size(); ++j)
         if(nbrs.index(j) != i) {
-          ++degree[i + 1];
-          ++degree[nbrs.index(j) + 1];
+          ++start[i + 1];
+          ++start[nbrs.index(j) + 1];
         }
     }
     for(std::size_t i = 0; i < n; ++i)
-      degree[i + 1] += degree[i];
-    std::vector<std::uint32_t> targets(degree[n]);
-    std::vector<std::size_t> fill(degree.begin(), degree.end() - 1);
+      start[i + 1] += start[i];
+    m_graph.assign(start[n], 0);
+    // start[i] is row i's write cursor, so that it ends at row i + 1's start; shifted back below.
     for(std::uint32_t i = 0; i < n; ++i) {
       const auto nbrs = neighborhoods.neighbors(i);
       for(std::size_t j = 0; j < nbrs.size(); ++j) {
         const std::uint32_t q = nbrs.index(j);
         if(q != i) {
-          targets[fill[i]++] = q;
-          targets[fill[q]++] = i;
+          m_graph[start[i]++] = q;
+          m_graph[start[q]++] = i;
         }
       }
     }
-    m_graph_offsets.assign(n + 1, 0);
-    m_graph.clear();
-    m_graph.reserve(targets.size());
+    for(std::size_t i = n; i > 0; --i)
+      start[i] = start[i - 1];
+    start[0] = 0;
+    std::size_t write = 0;
     for(std::size_t i = 0; i < n; ++i) {
-      const auto first = targets.begin() + std::ptrdiff_t(degree[i]), last = targets.begin() + std::ptrdiff_t(degree[i + 1]);
+      const std::size_t row_begin = start[i];
+      const auto first = m_graph.begin() + std::ptrdiff_t(row_begin), last = m_graph.begin() + std::ptrdiff_t(start[i + 1]);
       std::sort(first, last);
-      m_graph.insert(m_graph.end(), first, std::unique(first, last));
-      m_graph_offsets[i + 1] = m_graph.size();
+      const auto unique_end = std::unique(first, last);
+      if(write != row_begin) // write < row_begin: std::copy may move a range down over itself
+        std::copy(first, unique_end, m_graph.begin() + std::ptrdiff_t(write));
+      start[i] = write; // rows before i are placed; start[i + 1] is still row i + 1's old start
+      write += std::size_t(unique_end - first);
     }
+    start[n] = write;
+    m_graph.resize(write);
     m_component.assign(n, unassigned);
     m_nb_components = 0;
     std::vector<std::uint32_t> stack;
@@ -674,18 +686,29 @@ private:
   // point alone, which the next merge undoes, round after round.
   std::vector<char> split_by_normals(const std::vector<std::uint32_t>& members) const
   {
+    // The region's normals and weights, gathered once: the rounds below read them in one
+    // contiguous array, not spread over all n points (at 10^7 points those reads went to main
+    // memory in every round).
+    std::vector<std::array<double, 3>> normals;
+    std::vector<double> weights;
+    normals.reserve(members.size());
+    weights.reserve(members.size());
+    for(std::uint32_t j : members) {
+      normals.push_back(m_normals[j]);
+      weights.push_back(m_weights[j]);
+    }
     Region_sums all;
-    for(std::uint32_t j : members)
-      all.add(m_normals[j], m_weights[j]);
+    for(std::size_t k = 0; k < members.size(); ++k)
+      all.add(normals[k], weights[k]);
     std::vector<char> side(members.size(), 0);
     if(!(all.weight > 0.))
       return side;
     const Eigen::Vector3d mean =
       Eigen::Vector3d(all.weighted_normal[0], all.weighted_normal[1], all.weighted_normal[2]) / all.weight;
     Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
-    for(std::uint32_t j : members) {
-      const Eigen::Vector3d d = Eigen::Vector3d(m_normals[j][0], m_normals[j][1], m_normals[j][2]) - mean;
-      covariance += m_weights[j] * d * d.transpose();
+    for(std::size_t k = 0; k < members.size(); ++k) {
+      const Eigen::Vector3d d = Eigen::Vector3d(normals[k][0], normals[k][1], normals[k][2]) - mean;
+      covariance += weights[k] * d * d.transpose();
     }
     const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(covariance / all.weight);
     const Eigen::Vector3d offset = std::sqrt((std::max)(0., solver.eigenvalues()(2))) * solver.eigenvectors().col(2);
@@ -699,11 +722,10 @@ private:
       bool changed = false;
       std::array<Region_sums, 2> sums;
       for(std::size_t k = 0; k < members.size(); ++k) {
-        const char s =
-          squared_deviation(members[k], centers[1]) < squared_deviation(members[k], centers[0]) ? 1 : 0;
+        const char s = squared_deviation(normals[k], centers[1]) < squared_deviation(normals[k], centers[0]) ? 1 : 0;
         changed = changed || s != side[k];
         side[k] = s;
-        sums[std::size_t(s)].add(m_normals[members[k]], m_weights[members[k]]);
+        sums[std::size_t(s)].add(normals[k], weights[k]);
       }
       if(round > 0 && !changed)
         break;
