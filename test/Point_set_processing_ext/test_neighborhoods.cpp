@@ -107,6 +107,32 @@ TEST_CASE("k nearest equal brute force, with ties, duplicates and k >= n", "[nei
   }
 }
 
+TEST_CASE("a search keeping the given layout answers as the sorted one, with the identity order", "[neighborhoods]")
+{
+  const auto points = lattice_points(400, 5, 9); // ties and duplicates
+  const psx::Kd_tree_search<Kernel> sorted(points);
+  const psx::Kd_tree_search<Kernel> given(points, 3, CGAL::Parallel_tag(), psx::Point_layout::as_given);
+  REQUIRE(given.size() == points.size());
+  for(std::size_t i = 0; i < points.size(); ++i) {
+    REQUIRE(given.spatial_order()[i] == i);
+    REQUIRE(given.point(i) == points[i]);
+    REQUIRE(&given.point_in_spatial_order(i) == &given.point(i));
+  }
+  // The sorted layout is not the identity here, so the comparison below crosses layouts.
+  REQUIRE_FALSE(std::is_sorted(sorted.spatial_order().begin(), sorted.spatial_order().end()));
+  std::vector<psx::Neighbor> expected, found;
+  for(std::size_t i = 0; i < points.size(); i += 3) {
+    sorted.k_nearest(i, 12, expected);
+    given.k_nearest(i, 12, found);
+    REQUIRE(indices_of(found) == indices_of(expected));
+    for(const auto& n : found)
+      REQUIRE(n.position == n.index);
+    sorted.within_radius(i, 2.5, expected);
+    given.within_radius(i, 2.5, found);
+    REQUIRE(indices_of(found) == indices_of(expected));
+  }
+}
+
 TEST_CASE("the query point is excluded, its duplicates are not", "[neighborhoods]")
 {
   const std::vector<Point> points{{0, 0, 0}, {0, 0, 0}, {0, 0, 0}, {1, 0, 0}};

@@ -26,6 +26,7 @@
 #include <iterator>
 #include <limits>
 #include <memory>
+#include <numeric>
 #include <utility>
 #include <vector>
 
@@ -41,6 +42,19 @@ constexpr unsigned int bucket_size = 10;
 } // namespace defaults
 } // namespace internal
 /// \endcond
+
+/// \ingroup PkgPointSetProcessingExtNeighborhoods
+/// How a `Kd_tree_search` lays its points out in memory.
+enum class Point_layout
+{
+  /// Sorted along the Morton curve at construction: the default, for points in any order.
+  spatial_order,
+  /// Kept in the order given, for points the caller has already numbered spatially (the
+  /// algorithms that renumber their points for their own loops): the search skips a sort that
+  /// would leave them in place, and its `spatial_order()` is the identity. Queries answer the
+  /// same either way; only their speed depends on the layout.
+  as_given
+};
 
 /// \ingroup PkgPointSetProcessingExtNeighborhoods
 /// Exact k-nearest and radius queries over a fixed point set: the package's default back end of
@@ -77,13 +91,15 @@ public:
   using Sphere = CGAL::Fuzzy_sphere<Traits>;
   /// \endcond
 
-  /// Builds the search over `points` (copied). Throws `std::invalid_argument` if `points` is
-  /// empty, holds more than 2^32 - 1 points or a non-finite coordinate, or `bucket_size == 0`.
-  /// With `CGAL::Parallel_tag` the sort and the tree are built on TBB threads.
+  /// Builds the search over `points` (copied), laid out by `layout`. Throws
+  /// `std::invalid_argument` if `points` is empty, holds more than 2^32 - 1 points or a
+  /// non-finite coordinate, or `bucket_size == 0`. With `CGAL::Parallel_tag` the sort and the
+  /// tree are built on TBB threads.
   template <typename ConcurrencyTag = CGAL::Sequential_tag>
   explicit Kd_tree_search(const std::vector<Point_3>& points,
                           unsigned int bucket_size = internal::defaults::bucket_size,
-                          ConcurrencyTag = ConcurrencyTag())
+                          ConcurrencyTag = ConcurrencyTag(),
+                          Point_layout layout = Point_layout::spatial_order)
   {
     internal::require(!points.empty(), "points", "non-empty", "an empty range");
     internal::require(points.size() < std::numeric_limits<std::uint32_t>::max(), "points",
@@ -93,14 +109,18 @@ public:
       internal::require_finite_point(points[i], i);
 
     const std::size_t n = points.size();
-    m_order = internal::spatial_order<ConcurrencyTag>(points);
+    if(layout == Point_layout::spatial_order)
+      m_order = internal::spatial_order<ConcurrencyTag>(points);
+    else {
+      m_order.resize(n);
+      std::iota(m_order.begin(), m_order.end(), std::uint32_t(0));
+    }
     m_sorted_points.resize(n);
+    internal::permute<ConcurrencyTag>(points, m_order, m_sorted_points.data());
     m_position.resize(n);
     internal::for_each_chunk<ConcurrencyTag>(n, [&](std::size_t begin, std::size_t end) {
-      for(std::size_t s = begin; s < end; ++s) {
-        m_sorted_points[s] = points[m_order[s]];
+      for(std::size_t s = begin; s < end; ++s)
         m_position[m_order[s]] = std::uint32_t(s);
-      }
     });
 
     // The tree's keys are the positions 0..n-1 in spatial order.

@@ -884,12 +884,14 @@ Vsa_segmentation vsa_segment_point_set(const PointRange& points, const NamedPara
 
   // The approximation numbers the points along a spatial order, not the input's: a flood then
   // walks memory the way it walks the surface. On a shuffled input the input's numbering made
-  // every graph step a cache miss, and the time from 10^6 to 10^7 points grew 16.6 times.
+  // every graph step a cache miss, and the time from 10^6 to 10^7 points grew 16.6 times. The
+  // search keeps this numbering (Point_layout::as_given) instead of sorting the points again.
   const std::vector<std::uint32_t> order = internal::spatial_order<ConcurrencyTag>(positions);
-  positions = internal::permuted(positions, order);
-  normals = internal::permuted(normals, order);
+  positions = internal::permuted<ConcurrencyTag>(positions, order);
+  normals = internal::permuted<ConcurrencyTag>(normals, order);
 
-  const Kd_tree_search<Kernel> search(positions, internal::defaults::bucket_size, ConcurrencyTag());
+  const Kd_tree_search<Kernel> search(positions, internal::defaults::bucket_size, ConcurrencyTag(),
+                                      Point_layout::as_given);
   const Neighborhoods neighborhoods = compute_neighborhoods<ConcurrencyTag>(search, definition);
   std::vector<double> weights;
   if(weighting == Vsa_weighting::area) {

@@ -234,9 +234,11 @@ Nvt_denoising_summary nvt_denoise_point_set(PointRange& points, const NamedParam
   // The iterations number the points along a spatial order, not the input's: a point's
   // neighbors then sit near it in memory. On a shuffled input of 10^7 points the input's
   // numbering made nearly every neighbor a cache miss (one iteration grew 12.2 times from 10^6).
+  // Every iteration's search keeps this numbering (Point_layout::as_given): the moves are a
+  // fraction of the spacing, so a new sort would only shuffle points within their cells.
   const std::vector<std::uint32_t> order = internal::spatial_order<ConcurrencyTag>(input);
-  input = internal::permuted(input, order);
-  normals = internal::permuted(normals, order);
+  input = internal::permuted<ConcurrencyTag>(input, order);
+  normals = internal::permuted<ConcurrencyTag>(normals, order);
 
   // ε and ν: explicit, or from the spacing. The tree of the spacing serves the first iteration.
   std::optional<Kd_tree_search<Kernel>> search;
@@ -244,7 +246,7 @@ Nvt_denoising_summary nvt_denoise_point_set(PointRange& points, const NamedParam
   if(internal::has_parameter(np, CGAL::internal_np::neighbor_radius))
     internal::require(epsilon > 0. && std::isfinite(epsilon), "neighbor_radius", "positive and finite", epsilon);
   else {
-    search.emplace(input, internal::defaults::bucket_size, ConcurrencyTag());
+    search.emplace(input, internal::defaults::bucket_size, ConcurrencyTag(), Point_layout::as_given);
     epsilon = defaults::nvt_epsilon_in_spacing * compute_mean_spacing<ConcurrencyTag>(*search, defaults::nvt_spacing_k);
     internal::require(epsilon > 0., "points", "not all at one place", "all coincident");
   }
@@ -263,7 +265,7 @@ Nvt_denoising_summary nvt_denoise_point_set(PointRange& points, const NamedParam
   std::vector<internal::Feature_class> classes(n);
   for(long iteration = 0; iteration < o.iterations; ++iteration) {
     if(iteration > 0 || !search)
-      search.emplace(positions, internal::defaults::bucket_size, ConcurrencyTag());
+      search.emplace(positions, internal::defaults::bucket_size, ConcurrencyTag(), Point_layout::as_given);
     const Neighborhoods neighborhoods = compute_neighborhoods<ConcurrencyTag>(*search, Neighborhood::radius(epsilon));
     const auto& rows = neighborhoods.order();
     const auto offset_of_neighbor = [&](std::size_t i, const Neighborhoods::Range& nbrs) {

@@ -126,15 +126,24 @@ std::vector<std::uint32_t> spatial_order(const std::vector<Point_3>& points)
   return order;
 }
 
-/// `values` renumbered by `order` (a permutation of its indices, e.g. a `spatial_order()`):
-/// element s of the result is `values[order[s]]`.
-template <typename T>
+/// Writes `values` renumbered by `order` (a permutation of its indices, e.g. a `spatial_order()`)
+/// to `out`, which has room for `order.size()` elements: `out[s] = values[order[s]]`. With
+/// `CGAL::Parallel_tag` the elements are copied on TBB threads.
+template <typename ConcurrencyTag, typename T>
+void permute(const std::vector<T>& values, const std::vector<std::uint32_t>& order, T* out)
+{
+  for_each_chunk<ConcurrencyTag>(order.size(), [&](std::size_t begin, std::size_t end) {
+    for(std::size_t s = begin; s < end; ++s)
+      out[s] = values[order[s]];
+  });
+}
+
+/// `values` renumbered by `order`, as a new vector: see `permute()`.
+template <typename ConcurrencyTag, typename T>
 std::vector<T> permuted(const std::vector<T>& values, const std::vector<std::uint32_t>& order)
 {
-  std::vector<T> result;
-  result.reserve(order.size());
-  for(std::uint32_t i : order)
-    result.push_back(values[i]);
+  std::vector<T> result(order.size());
+  permute<ConcurrencyTag>(values, order, result.data());
   return result;
 }
 
