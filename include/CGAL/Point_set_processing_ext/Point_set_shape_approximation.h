@@ -22,13 +22,13 @@
 
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <cmath>
 #include <cstdint>
 #include <functional>
 #include <limits>
 #include <numeric>
 #include <optional>
-#include <queue>
 #include <random>
 #include <tuple>
 #include <utility>
@@ -232,8 +232,14 @@ public:
   void flood()
   {
     require_proxies();
-    using Entry = std::tuple<double, std::uint32_t, std::uint32_t>; // error, point, proxy
-    std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> queue;
+    // A min-heap on a vector rather than std::priority_queue: prefetch_ahead() reads the
+    // entries below the top. Keys are unique (a point is queued at most once per proxy), so the
+    // pops come in the same order from any priority queue.
+    std::vector<Flood_entry> heap;
+    const auto push = [&heap](double error, std::uint32_t q, std::uint32_t proxy) {
+      heap.emplace_back(error, q, proxy);
+      std::push_heap(heap.begin(), heap.end(), std::greater<Flood_entry>());
+    };
     // Each point's label during the flood, and the proxy of the best (error, proxy) queued for
     // it while unassigned. A point is taken by its best entry, so a worse one need not be
     // queued at all: this keeps the queue near one entry per point instead of one per edge, and
@@ -253,7 +259,7 @@ public:
            std::make_pair(error, proxy) <
              std::make_pair(squared_deviation(q, m_proxies[state.best_proxy].normal), state.best_proxy)) {
           state.best_proxy = proxy;
-          queue.emplace(error, q, proxy);
+          push(error, q, proxy);
         }
       }
     };
@@ -261,14 +267,14 @@ public:
       m_flood[m_proxies[i].seed].label = i;
     for(std::uint32_t i = 0; i < m_proxies.size(); ++i)
       push_neighbors(std::uint32_t(m_proxies[i].seed), i);
-    while(!queue.empty()) {
-      const std::uint32_t p = std::get<1>(queue.top()), proxy = std::get<2>(queue.top());
-      queue.pop();
+    while(!heap.empty()) {
+      std::pop_heap(heap.begin(), heap.end(), std::greater<Flood_entry>());
+      const std::uint32_t p = std::get<1>(heap.back()), proxy = std::get<2>(heap.back());
+      heap.pop_back();
       if(m_flood[p].label != unassigned)
         continue;
       m_flood[p].label = proxy;
-      if(!queue.empty())
-        prefetch_neighbors(std::get<1>(queue.top()));
+      prefetch_ahead(heap);
       push_neighbors(p, proxy);
     }
     for(std::size_t j = 0; j < size(); ++j)
@@ -336,26 +342,28 @@ public:
     if(!std::isfinite(m_options.kappa))
       return false;
     const std::size_t m = m_proxies.size();
-    std::vector<std::vector<std::uint32_t>> members(m);
-    for(std::uint32_t j = 0; j < size(); ++j)
-      members[m_labels[j]].push_back(j);
+    group_members_by_region();
+    const auto members = [&](std::size_t i) { return region_members(i); };
 
     // Split: the second half gets a new label.
     std::vector<char> split(m, 0);
     std::uint32_t next_label = std::uint32_t(m);
     std::vector<std::uint32_t> parent; // of the labels from m on
     for(std::size_t i = 0; i < m; ++i) {
-      if(members[i].size() < 2 || !(measure(m_proxies[i].energy, m_proxies[i].weight) > m_options.kappa))
+      const Region_members region = members(i);
+      if(region.size() < 2 || !(measure(m_proxies[i].energy, m_proxies[i].weight) > m_options.kappa))
         continue;
-      const std::vector<char> second = m_options.split_rule == Vsa_split_rule::normal_two_means
-                                         ? split_by_normals(members[i])
-                                         : split_by_principal_direction(members[i]);
+      if(m_options.split_rule == Vsa_split_rule::normal_two_means)
+        split_by_normals(region);
+      else
+        split_by_principal_direction(region);
+      const std::vector<char>& second = m_split.side;
       const std::size_t nb_second = std::size_t(std::count(second.begin(), second.end(), char(1)));
       if(nb_second == 0 || nb_second == second.size())
         continue;
-      for(std::size_t k = 0; k < members[i].size(); ++k)
+      for(std::size_t k = 0; k < region.size(); ++k)
         if(second[k])
-          m_labels[members[i][k]] = next_label;
+          m_labels[region[k]] = next_label;
       ++next_label;
       parent.push_back(std::uint32_t(i));
       split[i] = 1;
@@ -364,7 +372,7 @@ public:
     // Merge: candidates among the flood's neighbors, both unsplit.
     std::vector<Region_sums> sums(m);
     for(std::size_t i = 0; i < m; ++i)
-      for(std::uint32_t j : members[i])
+      for(std::uint32_t j : members(i))
         sums[i].add(m_normals[j], m_weights[j]);
     std::vector<std::tuple<double, std::uint32_t, std::uint32_t>> candidates;
     for(const auto& [a, b] : m_adjacent) {
@@ -377,7 +385,7 @@ public:
         continue;
       double energy = 0.;
       for(std::uint32_t r : {a, b})
-        for(std::uint32_t j : members[r])
+        for(std::uint32_t j : members(r))
           energy += m_weights[j] * squared_deviation(j, *normal);
       const double union_measure = measure(energy, both.weight);
       if(union_measure < m_options.kappa)
@@ -564,20 +572,47 @@ private:
     return h;
   }
 
-  // Asks for the data push_neighbors() reads about the neighbors of `p`: the flood's front is
-  // long (the order of sqrt(n) points) and its points come out of the queue in no spatial
-  // order, so these reads miss the cache; fetched one pop ahead, they arrive while the current
-  // point is handled (five floods with their updates ran a tenth faster at 10^6 and 10^7 points).
-  void prefetch_neighbors(std::uint32_t p) const
+  using Flood_entry = std::tuple<double, std::uint32_t, std::uint32_t>; // error, point, proxy
+
+  // Asks for the data push_neighbors() will read in the next pops of the flood, whose heap is
+  // `heap`. The front is long (the order of sqrt(n) points) and comes out of the heap in no
+  // spatial order, so those reads miss the cache; but pushes seldom go before the top (at 10^6
+  // points, 99.4% to 99.9% of pops took the top left by the pop before). So the data is asked
+  // for in stages, each from addresses an earlier pop's stage made cheap to read: the labels
+  // and normals of the top's neighbors; the graph rows and labels of the top's two children in
+  // the heap (one is the pop after next); the row offsets of the four entries below those.
+  // One flood of 32 proxies: 0.44 s -> 0.27 s at 10^6 points, 7.8 s -> 3.9 s at 10^7 (with
+  // only the top's neighbors asked for: 0.37 s and 6.5 s).
+  void prefetch_ahead(const std::vector<Flood_entry>& heap) const
+  {
+    if(heap.empty())
+      return;
+    const std::uint32_t top = std::get<1>(heap.front());
+    for(std::size_t e = m_graph_offsets[top]; e < m_graph_offsets[top + 1]; ++e) {
+      const std::uint32_t q = m_graph[e];
+      prefetch(&m_flood[q]);
+      prefetch(&m_normals[q]);
+    }
+    for(std::size_t h = 1; h < 3 && h < heap.size(); ++h) {
+      const std::uint32_t x = std::get<1>(heap[h]);
+      prefetch(&m_flood[x]);
+      prefetch(m_graph.data() + m_graph_offsets[x]); // one past the end for a last empty row
+    }
+    for(std::size_t h = 3; h < 7 && h < heap.size(); ++h)
+      prefetch(&m_graph_offsets[std::get<1>(heap[h])]);
+  }
+
+  // A hint to load the cache line of `address`. GCC 12 at -O2 deletes loops whose only work is
+  // prefetching (it counts a prefetch free of side effects, and C++ lets it assume that such a
+  // loop ends): without the signal fence, which emits no instruction, none of the loops above
+  // was compiled.
+  static void prefetch(const void* address)
   {
 #if defined(__GNUC__) || defined(__clang__)
-    for(std::size_t e = m_graph_offsets[p]; e < m_graph_offsets[p + 1]; ++e) {
-      const std::uint32_t q = m_graph[e];
-      __builtin_prefetch(&m_flood[q]);
-      __builtin_prefetch(&m_normals[q]);
-    }
+    __builtin_prefetch(address);
+    std::atomic_signal_fence(std::memory_order_seq_cst);
 #else
-    (void)p;
+    (void)address;
 #endif
   }
 
@@ -680,19 +715,52 @@ private:
     m_adjacent.clear();
   }
 
+  // The points of one region, in increasing index order: a slice of m_split.members.
+  struct Region_members
+  {
+    const std::uint32_t* first;
+    std::size_t count;
+    std::size_t size() const { return count; }
+    const std::uint32_t* begin() const { return first; }
+    const std::uint32_t* end() const { return first + count; }
+    std::uint32_t operator[](std::size_t k) const { return first[k]; }
+  };
+
+  // Groups the points by label (a counting sort, stable: increasing index within a region).
+  void group_members_by_region()
+  {
+    std::vector<std::size_t>& begin = m_split.region_begin;
+    begin.assign(m_proxies.size() + 1, 0);
+    for(std::uint32_t label : m_labels)
+      ++begin[label + 1];
+    for(std::size_t i = 1; i < begin.size(); ++i)
+      begin[i] += begin[i - 1];
+    m_split.members.resize(size());
+    std::vector<std::size_t> next(begin.begin(), begin.end() - 1);
+    for(std::uint32_t j = 0; j < size(); ++j)
+      m_split.members[next[m_labels[j]]++] = j;
+  }
+
+  Region_members region_members(std::size_t i) const
+  {
+    const std::size_t first = m_split.region_begin[i];
+    return Region_members{m_split.members.data() + first, m_split.region_begin[i + 1] - first};
+  }
+
   // Normal two-means of a region: 1 marks the second cluster. Started one standard deviation on
   // either side of the mean normal along the normals' principal axis: the worst-fitting normal
   // as a start (tried first) is often a lone corner point, and the split then cuts off that
   // point alone, which the next merge undoes, round after round.
-  std::vector<char> split_by_normals(const std::vector<std::uint32_t>& members) const
+  // Writes the sides to m_split.side.
+  void split_by_normals(const Region_members& members)
   {
     // The region's normals and weights, gathered once: the rounds below read them in one
     // contiguous array, not spread over all n points (at 10^7 points those reads went to main
     // memory in every round).
-    std::vector<std::array<double, 3>> normals;
-    std::vector<double> weights;
-    normals.reserve(members.size());
-    weights.reserve(members.size());
+    std::vector<std::array<double, 3>>& normals = m_split.normals;
+    std::vector<double>& weights = m_split.weights;
+    normals.clear();
+    weights.clear();
     for(std::uint32_t j : members) {
       normals.push_back(m_normals[j]);
       weights.push_back(m_weights[j]);
@@ -700,9 +768,10 @@ private:
     Region_sums all;
     for(std::size_t k = 0; k < members.size(); ++k)
       all.add(normals[k], weights[k]);
-    std::vector<char> side(members.size(), 0);
+    std::vector<char>& side = m_split.side;
+    side.assign(members.size(), 0);
     if(!(all.weight > 0.))
-      return side;
+      return;
     const Eigen::Vector3d mean =
       Eigen::Vector3d(all.weighted_normal[0], all.weighted_normal[1], all.weighted_normal[2]) / all.weight;
     Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
@@ -717,27 +786,48 @@ private:
       const Eigen::Vector3d v = c == 0 ? Eigen::Vector3d(mean + offset) : Eigen::Vector3d(mean - offset);
       centers[std::size_t(c)] = {v.x(), v.y(), v.z()};
     }
-    constexpr int max_rounds = 32; // Lloyd on normals: settles in a few rounds in practice
+    // Lloyd on normals. From the second round on (both centers fitted) every round lowers the
+    // clusters' energy Σ ω ||n - center||²; the rounds stop when no normal changes side, or when
+    // a round lowers that energy by less than a relative `tolerance`. Without the tolerance,
+    // large curved regions ran to the cap: on half a torus (5·10^5 points) the cut drifted by a
+    // few boundary points a round, centers moving 1e-3 and the energy 1e-6 per round for 30
+    // rounds, and such regions took more rounds the more points they held. The split only seeds
+    // the next flood, which reassigns every point, so those last digits buy nothing.
+    constexpr int max_rounds = 32;
+    constexpr double tolerance = 1e-5;
+    double previous_energy = std::numeric_limits<double>::infinity();
     for(int round = 0; round < max_rounds; ++round) {
       bool changed = false;
-      std::array<Region_sums, 2> sums;
+      double energy = 0.;
+      // Two named sums, not an array indexed by the side: the compiler keeps them in registers
+      // (the split rounds of five floods at 10^6 points took 0.40 s instead of 0.48 s).
+      Region_sums first_sums, second_sums;
       for(std::size_t k = 0; k < members.size(); ++k) {
-        const char s = squared_deviation(normals[k], centers[1]) < squared_deviation(normals[k], centers[0]) ? 1 : 0;
-        changed = changed || s != side[k];
-        side[k] = s;
-        sums[std::size_t(s)].add(normals[k], weights[k]);
+        const double d0 = squared_deviation(normals[k], centers[0]), d1 = squared_deviation(normals[k], centers[1]);
+        const bool second = d1 < d0;
+        changed |= char(second) != side[k];
+        side[k] = char(second);
+        energy += weights[k] * (second ? d1 : d0);
+        if(second)
+          second_sums.add(normals[k], weights[k]);
+        else
+          first_sums.add(normals[k], weights[k]);
       }
       if(round > 0 && !changed)
         break;
-      for(int c = 0; c < 2; ++c)
-        if(const auto fitted = fitted_normal(sums[std::size_t(c)]))
-          centers[std::size_t(c)] = *fitted;
+      if(round >= 2 && energy > (1. - tolerance) * previous_energy)
+        break;
+      previous_energy = energy;
+      if(const auto fitted = fitted_normal(first_sums))
+        centers[0] = *fitted;
+      if(const auto fitted = fitted_normal(second_sums))
+        centers[1] = *fitted;
     }
-    return side;
   }
 
-  // The thesis's split: weighted principal direction of the positions, cut at the weighted center.
-  std::vector<char> split_by_principal_direction(const std::vector<std::uint32_t>& members) const
+  // The thesis's split: weighted principal direction of the positions, cut at the weighted
+  // center. Writes the sides to m_split.side.
+  void split_by_principal_direction(const Region_members& members)
   {
     Eigen::Vector3d center = Eigen::Vector3d::Zero();
     double total = 0.;
@@ -746,9 +836,10 @@ private:
       center += w * Eigen::Vector3d(m_points[j][0], m_points[j][1], m_points[j][2]);
       total += w;
     }
-    std::vector<char> side(members.size(), 0);
+    std::vector<char>& side = m_split.side;
+    side.assign(members.size(), 0);
     if(!(total > 0.))
-      return side;
+      return;
     center /= total;
     Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
     for(std::uint32_t j : members) {
@@ -761,7 +852,6 @@ private:
       const auto& p = m_points[members[k]];
       side[k] = (Eigen::Vector3d(p[0], p[1], p[2]) - center).dot(direction) > 0. ? 1 : 0;
     }
-    return side;
   }
 
   Options m_options;
@@ -784,6 +874,18 @@ private:
     std::uint32_t best_proxy; // of the best entry queued, or unassigned
   };
   std::vector<Flood_state> m_flood;
+  // The buffers of split_and_merge(), kept from round to round: at 10^7 points, fresh ones
+  // cost more in page faults (the first touch of new memory, about 3 s/GiB on the machine of
+  // the manual's measures) than the split's arithmetic.
+  struct Split_buffers
+  {
+    std::vector<std::uint32_t> members;    // point indices grouped by region (see region_members())
+    std::vector<std::size_t> region_begin; // one per proxy, and the end
+    std::vector<std::array<double, 3>> normals; // of the region being split
+    std::vector<double> weights;                // of the region being split
+    std::vector<char> side;                     // the split's result: 1 for the second part
+  };
+  Split_buffers m_split;
   std::size_t m_floods = 0;
   /// \endcond
 };
