@@ -39,7 +39,7 @@ endif()
 
 if(PSX_BUILD_TESTS)
   # Smoke runs on small inputs: the programs work; the figures come from full runs (README).
-  add_test(NAME benchmark_scaling_smoke COMMAND scaling_benchmark --points 4000 --factor 2 --json)
+  add_test(NAME benchmark_scaling_smoke COMMAND scaling_benchmark --points 4000 --factor 2 --repeat 2 --json)
   set_tests_properties(benchmark_scaling_smoke PROPERTIES PASS_REGULAR_EXPRESSION "\"function\": \"nvt_one_iteration\"")
   add_test(NAME benchmark_neighborhood_smoke COMMAND neighborhood_benchmark --points 20000 --json)
   set_tests_properties(benchmark_neighborhood_smoke PROPERTIES

@@ -2,9 +2,12 @@
 // sizes, directional density weights, one NVT denoising iteration and VSA, on random samples of
 // a torus with exact normals.
 //
-//   scaling_benchmark [--points 1000000] [--factor 10] [--threads 2] [--only NAME,...] [--json]
+//   scaling_benchmark [--points 1000000] [--factor 10] [--threads 2] [--repeat 1] [--only NAME,...]
+//                     [--json]
 //
-// Per function and size: seconds (one run), and the peak resident memory the call added, in
+// Per function and size: seconds (the fastest of --repeat runs: on a shared machine a single
+// run of a few seconds can be slowed by a fifth, enough to move a ratio by two), and the peak
+// resident memory the first run added, in
 // bytes per point (Linux: the peak is reset through /proc/self/clear_refs before each call, and
 // the input is allocated before). The ratio columns are time(10 N) / time(N) and the same for
 // memory: linear growth gives 10. VSA runs a fixed number of floods, so both sizes do the same
@@ -109,7 +112,8 @@ constexpr std::size_t vsa_floods = 5;
 const std::vector<std::string> function_names = {"pca_normals_k16", "shape_aware_sizes", "density_weights_rbf",
                                                   "vsa_5_floods", "nvt_one_iteration"};
 
-std::vector<std::pair<std::string, Measure>> run_all(std::size_t n, const std::vector<std::string>& only)
+std::vector<std::pair<std::string, Measure>> run_all(std::size_t n, std::size_t repeat,
+                                                     const std::vector<std::string>& only)
 {
   const auto torus = psx::generate_torus(n, 1., 0.4, 11);
   Point_set points;
@@ -119,9 +123,21 @@ std::vector<std::pair<std::string, Measure>> run_all(std::size_t n, const std::v
     points.insert(torus.points[i], torus.normals[i]);
   const auto normal_map = points.normal_map();
   std::vector<std::pair<std::string, Measure>> results;
-  const auto run = [&](const std::string& name, const std::function<void()>& body) {
-    if(only.empty() || std::find(only.begin(), only.end(), name) != only.end())
-      results.emplace_back(name, measure(n, body));
+  // `prepare` (not timed) runs before each repetition.
+  const auto run = [&](const std::string& name, const std::function<void()>& body,
+                       const std::function<void()>& prepare = {}) {
+    if(!only.empty() && std::find(only.begin(), only.end(), name) == only.end())
+      return;
+    Measure best;
+    for(std::size_t r = 0; r < repeat; ++r) {
+      if(prepare)
+        prepare();
+      const Measure m = measure(n, body);
+      if(r == 0)
+        best = m;
+      best.seconds = (std::min)(best.seconds, m.seconds);
+    }
+    results.emplace_back(name, best);
   };
 
   auto scratch = points.add_property_map<Kernel::Vector_3>("scratch_normal", CGAL::NULL_VECTOR).first; // PCA writes here, not over the exact normals
@@ -151,11 +167,18 @@ std::vector<std::pair<std::string, Measure>> run_all(std::size_t n, const std::v
                        });
   if(!vsa_detail.empty())
     results.back().second.detail = vsa_detail;
-  // Last: it moves the points.
-  run("nvt_one_iteration", [&] {
-                         psx::nvt_denoise_point_set<CGAL::Parallel_tag>(
-                           points, psx::parameters::normal_map(normal_map).number_of_iterations(1));
-                       });
+  // Last: it moves the points (put back before each repetition).
+  run(
+    "nvt_one_iteration",
+    [&] {
+      psx::nvt_denoise_point_set<CGAL::Parallel_tag>(points,
+                                                     psx::parameters::normal_map(normal_map).number_of_iterations(1));
+    },
+    [&] {
+      std::size_t i = 0;
+      for(const auto item : points)
+        points.point(item) = torus.points[i++];
+    });
   return results;
 }
 
@@ -163,7 +186,7 @@ std::vector<std::pair<std::string, Measure>> run_all(std::size_t n, const std::v
 
 int main(int argc, char** argv)
 {
-  std::size_t points = 1000000, factor = 10;
+  std::size_t points = 1000000, factor = 10, repeat = 1;
   int threads = 2;
   bool json = false;
   std::vector<std::string> only;
@@ -175,6 +198,8 @@ int main(int argc, char** argv)
       factor = std::stoul(argv[++i]);
     else if(a == "--threads" && i + 1 < argc)
       threads = std::stoi(argv[++i]);
+    else if(a == "--repeat" && i + 1 < argc)
+      repeat = std::stoul(argv[++i]);
     else if(a == "--only" && i + 1 < argc) {
       std::stringstream list(argv[++i]);
       for(std::string name; std::getline(list, name, ',');) {
@@ -188,20 +213,21 @@ int main(int argc, char** argv)
     else if(a == "--json")
       json = true;
     else {
-      std::cerr << "usage: scaling_benchmark [--points 1000000] [--factor 10] [--threads 2] [--only NAME,...] "
-                   "[--json]\n";
+      std::cerr << "usage: scaling_benchmark [--points 1000000] [--factor 10] [--threads 2] [--repeat 1] "
+                   "[--only NAME,...] [--json]\n";
       return 2;
     }
   }
-  if(points < 1000 || factor < 2 || threads < 1) {
-    std::cerr << "scaling_benchmark: --points >= 1000, --factor >= 2 and --threads >= 1\n";
+  if(points < 1000 || factor < 2 || threads < 1 || repeat < 1) {
+    std::cerr << "scaling_benchmark: --points >= 1000, --factor >= 2, --threads >= 1 and --repeat >= 1\n";
     return 2;
   }
   tbb::global_control control(tbb::global_control::max_allowed_parallelism, std::size_t(threads));
-  const auto small = run_all(points, only);
-  const auto large = run_all(points * factor, only);
+  const auto small = run_all(points, repeat, only);
+  const auto large = run_all(points * factor, repeat, only);
   if(json) {
     std::cout << "{\"points\": " << points << ", \"factor\": " << factor << ", \"threads\": " << threads
+              << ", \"repeat\": " << repeat
               << ", \"first_touch_s_per_gib\": " << first_touch_seconds_per_gib() << ", \"results\": [";
     for(std::size_t f = 0; f < small.size(); ++f)
       std::cout << (f ? ", " : "") << "{\"function\": \"" << small[f].first << "\", \"seconds\": ["
@@ -213,7 +239,7 @@ int main(int argc, char** argv)
     return 0;
   }
   std::cout << "scaling from " << points << " to " << points * factor << " points on a torus, " << threads
-            << " threads; first touch of fresh memory " << std::setprecision(2) << first_touch_seconds_per_gib()
+            << " threads, best of " << repeat << "; first touch of fresh memory " << std::setprecision(2) << first_touch_seconds_per_gib()
             << " s/GiB\n"
             << std::left << std::setw(22) << "function" << std::right << std::setw(10) << "s (N)" << std::setw(12)
             << "s (" << factor << "N)" << std::setw(9) << "ratio" << std::setw(12) << "B/pt (N)" << std::setw(13)
