@@ -38,6 +38,16 @@ int main(int argc, char** argv)
   std::cout << "point " << search.spatial_order()[s] << " (first in spatial order): nearest neighbor "
             << neighbors.front().index << " stored at position " << neighbors.front().position << "\n";
 
+  // Points already numbered along a spatial order (here: the first search's) keep their numbering
+  // with Point_layout::as_given: the search skips its sort, and its spatial order is the identity.
+  std::vector<Kernel::Point_3> sorted;
+  for(std::uint32_t i : search.spatial_order())
+    sorted.push_back(search.point(i));
+  const psx::Kd_tree_search<Kernel> kept(sorted, 10, CGAL::Sequential_tag(), psx::Point_layout::as_given);
+  kept.k_nearest(0, 1, neighbors);
+  std::cout << "kept layout: point 0 is point " << search.spatial_order()[0] << " above; its nearest neighbor is "
+            << "point " << search.spatial_order()[neighbors.front().index] << "\n";
+
   search.within_radius(Kernel::Point_3(0, 0, 1), 0.05, neighbors); // any query point
   std::cout << neighbors.size() << " points within 0.05 of the north pole\n";
   return neighbors.empty() && argc == 1 ? 1 : 0;
