@@ -343,14 +343,13 @@ public:
       return false;
     const std::size_t m = m_proxies.size();
     group_members_by_region();
-    const auto members = [&](std::size_t i) { return region_members(i); };
 
     // Split: the second half gets a new label.
     std::vector<char> split(m, 0);
     std::uint32_t next_label = std::uint32_t(m);
     std::vector<std::uint32_t> parent; // of the labels from m on
     for(std::size_t i = 0; i < m; ++i) {
-      const Region_members region = members(i);
+      const Region_members region = region_members(i);
       if(region.size() < 2 || !(measure(m_proxies[i].energy, m_proxies[i].weight) > m_options.kappa))
         continue;
       if(m_options.split_rule == Vsa_split_rule::normal_two_means)
@@ -372,7 +371,7 @@ public:
     // Merge: candidates among the flood's neighbors, both unsplit.
     std::vector<Region_sums> sums(m);
     for(std::size_t i = 0; i < m; ++i)
-      for(std::uint32_t j : members(i))
+      for(std::uint32_t j : region_members(i))
         sums[i].add(m_normals[j], m_weights[j]);
     std::vector<std::tuple<double, std::uint32_t, std::uint32_t>> candidates;
     for(const auto& [a, b] : m_adjacent) {
@@ -385,7 +384,7 @@ public:
         continue;
       double energy = 0.;
       for(std::uint32_t r : {a, b})
-        for(std::uint32_t j : members(r))
+        for(std::uint32_t j : region_members(r))
           energy += m_weights[j] * squared_deviation(j, *normal);
       const double union_measure = measure(energy, both.weight);
       if(union_measure < m_options.kappa)
@@ -581,8 +580,7 @@ private:
   // for in stages, each from addresses an earlier pop's stage made cheap to read: the labels
   // and normals of the top's neighbors; the graph rows and labels of the top's two children in
   // the heap (one is the pop after next); the row offsets of the four entries below those.
-  // One flood of 32 proxies: 0.44 s -> 0.27 s at 10^6 points, 7.8 s -> 3.9 s at 10^7 (with
-  // only the top's neighbors asked for: 0.37 s and 6.5 s).
+  // One flood of 32 proxies, one thread: 0.44 s -> 0.27 s at 10^6 points, 7.8 s -> 3.2 s at 10^7.
   void prefetch_ahead(const std::vector<Flood_entry>& heap) const
   {
     if(heap.empty())
@@ -790,9 +788,10 @@ private:
     // clusters' energy Σ ω ||n - center||²; the rounds stop when no normal changes side, or when
     // a round lowers that energy by less than a relative `tolerance`. Without the tolerance,
     // large curved regions ran to the cap: on half a torus (5·10^5 points) the cut drifted by a
-    // few boundary points a round, centers moving 1e-3 and the energy 1e-6 per round for 30
-    // rounds, and such regions took more rounds the more points they held. The split only seeds
-    // the next flood, which reassigns every point, so those last digits buy nothing.
+    // few boundary points a round, centers moving 1e-3 and the energy a few 1e-6 of itself per
+    // round for 30 rounds, and such regions took more rounds the more points they held. The
+    // split only seeds the next flood, which reassigns every point, so those last digits buy
+    // nothing.
     constexpr int max_rounds = 32;
     constexpr double tolerance = 1e-5;
     double previous_energy = std::numeric_limits<double>::infinity();
