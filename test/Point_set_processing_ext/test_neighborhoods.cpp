@@ -285,6 +285,18 @@ TEST_CASE("batch neighborhoods equal single queries, sequential and parallel", "
       const auto range = sequential.neighbors(i);
       REQUIRE(std::vector<std::uint32_t>(range.begin(), range.end()) == indices_of(single));
     }
+    // Without the distances: the same lists, at the same places.
+    REQUIRE(sequential.has_squared_distances());
+    const auto indices_only =
+      psx::compute_neighborhoods<CGAL::Parallel_tag>(search, definition, {}, psx::Neighbor_distances::dropped);
+    REQUIRE_FALSE(indices_only.has_squared_distances());
+    REQUIRE(indices_only.total_size() == sequential.total_size());
+    for(std::size_t i = 0; i < points.size(); ++i) {
+      const auto d = indices_only.neighbors(i), s = sequential.neighbors(i);
+      REQUIRE(indices_only.first_entry(i) == sequential.first_entry(i));
+      REQUIRE(std::vector<std::uint32_t>(d.begin(), d.end()) == std::vector<std::uint32_t>(s.begin(), s.end()));
+      REQUIRE(d.squared_distance_begin == nullptr);
+    }
   }
 }
 

@@ -94,9 +94,9 @@ public:
   /// Builds the search over `points` (copied), laid out by `layout`. Throws
   /// `std::invalid_argument` if `points` is empty, holds more than 2^32 - 1 points or a
   /// non-finite coordinate, or `bucket_size == 0`. With `CGAL::Parallel_tag` the sort and the
-  /// tree are built on TBB threads.
-  template <typename ConcurrencyTag = CGAL::Sequential_tag>
-  explicit Kd_tree_search(const std::vector<Point_3>& points,
+  /// tree are built on TBB threads. `points` may have any allocator.
+  template <typename ConcurrencyTag = CGAL::Sequential_tag, typename Allocator = std::allocator<Point_3>>
+  explicit Kd_tree_search(const std::vector<Point_3, Allocator>& points,
                           unsigned int bucket_size = internal::defaults::bucket_size,
                           ConcurrencyTag = ConcurrencyTag(),
                           Point_layout layout = Point_layout::spatial_order)

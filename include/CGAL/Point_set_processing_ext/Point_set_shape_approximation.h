@@ -149,9 +149,10 @@ public:
   ///
   /// Throws `std::invalid_argument` if the sizes differ, there are no points, a normal is zero
   /// or not finite, a coordinate is not finite, a weight is negative or not finite, or κ is
-  /// negative or NaN.
-  template <typename Point_3, typename Vector_3>
-  Point_set_shape_approximation(const std::vector<Point_3>& points, const std::vector<Vector_3>& normals,
+  /// negative or NaN. The vectors may have any allocator.
+  template <typename Point_3, typename PointAllocator, typename Vector_3, typename VectorAllocator>
+  Point_set_shape_approximation(const std::vector<Point_3, PointAllocator>& points,
+                                const std::vector<Vector_3, VectorAllocator>& normals,
                                 const Neighborhoods& neighborhoods, std::vector<double> weights = {},
                                 const Options& options = Options())
     : m_options(options)
@@ -164,11 +165,15 @@ public:
     if(weights.empty())
       weights.assign(n, 1.);
     internal::require(weights.size() == n, "weights", "one per point or none", weights.size());
-    m_points.resize(n);
+    // Only the principal-direction split reads the positions: the default split and the flood
+    // need the normals alone, and at 10^7 points a copy of the positions is 240 MB.
+    const bool keep_points = options.split_rule == Vsa_split_rule::principal_direction;
+    m_points.resize(keep_points ? n : 0);
     m_normals.resize(n);
     for(std::size_t i = 0; i < n; ++i) {
       internal::require_finite_point(points[i], i);
-      m_points[i] = internal::to_vec3(points[i]);
+      if(keep_points)
+        m_points[i] = internal::to_vec3(points[i]);
       m_normals[i] = internal::to_vec3(normals[i]);
       const double length2 = internal::dot3(m_normals[i], m_normals[i]);
       if(!(length2 > 0.) || !std::isfinite(length2))
@@ -182,7 +187,7 @@ public:
   }
 
   /// Number of points.
-  std::size_t size() const { return m_points.size(); }
+  std::size_t size() const { return m_normals.size(); }
   /// Number of connected components of the neighborhood graph.
   std::size_t number_of_components() const { return m_nb_components; }
 
@@ -620,52 +625,42 @@ private:
   }
 
   // Symmetric closure of the lists, as offsets + targets, and its connected components.
+  // Row i is i's own list, then every p that lists i but is not in i's list: the reverse edges
+  // not already there. Sized exactly by a counting pass and written in place, with no sort and
+  // no duplicate to remove (writing both directions of every edge and removing the duplicates
+  // after wrote 2k entries a point, 800 MB at 10^7 points, for about 1.3k kept). Rows are not
+  // sorted: the flood takes the same points in the same order whatever the order of a row,
+  // since its heap's keys are unique.
   void build_graph(const Neighborhoods& neighborhoods)
   {
     const std::size_t n = size();
-    // Both directions of every listed edge into per-point rows, then each row sorted and made
-    // unique and moved down over the duplicates: linear in the edges but for the short row
-    // sorts, in one array (a second one for the unique rows cost a fresh copy of the graph).
-    std::vector<std::size_t>& start = m_graph_offsets;
+    const auto lists = [&neighborhoods](std::uint32_t p, std::uint32_t q) {
+      const auto nbrs = neighborhoods.neighbors(p);
+      return std::find(nbrs.begin(), nbrs.end(), q) != nbrs.end();
+    };
+    auto& start = m_graph_offsets;
     start.assign(n + 1, 0);
-    for(std::uint32_t i = 0; i < n; ++i) {
-      const auto nbrs = neighborhoods.neighbors(i);
-      for(std::size_t j = 0; j < nbrs.size(); ++j)
-        if(nbrs.index(j) != i) {
+    for(std::uint32_t i = 0; i < n; ++i)
+      for(const std::uint32_t q : neighborhoods.neighbors(i))
+        if(q != i) {
           ++start[i + 1];
-          ++start[nbrs.index(j) + 1];
+          if(!lists(q, i))
+            ++start[q + 1];
         }
-    }
     for(std::size_t i = 0; i < n; ++i)
       start[i + 1] += start[i];
-    m_graph.assign(start[n], 0);
+    m_graph.resize(start[n]); // every entry is written below
     // start[i] is row i's write cursor, so that it ends at row i + 1's start; shifted back below.
-    for(std::uint32_t i = 0; i < n; ++i) {
-      const auto nbrs = neighborhoods.neighbors(i);
-      for(std::size_t j = 0; j < nbrs.size(); ++j) {
-        const std::uint32_t q = nbrs.index(j);
+    for(std::uint32_t i = 0; i < n; ++i)
+      for(const std::uint32_t q : neighborhoods.neighbors(i))
         if(q != i) {
           m_graph[start[i]++] = q;
-          m_graph[start[q]++] = i;
+          if(!lists(q, i))
+            m_graph[start[q]++] = i;
         }
-      }
-    }
     for(std::size_t i = n; i > 0; --i)
       start[i] = start[i - 1];
     start[0] = 0;
-    std::size_t write = 0;
-    for(std::size_t i = 0; i < n; ++i) {
-      const std::size_t row_begin = start[i];
-      const auto first = m_graph.begin() + std::ptrdiff_t(row_begin), last = m_graph.begin() + std::ptrdiff_t(start[i + 1]);
-      std::sort(first, last);
-      const auto unique_end = std::unique(first, last);
-      if(write != row_begin) // write < row_begin: std::copy may move a range down over itself
-        std::copy(first, unique_end, m_graph.begin() + std::ptrdiff_t(write));
-      start[i] = write; // rows before i are placed; start[i + 1] is still row i + 1's old start
-      write += std::size_t(unique_end - first);
-    }
-    start[n] = write;
-    m_graph.resize(write);
     m_component.assign(n, unassigned);
     m_nb_components = 0;
     std::vector<std::uint32_t> stack;
@@ -853,13 +848,17 @@ private:
     }
   }
 
+  // The per-point arrays are Uninitialized_vector for its allocator: arrays of 4 MiB and more
+  // get transparent huge pages, which spare the flood's scattered reads most of their TLB misses.
+  template <typename T>
+  using Point_array = internal::Uninitialized_vector<T>;
   Options m_options;
-  std::vector<std::array<double, 3>> m_points, m_normals;
-  std::vector<double> m_weights;
-  std::vector<std::size_t> m_graph_offsets;
-  std::vector<std::uint32_t> m_graph, m_component;
+  Point_array<std::array<double, 3>> m_points, m_normals; // m_points: principal-direction split only
+  std::vector<double> m_weights; // moved in from the constructor's argument
+  Point_array<std::size_t> m_graph_offsets;
+  Point_array<std::uint32_t> m_graph, m_component;
   std::size_t m_nb_components = 0;
-  std::vector<std::uint32_t> m_labels;
+  std::vector<std::uint32_t> m_labels; // labels() hands it out
   std::vector<Vsa_proxy> m_proxies;
   std::vector<std::pair<std::uint32_t, std::uint32_t>> m_adjacent;
   // The flood's per-point state. It is apart from the normals and kept small: the flood's front
@@ -872,7 +871,7 @@ private:
     std::uint32_t label;      // proxy, or unassigned
     std::uint32_t best_proxy; // of the best entry queued, or unassigned
   };
-  std::vector<Flood_state> m_flood;
+  Point_array<Flood_state> m_flood;
   // The buffers of split_and_merge(), kept from round to round: at 10^7 points, fresh ones
   // cost more in page faults (the first touch of new memory, about 3 s/GiB on the machine of
   // the manual's measures) than the split's arithmetic.
@@ -900,6 +899,34 @@ constexpr std::size_t vsa_initial_proxies = 1;
 constexpr std::size_t vsa_max_floods = 100;
 constexpr std::size_t vsa_k = 10;
 } // namespace defaults
+
+// The ω_j of `weighting` for the points of `neighborhoods`; empty means all 1 (the uniform
+// weights, which the approximation fills in itself).
+inline std::vector<double> vsa_point_weights(const Neighborhoods& neighborhoods, Vsa_weighting weighting)
+{
+  if(weighting == Vsa_weighting::uniform)
+    return {};
+  const std::size_t n = neighborhoods.size();
+  std::vector<double> weights(n, 0.);
+  double total = 0.;
+  std::size_t with_neighbors = 0;
+  for(std::size_t i = 0; i < n; ++i) {
+    const auto nbrs = neighborhoods.neighbors(i);
+    if(nbrs.empty())
+      continue;
+    double sum = 0.;
+    for(std::size_t j = 0; j < nbrs.size(); ++j)
+      sum += nbrs.squared_distance(j);
+    weights[i] = sum / double(nbrs.size());
+    total += weights[i];
+    ++with_neighbors;
+  }
+  const double fallback = with_neighbors > 0 ? total / double(with_neighbors) : 1.;
+  for(std::size_t i = 0; i < n; ++i)
+    if(neighborhoods.neighbors(i).empty() || !(weights[i] > 0.))
+      weights[i] = fallback > 0. ? fallback : 1.;
+  return weights;
+}
 } // namespace internal
 /// \endcond
 
@@ -972,8 +999,12 @@ Vsa_segmentation vsa_segment_point_set(const PointRange& points, const NamedPara
 
   const auto point_map = NP_helper::get_const_point_map(points, np);
   const auto normal_map = NP_helper::get_normal_map(points, np);
-  std::vector<Point_3> positions;
-  std::vector<Vector_3> normals;
+  // Reserved, and in the package's allocator (huge pages): at 10^7 points, growing both by
+  // doubling touched 480 MB of fresh memory more, and in 4 KiB pages each first touch is a fault.
+  internal::Uninitialized_vector<Point_3> positions;
+  internal::Uninitialized_vector<Vector_3> normals;
+  positions.reserve(std::size_t(std::distance(points.begin(), points.end())));
+  normals.reserve(positions.capacity());
   for(const auto& item : points) {
     positions.push_back(get(point_map, item));
     const std::array<double, 3> unit = internal::unit_normal(get(normal_map, item), normals.size());
@@ -991,36 +1022,24 @@ Vsa_segmentation vsa_segment_point_set(const PointRange& points, const NamedPara
   positions = internal::permuted<ConcurrencyTag>(positions, order);
   normals = internal::permuted<ConcurrencyTag>(normals, order);
 
-  const Kd_tree_search<Kernel> search(positions, internal::defaults::bucket_size, ConcurrencyTag(),
-                                      Point_layout::as_given);
-  const Neighborhoods neighborhoods = compute_neighborhoods<ConcurrencyTag>(search, definition);
-  std::vector<double> weights;
-  if(weighting == Vsa_weighting::area) {
-    weights.assign(positions.size(), 0.);
-    double total = 0.;
-    std::size_t with_neighbors = 0;
-    for(std::size_t i = 0; i < positions.size(); ++i) {
-      const auto nbrs = neighborhoods.neighbors(i);
-      if(nbrs.size() == 0)
-        continue;
-      double sum = 0.;
-      for(std::size_t j = 0; j < nbrs.size(); ++j)
-        sum += nbrs.squared_distance(j);
-      weights[i] = sum / double(nbrs.size());
-      total += weights[i];
-      ++with_neighbors;
-    }
-    const double fallback = with_neighbors > 0 ? total / double(with_neighbors) : 1.;
-    for(std::size_t i = 0; i < positions.size(); ++i)
-      if(neighborhoods.neighbors(i).size() == 0 || !(weights[i] > 0.))
-        weights[i] = fallback > 0. ? fallback : 1.;
-  }
+  // The search, the lists and the inputs live only while the approximation is set up: it keeps
+  // what it needs (the graph, the normals), and the peak memory of the floods is its own.
+  Point_set_shape_approximation approximation = [&] {
+    const Kd_tree_search<Kernel> search(positions, internal::defaults::bucket_size, ConcurrencyTag(),
+                                        Point_layout::as_given);
+    // Only the area weights read the distances; uniform weights need the graph alone.
+    const Neighborhoods neighborhoods = compute_neighborhoods<ConcurrencyTag>(
+      search, definition, {}, weighting == Vsa_weighting::area ? Neighbor_distances::kept : Neighbor_distances::dropped);
+    return Point_set_shape_approximation(positions, normals, neighborhoods,
+                                         internal::vsa_point_weights(neighborhoods, weighting), options);
+  }();
+  decltype(positions)().swap(positions);
+  decltype(normals)().swap(normals);
 
-  Point_set_shape_approximation approximation(positions, normals, neighborhoods, weights, options);
   approximation.initialize_random_seeds(m, seed);
   Vsa_segmentation result;
   result.stop = approximation.run(std::size_t(max_floods), callback);
-  result.labels.resize(positions.size());
+  result.labels.resize(order.size());
   for(std::size_t s = 0; s < order.size(); ++s)
     result.labels[order[s]] = approximation.labels()[s];
   result.proxies = approximation.proxies();

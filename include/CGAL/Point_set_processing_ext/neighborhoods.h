@@ -7,14 +7,14 @@
 /// \file neighborhoods.h
 /// The neighborhood definitions of thesis §1.1 and the back-end independent queries over them.
 
+#include <CGAL/assertions.h>
 #include <CGAL/Point_set_processing_ext/internal/parallel_chunks.h>
+#include <CGAL/Point_set_processing_ext/internal/uninitialized_vector.h>
 #include <CGAL/Point_set_processing_ext/internal/validation.h>
 
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <cstdlib>
-#include <new>
 #include <cstdint>
 #include <functional>
 #include <limits>
@@ -22,10 +22,6 @@
 #include <type_traits>
 #include <utility>
 #include <vector>
-
-#ifdef __linux__
-#include <sys/mman.h>
-#endif
 
 namespace CGAL {
 namespace Point_set_processing_ext {
@@ -378,68 +374,13 @@ std::array<double, 3> offset_in_spatial_order(const NeighborSearch& search, std:
 } // namespace internal
 /// \endcond
 
-/// \cond SKIP_IN_MANUAL
-namespace internal {
-// The allocator of the flat neighbor arrays (hundreds of megabytes for 10^6 points):
-// - resize() leaves new elements uninitialized: they are written right after, and zero-filling
-//   first, in one thread, costs a quarter of an all-points query pass;
-// - on Linux, large blocks are 2 MiB aligned and marked MADV_HUGEPAGE: first-touch page faults
-//   of 4 KiB pages cost as much again as the queries on virtual machines (measured: 1.2 s for
-//   192 MB), huge pages cut their number 512-fold. Elsewhere plain new/delete. From 4 MiB on:
-//   rounding up to whole huge pages then wastes less than a third.
-template <typename T>
-struct Uninitialized_allocator : std::allocator<T>
+/// \ingroup PkgPointSetProcessingExtNeighborhoods
+/// What `compute_neighborhoods()` stores besides the neighbors' indices.
+enum class Neighbor_distances
 {
-  using value_type = T;
-  template <typename U>
-  struct rebind
-  {
-    using other = Uninitialized_allocator<U>;
-  };
-  Uninitialized_allocator() = default;
-  template <typename U>
-  Uninitialized_allocator(const Uninitialized_allocator<U>&) noexcept
-  {}
-  static constexpr std::size_t huge_page = std::size_t(1) << 21;
-  T* allocate(std::size_t n)
-  {
-#if defined(__linux__) && defined(MADV_HUGEPAGE)
-    const std::size_t bytes = n * sizeof(T);
-    if(bytes >= 2 * huge_page) {
-      void* p = std::aligned_alloc(huge_page, (bytes + huge_page - 1) / huge_page * huge_page);
-      if(p == nullptr)
-        throw std::bad_alloc();
-      madvise(p, bytes, MADV_HUGEPAGE); // a hint: failure only costs speed
-      return static_cast<T*>(p);
-    }
-#endif
-    return std::allocator<T>::allocate(n);
-  }
-  void deallocate(T* p, std::size_t n) noexcept
-  {
-#if defined(__linux__) && defined(MADV_HUGEPAGE)
-    if(n * sizeof(T) >= 2 * huge_page) {
-      std::free(p);
-      return;
-    }
-#endif
-    std::allocator<T>::deallocate(p, n);
-  }
-  template <typename U>
-  void construct(U* p) noexcept(std::is_nothrow_default_constructible<U>::value)
-  {
-    ::new(static_cast<void*>(p)) U;
-  }
-  template <typename U, typename... Args>
-  void construct(U* p, Args&&... args)
-  {
-    ::new(static_cast<void*>(p)) U(std::forward<Args>(args)...);
-  }
+  kept,   ///< each neighbor's squared distance too (8 more bytes per entry)
+  dropped ///< indices only: for algorithms that read the graph alone, as VSA with uniform weights
 };
-template <typename T>
-using Uninitialized_vector = std::vector<T, Uninitialized_allocator<T>>;
-} // namespace internal
-/// \endcond
 
 /// \ingroup PkgPointSetProcessingExtNeighborhoods
 /// The neighborhoods of all points, stored as compressed rows: for algorithms that reuse them
@@ -462,7 +403,12 @@ public:
     std::size_t size() const { return count; }       ///< number of neighbors
     bool empty() const { return count == 0; }        ///< whether there is none
     std::uint32_t index(std::size_t j) const { return index_begin[j]; } ///< j-th neighbor's index
-    double squared_distance(std::size_t j) const { return squared_distance_begin[j]; } ///< its squared distance
+    /// Its squared distance. \pre the lists were computed with `Neighbor_distances::kept`.
+    double squared_distance(std::size_t j) const
+    {
+      CGAL_precondition(squared_distance_begin != nullptr);
+      return squared_distance_begin[j];
+    }
     const std::uint32_t* begin() const { return index_begin; }           ///< indices, iterable
     const std::uint32_t* end() const { return index_begin + count; }     ///< end of the indices
   };
@@ -472,6 +418,8 @@ public:
   std::size_t size() const { return m_row_of.size(); } ///< number of points
   bool empty() const { return size() == 0; } ///< true for a default-built or cancelled result
   std::size_t total_size() const { return m_offsets.empty() ? 0 : m_offsets.back(); } ///< sum of all list sizes
+  /// Whether the squared distances were kept (`Neighbor_distances::kept`).
+  bool has_squared_distances() const { return m_distances == Neighbor_distances::kept; }
 
   /// The neighbors of point `i` (input index).
   Range neighbors(std::size_t i) const
@@ -479,7 +427,8 @@ public:
     const std::size_t row = m_row_of[i];
     const Block& block = m_blocks[row / m_rows_per_block];
     const std::size_t b = m_offsets[row] - block.first_entry;
-    return Range{block.indices.data() + b, block.squared_distances.data() + b, m_offsets[row + 1] - m_offsets[row]};
+    const double* distances = has_squared_distances() ? block.squared_distances.data() + b : nullptr;
+    return Range{block.indices.data() + b, distances, m_offsets[row + 1] - m_offsets[row]};
   }
 
   /// Where the list of point `i` starts in the concatenation of all lists, rows in `order()`:
@@ -504,6 +453,7 @@ public:
   internal::Uninitialized_vector<std::size_t> m_offsets;  // row -> first entry, size() + 1 entries
   std::vector<Block> m_blocks;
   std::size_t m_rows_per_block = 1;
+  Neighbor_distances m_distances = Neighbor_distances::kept;
   /// \endcond
 };
 
@@ -514,15 +464,19 @@ public:
 /// the same part of the tree. `callback(fraction)` is called after each block of points; if it
 /// returns false the computation stops and an empty `Neighborhoods` is returned. With
 /// `CGAL::Parallel_tag` the blocks run on TBB threads and the callback is called from them, one
-/// call at a time.
+/// call at a time. `distances = Neighbor_distances::dropped` keeps the indices only: 4 bytes per
+/// entry instead of 12 (at 10^7 points and k = 10, 400 MB instead of 1.2 GB).
 ///
 /// Complexity: n queries; O(n k log n) expected for the k-nearest kinds on a k-d tree.
 template <typename ConcurrencyTag, typename NeighborSearch>
 Neighborhoods compute_neighborhoods(const NeighborSearch& search, const Neighborhood& definition,
-                                    const std::function<bool(double)>& callback = {})
+                                    const std::function<bool(double)>& callback = {},
+                                    Neighbor_distances distances = Neighbor_distances::kept)
 {
   const std::size_t n = search.size();
+  const bool keep_distances = distances == Neighbor_distances::kept;
   Neighborhoods result;
+  result.m_distances = distances;
   result.m_order.resize(n);
   result.m_row_of.resize(n);
   result.m_offsets.resize(n + 1);
@@ -545,18 +499,24 @@ Neighborhoods compute_neighborhoods(const NeighborSearch& search, const Neighbor
     result.m_rows_per_block = (std::max)(n, std::size_t(1));
     Neighborhoods::Block& block = result.m_blocks.emplace_back();
     block.indices.resize(n * k);
-    block.squared_distances.resize(n * k);
+    if(keep_distances)
+      block.squared_distances.resize(n * k);
     // Rows are in spatial order: row = s, no lookup of m_row_of (a cache miss per point).
     const bool complete = internal::for_each_neighborhood_in_spatial_order<ConcurrencyTag>(
       search, definition,
       [&](std::size_t row, std::size_t, const std::vector<Neighbor>& neighbors) {
-        for(std::size_t j = 0; j < k; ++j) {
+        for(std::size_t j = 0; j < k; ++j)
           block.indices[row * k + j] = neighbors[j].index;
-          block.squared_distances[row * k + j] = neighbors[j].squared_distance;
-        }
+        if(keep_distances)
+          for(std::size_t j = 0; j < k; ++j)
+            block.squared_distances[row * k + j] = neighbors[j].squared_distance;
       },
       callback);
-    return complete ? result : Neighborhoods();
+    // Not `complete ? result : Neighborhoods()`: a conditional expression copies `result`
+    // (the whole lists, 1.2 GB at 10^7 points and k = 10), where a return statement moves it.
+    if(!complete)
+      return Neighborhoods();
+    return result;
   }
 
   // Variable sizes: each block of rows keeps the lists it computed, indices and distances apart;
@@ -572,14 +532,16 @@ Neighborhoods compute_neighborhoods(const NeighborSearch& search, const Neighbor
       std::vector<Neighbor> neighbors;
       Neighborhoods::Block& block = result.m_blocks[begin / chunk];
       block.indices.reserve(16 * (end - begin));
-      block.squared_distances.reserve(16 * (end - begin));
+      if(keep_distances)
+        block.squared_distances.reserve(16 * (end - begin));
       for(std::size_t row = begin; row < end; ++row) {
         internal::find_neighbors_of(internal::Query_by_position<NeighborSearch>{search, row}, definition, neighbors);
         result.m_offsets[row + 1] = neighbors.size();
-        for(const Neighbor& nb : neighbors) {
+        for(const Neighbor& nb : neighbors)
           block.indices.push_back(nb.index);
-          block.squared_distances.push_back(nb.squared_distance);
-        }
+        if(keep_distances)
+          for(const Neighbor& nb : neighbors)
+            block.squared_distances.push_back(nb.squared_distance);
       }
       if(4 * block.indices.capacity() > 5 * block.indices.size()) {
         block.indices.shrink_to_fit();

@@ -266,7 +266,10 @@ Nvt_denoising_summary nvt_denoise_point_set(PointRange& points, const NamedParam
   for(long iteration = 0; iteration < o.iterations; ++iteration) {
     if(iteration > 0 || !search)
       search.emplace(positions, internal::defaults::bucket_size, ConcurrencyTag(), Point_layout::as_given);
-    const Neighborhoods neighborhoods = compute_neighborhoods<ConcurrencyTag>(*search, Neighborhood::radius(epsilon));
+    // Indices only: δ below is the one distance read, and it comes from the positions. The
+    // distances were 8 bytes more per entry, in fresh memory at every iteration.
+    const Neighborhoods neighborhoods = compute_neighborhoods<ConcurrencyTag>(
+      *search, Neighborhood::radius(epsilon), {}, Neighbor_distances::dropped);
     const auto& rows = neighborhoods.order();
     const auto offset_of_neighbor = [&](std::size_t i, const Neighborhoods::Range& nbrs) {
       return [&, i](std::size_t j) { return internal::offset_of(positions[i], positions[nbrs.index(j)]); };
@@ -346,8 +349,10 @@ Nvt_denoising_summary nvt_denoise_point_set(PointRange& points, const NamedParam
           target = internal::edge_target(classes[i].edge_direction, nbrs.size(), offset_at, normal_at);
           break;
         case internal::Nvt_kind::flat: {
-          // δ of (8.17): half the diameter of N_ε(p_i), taken as its farthest member's distance.
-          const double delta = nbrs.empty() ? 0. : std::sqrt(nbrs.squared_distance(nbrs.size() - 1));
+          // δ of (8.17): half the diameter of N_ε(p_i), taken as its farthest member's distance
+          // (the last of the list, which is sorted by distance).
+          const Vec3 farthest = nbrs.empty() ? Vec3{0., 0., 0.} : offset_at(nbrs.size() - 1);
+          const double delta = std::sqrt(internal::dot3(farthest, farthest));
           target = internal::flat_move(filtered[i], nbrs.size(), offset_at, normal_at, o.alpha, delta, o.bandwidths);
           break;
         }

@@ -387,7 +387,8 @@ Vsa_reconstruction vsa_reconstruct_surface(const PointRange& points, const Vsa_s
 
   // 1. K with its witnesses, then only the maximal sets.
   const Kd_tree_search<Kernel> search(positions);
-  const Neighborhoods neighborhoods = compute_neighborhoods<CGAL::Sequential_tag>(search, definition);
+  const Neighborhoods neighborhoods =
+    compute_neighborhoods<CGAL::Sequential_tag>(search, definition, {}, Neighbor_distances::dropped);
   std::map<std::vector<std::uint32_t>, std::vector<std::uint32_t>> witnessed; // set -> points
   for(std::uint32_t p = 0; p < n; ++p) {
     std::vector<std::uint32_t> seen{segmentation.labels[p]};

@@ -5,6 +5,7 @@
 #define CGAL_POINT_SET_PROCESSING_EXT_INTERNAL_SPATIAL_ORDER_H
 
 #include <CGAL/Point_set_processing_ext/internal/parallel_chunks.h>
+#include <CGAL/Point_set_processing_ext/internal/uninitialized_vector.h>
 
 #include <CGAL/number_utils.h>
 #include <CGAL/tags.h>
@@ -54,8 +55,8 @@ inline std::uint64_t morton_key(const std::array<std::uint32_t, 3>& cell)
 /// threads. O(n log n) in the worst case (one bucket), O(n log(n / buckets)) on surface samples.
 /// CGAL's `Hilbert_sort_3` gives a similar order, but its middle policy runs on one thread and
 /// took four times as long as this on one (0.20 s against 0.05 s for 10^6 points).
-template <typename ConcurrencyTag, typename Point_3>
-std::vector<std::uint32_t> spatial_order(const std::vector<Point_3>& points)
+template <typename ConcurrencyTag, typename Point_3, typename Allocator>
+std::vector<std::uint32_t> spatial_order(const std::vector<Point_3, Allocator>& points)
 {
   const std::size_t n = points.size();
   std::array<double, 3> low, high;
@@ -84,7 +85,8 @@ std::vector<std::uint32_t> spatial_order(const std::vector<Point_3>& points)
       return key < other.key || (key == other.key && index < other.index);
     }
   };
-  std::vector<std::uint64_t> keys(n);
+  // Both temporaries are written in full before any read: no zero fill, and huge pages.
+  Uninitialized_vector<std::uint64_t> keys(n);
   for_each_chunk<ConcurrencyTag>(n, [&](std::size_t begin, std::size_t end) {
     for(std::size_t i = begin; i < end; ++i) {
       std::array<std::uint32_t, 3> cell;
@@ -104,7 +106,7 @@ std::vector<std::uint32_t> spatial_order(const std::vector<Point_3>& points)
     ++bucket_begin[(key >> shift) + 1];
   for(std::size_t b = 1; b < bucket_begin.size(); ++b)
     bucket_begin[b] += bucket_begin[b - 1];
-  std::vector<Keyed> keyed(n);
+  Uninitialized_vector<Keyed> keyed(n);
   {
     std::vector<std::size_t> next(bucket_begin.begin(), bucket_begin.end() - 1);
     for(std::size_t i = 0; i < n; ++i)
@@ -129,8 +131,8 @@ std::vector<std::uint32_t> spatial_order(const std::vector<Point_3>& points)
 /// Writes `values` renumbered by `order` (a permutation of its indices, e.g. a `spatial_order()`)
 /// to `out`, which has room for `order.size()` elements: `out[s] = values[order[s]]`. With
 /// `CGAL::Parallel_tag` the elements are copied on TBB threads.
-template <typename ConcurrencyTag, typename T>
-void permute(const std::vector<T>& values, const std::vector<std::uint32_t>& order, T* out)
+template <typename ConcurrencyTag, typename T, typename Allocator>
+void permute(const std::vector<T, Allocator>& values, const std::vector<std::uint32_t>& order, T* out)
 {
   for_each_chunk<ConcurrencyTag>(order.size(), [&](std::size_t begin, std::size_t end) {
     for(std::size_t s = begin; s < end; ++s)
@@ -139,10 +141,10 @@ void permute(const std::vector<T>& values, const std::vector<std::uint32_t>& ord
 }
 
 /// `values` renumbered by `order`, as a new vector: see `permute()`.
-template <typename ConcurrencyTag, typename T>
-std::vector<T> permuted(const std::vector<T>& values, const std::vector<std::uint32_t>& order)
+template <typename ConcurrencyTag, typename T, typename Allocator>
+std::vector<T, Allocator> permuted(const std::vector<T, Allocator>& values, const std::vector<std::uint32_t>& order)
 {
-  std::vector<T> result(order.size());
+  std::vector<T, Allocator> result(order.size());
   permute<ConcurrencyTag>(values, order, result.data());
   return result;
 }
