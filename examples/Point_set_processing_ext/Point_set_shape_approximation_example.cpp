@@ -40,7 +40,9 @@ int main()
   std::vector<Kernel::Point_3> positions(points.points().begin(), points.points().end());
   std::vector<Kernel::Vector_3> normals(points.normals().begin(), points.normals().end());
   const psx::Kd_tree_search<Kernel> search(positions);
-  const psx::Neighborhoods graph = psx::compute_neighborhoods<CGAL::Sequential_tag>(search, psx::Neighborhood::k_nearest(10));
+  // The class reads the lists' indices only: no need to keep their squared distances.
+  const psx::Neighborhoods graph = psx::compute_neighborhoods<CGAL::Sequential_tag>(
+    search, psx::Neighborhood::k_nearest(10), {}, psx::Neighbor_distances::dropped);
   psx::Point_set_shape_approximation vsa(positions, normals, graph);
   vsa.initialize_random_seeds(12, 7);
   for(int round = 0; round < 5; ++round) {
