@@ -144,7 +144,8 @@ public:
 
   /// Sets up the approximation of `points` with `normals` (any non-zero length; they are used as
   /// given, so pass unit normals for (5.3) to mean what it says) over the graph of
-  /// `neighborhoods` (built on the same points, in the same order). `weights` are the ω_j (one
+  /// `neighborhoods` (built on the same points, in the same order; only their indices are read,
+  /// so lists computed with `Neighbor_distances::dropped` will do). `weights` are the ω_j (one
   /// per point, finite, >= 0; empty means all 1). No proxy exists until a seeding call.
   ///
   /// Throws `std::invalid_argument` if the sizes differ, there are no points, a normal is zero
