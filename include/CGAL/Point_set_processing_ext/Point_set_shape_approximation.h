@@ -631,7 +631,10 @@ private:
   // no duplicate to remove (writing both directions of every edge and removing the duplicates
   // after wrote 2k entries a point, 800 MB at 10^7 points, for about 1.3k kept). Rows are not
   // sorted: the flood takes the same points in the same order whatever the order of a row,
-  // since its heap's keys are unique.
+  // since its heap's keys are unique. Rows are free of duplicates as long as each list holds
+  // distinct points, as every back end's does. The membership test is run in both passes rather
+  // than stored: a flag per entry would be a fresh array of kn bytes, and both passes of the
+  // test together were 3% of a VSA run of 10^6 or 10^7 points in perf.
   void build_graph(const Neighborhoods& neighborhoods)
   {
     const std::size_t n = size();
