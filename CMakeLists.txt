@@ -55,6 +55,17 @@ if(PSX_THREAD_SANITIZER)
   add_link_options(-fsanitize=thread)
 endif()
 
+# A test that passes on PASS_REGULAR_EXPRESSION ignores its exit code, so a sanitizer report
+# printed after the matched line (a leak found at exit, say) would go unseen. Each folder that
+# adds tests calls this last: in sanitizer builds its tests also fail on the reports' own words.
+function(psx_fail_on_sanitizer_reports)
+  get_property(tests DIRECTORY PROPERTY TESTS)
+  if(tests AND (PSX_SANITIZERS OR PSX_THREAD_SANITIZER))
+    set_tests_properties(${tests} PROPERTIES FAIL_REGULAR_EXPRESSION
+      "ERROR: AddressSanitizer|ERROR: LeakSanitizer|runtime error:|WARNING: ThreadSanitizer")
+  endif()
+endfunction()
+
 # Where scripts/setup unpacked CGAL's sample data (data/meshes, data/points_3).
 set(PSX_DATA_DIR "${CMAKE_BINARY_DIR}/data" CACHE PATH "CGAL sample data folder")
 

@@ -150,3 +150,5 @@ if(PSX_BUILD_TESTS)
   add_test(NAME psx_pipeline_bad_stage COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:psx> -DEXPECTED=2
            "-DARGS=pipeline;--skip;normals,colors" -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit_code.cmake)
 endif()
+
+psx_fail_on_sanitizer_reports()

@@ -87,3 +87,5 @@ if(PSX_BUILD_TESTS)
   add_test(NAME study_kd_tree_query_cost_smoke
            COMMAND kd_tree_query_cost --max-points 10000 --out ${CMAKE_CURRENT_BINARY_DIR}/study)
 endif()
+
+psx_fail_on_sanitizer_reports()

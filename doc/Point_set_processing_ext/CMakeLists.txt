@@ -15,3 +15,5 @@ if(DOXYGEN_FOUND)
              WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
   endif()
 endif()
+
+psx_fail_on_sanitizer_reports()

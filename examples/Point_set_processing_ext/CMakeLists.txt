@@ -30,3 +30,5 @@ if(PNG_FOUND)
              COMMAND kd_tree_mondrian_example ${CMAKE_CURRENT_BINARY_DIR}/mondrian.png)
   endif()
 endif()
+
+psx_fail_on_sanitizer_reports()

@@ -40,3 +40,5 @@ add_test(NAME figures_render_small
 add_test(NAME doc_lists_every_example_and_parameter
          COMMAND ${CMAKE_COMMAND} -DSOURCE=${PROJECT_SOURCE_DIR}
                  -P ${PROJECT_SOURCE_DIR}/doc/Point_set_processing_ext/check_doc_lists.cmake)
+
+psx_fail_on_sanitizer_reports()
