@@ -1,5 +1,8 @@
-psx_add_executable(psx psx.cpp)
-target_include_directories(psx PRIVATE ${PROJECT_SOURCE_DIR}/benchmark/Point_set_processing_ext)
+psx_add_executable(psx main.cpp cli.cpp shared_steps.cpp
+  commands/normals.cpp commands/neighborhoods.cpp commands/density.cpp commands/mls.cpp
+  commands/features.cpp commands/denoise.cpp commands/compare.cpp commands/vsa.cpp commands/grid.cpp
+  pipeline/pipeline.cpp pipeline/stages.cpp pipeline/report.cpp pipeline/figures.cpp)
+target_link_libraries(psx PRIVATE psx_studies)
 # The figures of `psx pipeline` come from scripts/psx_figures.py: installed next to psx, found
 # in the source tree when run from the build tree.
 target_compile_definitions(psx PRIVATE PSX_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -45,44 +48,29 @@ if(PSX_BUILD_TESTS)
   add_test(NAME psx_usage_error COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:psx> -DEXPECTED=2
            "-DARGS=neighborhoods;${bad}/ok.xyz;${bad}/out.ply;--sigmoid-a;1.5"
            -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit_code.cmake)
-  add_test(NAME psx_grid_study_json COMMAND psx grid-study --sets 1 --placements 2 --json)
-  set_tests_properties(psx_grid_study_json PROPERTIES
-    PASS_REGULAR_EXPRESSION "\"sets\": 1, \"placements\": 2, \"points\": 1764, \"methods\": \\[\\{\"method\": \"a\", \"percent\": \\[[0-9.]+")
-  add_test(NAME psx_grid_bench_json COMMAND psx grid-bench --points 5000 --json)
-  set_tests_properties(psx_grid_bench_json PROPERTIES
-    PASS_REGULAR_EXPRESSION "\"build_speedup_vs_kdtree\": [0-9.]+, \"query_speedup_vs_knn\": [0-9.]+, \"recall_at_8_ring1\": [0-9.]+, \"restabilize_speedup_vs_rebuild\": [0-9.]+")
   add_test(NAME psx_grid_study_bad_sets COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:psx> -DEXPECTED=2
            "-DARGS=grid-study;--sets;0" -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit_code.cmake)
+  # Value tests (check_psx.py): each case runs psx on an input with a known answer and checks
+  # what it printed and wrote against that answer or a stated floor.
+  foreach(case normals neighborhoods density mls features denoise compare vsa vsa_bounded_list grid_study
+               grid_bench help)
+    add_test(NAME psx_check_${case}
+             COMMAND ${PSX_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_psx.py ${case} --psx $<TARGET_FILE:psx>
+                     --scripts ${PROJECT_SOURCE_DIR}/scripts --data ${PSX_DATA_DIR}
+                     --work ${CMAKE_CURRENT_BINARY_DIR}/check_${case})
+  endforeach()
   # The malformed-input corpus (issue 8 §5): no crash, exit codes 0/2/3/4, malformed refused.
   add_test(NAME psx_malformed_corpus
            COMMAND ${CMAKE_COMMAND} -DPSX=$<TARGET_FILE:psx> -DDIR=${CMAKE_CURRENT_BINARY_DIR}/corpus
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/run_corpus.cmake)
   add_test(NAME psx_unknown_command COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:psx> -DEXPECTED=2
            "-DARGS=frobnicate" -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit_code.cmake)
-  add_test(NAME psx_neighborhoods_json
-           COMMAND psx neighborhoods ${PSX_DATA_DIR}/meshes/fandisk.off ${bad}/fandisk_sizes.ply
-                   --normals mesh --sigmoid-a 0 --sigmoid-b inf --json)
-  # Table B.2, a = 0, b = inf: E_dim average 0.3549 (ours 0.3549 to four digits).
-  set_tests_properties(psx_neighborhoods_json PROPERTIES
-    PASS_REGULAR_EXPRESSION "\"points\": 6475,.*\"e_dim_avg\": 0\\.354")
-  add_test(NAME psx_density_json
-           COMMAND psx density ${PSX_DATA_DIR}/meshes/fandisk.off ${bad}/fandisk_density.ply --weights rbf --json)
-  set_tests_properties(psx_density_json PROPERTIES
-    PASS_REGULAR_EXPRESSION "\"points\": 6475, \"max_curvature_range\": \\[-[0-9.]+, [0-9.]+\\], \"mean_abs_weight_deviation\": 0\\.[0-9]+")
-  add_test(NAME psx_density_uniform_weights_deviate_by_zero
-           COMMAND psx density ${bad}/ok.xyz ${bad}/ok_density.ply --weights uniform --k 6 --json)
-  set_tests_properties(psx_density_uniform_weights_deviate_by_zero PROPERTIES
-    PASS_REGULAR_EXPRESSION "\"mean_abs_weight_deviation\": 0}")
   add_test(NAME psx_density_bad_weights COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:psx> -DEXPECTED=2
            "-DARGS=density;${bad}/ok.xyz;${bad}/out.ply;--weights;magic"
            -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit_code.cmake)
   add_test(NAME psx_density_garbage_input COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:psx> -DEXPECTED=3
            "-DARGS=density;${bad}/garbage.ply;${bad}/out.ply"
            -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit_code.cmake)
-  add_test(NAME psx_mls_json
-           COMMAND psx mls ${PSX_DATA_DIR}/meshes/fandisk.off ${bad}/fandisk_mls.ply --radius 0.05 --json)
-  set_tests_properties(psx_mls_json PROPERTIES
-    PASS_REGULAR_EXPRESSION "\"points\": 6475, \"radius\": 0\\.05, \"not_converged\": 0, \"too_few_neighbors\": 0, \"mean_displacement\": [0-9.e-]+}")
   add_test(NAME psx_mls_bad_degree COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:psx> -DEXPECTED=2
            "-DARGS=mls;${bad}/ok.xyz;${bad}/out.ply;--degree;5"
            -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit_code.cmake)
@@ -92,46 +80,21 @@ if(PSX_BUILD_TESTS)
   add_test(NAME psx_mls_garbage_input COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:psx> -DEXPECTED=3
            "-DARGS=mls;${bad}/garbage.ply;${bad}/out.ply"
            -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit_code.cmake)
-  add_test(NAME psx_features_json
-           COMMAND psx features ${PSX_DATA_DIR}/meshes/fandisk.off ${bad}/fandisk_features.ply --json)
-  set_tests_properties(psx_features_json PROPERTIES
-    PASS_REGULAR_EXPRESSION "\"points\": 6475, \"radius\": [0-9.]+, \"second_radius\": [0-9.]+, \"not_projected\": 0, \"mu_2rad_mean\": 0\\.[0-9]+, \"mu_double_mean\": 0\\.[0-9]+, \"mu_dist_mean\": 0\\.[0-9]+, \"mu_func_mean\": 0\\.[0-9]+}")
-  add_test(NAME psx_features_one_measure COMMAND psx features ${bad}/ok.xyz ${bad}/ok_features.ply --measure dist --radius 2 --json)
-  set_tests_properties(psx_features_one_measure PROPERTIES PASS_REGULAR_EXPRESSION "\"mu_dist_mean\": [0-9.e-]+}")
   add_test(NAME psx_features_bad_measure COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:psx> -DEXPECTED=2
            "-DARGS=features;${bad}/ok.xyz;${bad}/out.ply;--measure;curvature"
            -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit_code.cmake)
-  add_test(NAME psx_denoise_json
-           COMMAND psx denoise ${PSX_DATA_DIR}/meshes/fandisk.off ${bad}/fandisk_denoised.ply --auto --iterations 5 --json)
-  set_tests_properties(psx_denoise_json PROPERTIES FIXTURES_SETUP psx_denoised
-    PASS_REGULAR_EXPRESSION "\"points\": 6475, \"iterations\": 5, \"tau\": 0\\.[0-9]+, \"rho\": 0\\.[0-9]+, \"epsilon\": [0-9.]+, \"moved_mean\": [0-9.e-]+, \"corners\": [0-9]+, \"edges\": [1-9][0-9]*}")
-  # The denoised fandisk against the fandisk mesh: within a thousandth of the diagonal on average.
-  add_test(NAME psx_compare_with_mesh COMMAND psx compare ${bad}/fandisk_denoised.ply ${PSX_DATA_DIR}/meshes/fandisk.off --json)
-  set_tests_properties(psx_compare_with_mesh PROPERTIES FIXTURES_REQUIRED psx_denoised
-    PASS_REGULAR_EXPRESSION "\"points\": 6475, \"reference\": \"mesh\", \"mean\": [0-9.e-]+, \"rms\": [0-9.e-]+, \"max\": [0-9.e-]+, \"relative_mean\": (0\\.000[0-9]+|[0-9.]+e-0[4-9])")
-  add_test(NAME psx_compare_with_itself COMMAND psx compare ${bad}/fandisk_denoised.ply ${bad}/fandisk_denoised.ply --json)
-  set_tests_properties(psx_compare_with_itself PROPERTIES FIXTURES_REQUIRED psx_denoised
-    PASS_REGULAR_EXPRESSION "\"reference\": \"points\", \"mean\": 0, \"rms\": 0, \"max\": 0, .*\"mad\": 0}")
   add_test(NAME psx_denoise_tau_and_auto COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:psx> -DEXPECTED=2
            "-DARGS=denoise;${bad}/ok.xyz;${bad}/out.ply;--tau;0.2;--auto"
            -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit_code.cmake)
   add_test(NAME psx_denoise_garbage_input COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:psx> -DEXPECTED=3
            "-DARGS=denoise;${bad}/garbage.ply;${bad}/out.ply"
            -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit_code.cmake)
-  # VSA on the fandisk (PCA normals): the summary's shape; the quality is tested in [vsa].
-  add_test(NAME psx_vsa_json COMMAND psx vsa ${PSX_DATA_DIR}/meshes/fandisk.off ${bad}/fandisk_vsa.off
-                                     --labels ${bad}/fandisk_vsa_labels.ply --max-iterations 20 --json)
-  set_tests_properties(psx_vsa_json PROPERTIES
-    PASS_REGULAR_EXPRESSION "\"proxies\": [1-9][0-9]*, \"energy\": [0-9.e+-]+, \"iterations\": [0-9]+, \"converged\": (true|false), \"stop\": \"(converged|cycle|iteration limit)\", \"faces\": [0-9]+, \"closed\": (true|false), \"manifold\": (true|false), \"self_intersecting\": (true|false), \"dropped_proxies\": \\[[0-9, ]*\\]}")
   add_test(NAME psx_vsa_bad_kappa COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:psx> -DEXPECTED=2
            "-DARGS=vsa;${bad}/ok.xyz;${bad}/out.off;--kappa;-1"
            -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit_code.cmake)
   add_test(NAME psx_vsa_garbage_input COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:psx> -DEXPECTED=3
            "-DARGS=vsa;${bad}/garbage.ply;${bad}/out.off"
            -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit_code.cmake)
-  add_test(NAME psx_normals_jet COMMAND psx normals ${bad}/ok.xyz ${bad}/ok_normals.ply --method jet --k 6)
-  # PCA normals from the neighborhood grid (ch. 3) instead of the k-d tree.
-  add_test(NAME psx_normals_grid COMMAND psx normals ${bad}/ok.xyz ${bad}/ok_grid_normals.ply --k 6 --backend grid)
   add_test(NAME psx_normals_bad_backend COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:psx> -DEXPECTED=2
            "-DARGS=normals;${bad}/ok.xyz;${bad}/out.ply;--backend;octree"
            -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit_code.cmake)

@@ -329,14 +329,6 @@ inline Point_set read_points_from_bytes(const std::string& bytes, Format format,
   return points;
 }
 
-// Whether a file has been read: from then on, an `std::invalid_argument` from the package is
-// about the data (exit code 3), since psx checks its options before reading (exit code 2).
-inline bool& input_was_read()
-{
-  static bool read = false;
-  return read;
-}
-
 inline Point_set read_points(const std::string& path)
 {
   if(!std::filesystem::is_regular_file(path))
@@ -346,9 +338,7 @@ inline Point_set read_points(const std::string& path)
   const std::string bytes((std::istreambuf_iterator<char>(file)), std::istreambuf_iterator<char>());
   if(!file && !file.eof())
     throw Failure(input_error, "psx: cannot read " + path);
-  Point_set points = read_points_from_bytes(bytes, format, path);
-  input_was_read() = true;
-  return points;
+  return read_points_from_bytes(bytes, format, path);
 }
 
 } // namespace psx_cli

@@ -13,6 +13,11 @@ psx_add_executable(vsa_benchmark vsa_benchmark.cpp)
 psx_add_executable(grid_benchmark grid_benchmark.cpp)
 psx_add_executable(grid_studies grid_studies.cpp)
 psx_add_executable(scaling_benchmark scaling_benchmark.cpp)
+foreach(program neighborhood_benchmark shape_aware_tables kd_tree_query_cost density_weight_studies
+        density_benchmark mls_benchmark mls_studies nvt_benchmark nvt_studies vsa_studies vsa_benchmark
+        grid_benchmark grid_studies scaling_benchmark)
+  target_link_libraries(${program} PRIVATE psx_studies)
+endforeach()
 # PCL is the MLS reference of the benchmark only (libpcl-dev); without it the benchmark compares
 # with CGAL's jet smoothing alone.
 # Found by hand: PCL's CMake package configures VTK, whose targets fail on this system.

@@ -4,6 +4,7 @@
 //
 // Prints whether the floors (build >= 3x, one-ring 8-NN >= 5x, re-stabilization >= 5x faster,
 // uniform input, one thread) are met; exits 0 either way (the figures are the result).
+#include "benchmark_support.h"
 #include "grid_experiments.h"
 
 int main(int argc, char** argv)
@@ -12,6 +13,6 @@ int main(int argc, char** argv)
   if(!options.valid)
     return 2;
   const int repeats = options.points >= 500000 ? 3 : 5;
-  psx_benchmark::grid::run_benchmark(options.points, options.json, repeats, std::cout);
+  psx_studies::grid::run_benchmark(options.points, options.json, repeats, std::cout);
   return 0;
 }

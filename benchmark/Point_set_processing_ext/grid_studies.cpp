@@ -15,12 +15,12 @@
 #include <cstring>
 #include <fstream>
 
-using namespace psx_benchmark::grid;
+using namespace psx_studies::grid;
 
 int main(int argc, char** argv)
 {
   std::string study = "all", out, data = "data";
-  std::size_t sets = 70, placements = 30;
+  std::size_t sets = figure_3_17_sets, placements = figure_3_17_placements;
   for(int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if(a == "--study" && i + 1 < argc)
@@ -34,8 +34,8 @@ int main(int argc, char** argv)
     else if(a == "--data" && i + 1 < argc)
       data = argv[++i];
     else {
-      std::cerr << "usage: grid_studies [--study fig3.17|conjecture2|quality3d|all] [--sets 70] [--placements 30]"
-                   " [--data DIR] [--out DIR]\n";
+      std::cerr << "usage: grid_studies [--study fig3.17|conjecture2|quality3d|all] [--sets " << figure_3_17_sets
+                << "] [--placements " << figure_3_17_placements << "] [--data DIR] [--out DIR]\n";
       return 2;
     }
   }

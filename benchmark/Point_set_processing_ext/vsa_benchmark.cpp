@@ -55,9 +55,9 @@ Run ours(const Point_set& points, std::size_t proxies, std::size_t iterations)
   // settles earlier: the stopping rule of vsa_segment_point_set() would make the counts differ.
   const std::vector<Point> positions(points.points().begin(), points.points().end());
   const std::vector<Vector> normals(points.normals().begin(), points.normals().end());
-  const psx::Kd_tree_search<Kernel> search(positions, psx::internal::defaults::bucket_size, ConcurrencyTag());
+  const psx::Kd_tree_search<Kernel> search(positions, psx::defaults::bucket_size, ConcurrencyTag());
   const psx::Neighborhoods neighborhoods =
-    psx::compute_neighborhoods<ConcurrencyTag>(search, psx::Neighborhood::k_nearest(psx::internal::defaults::vsa_k));
+    psx::compute_neighborhoods<ConcurrencyTag>(search, psx::Neighborhood::k_nearest(psx::defaults::vsa_k));
   psx::Point_set_shape_approximation approximation(positions, normals, neighborhoods);
   approximation.initialize_random_seeds(proxies, 2026);
   for(std::size_t i = 0; i < iterations; ++i) {

@@ -400,7 +400,7 @@ void pipeline_steps(const std::string& data, const std::string& out, double kapp
   options.kappa = kappa;
   psx::Point_set_shape_approximation approximation(
     positions, normals,
-    psx::compute_neighborhoods<CGAL::Sequential_tag>(search, psx::Neighborhood::k_nearest(psx::internal::defaults::vsa_k)),
+    psx::compute_neighborhoods<CGAL::Sequential_tag>(search, psx::Neighborhood::k_nearest(psx::defaults::vsa_k)),
     {}, options);
   const std::string prefix = out + "/pipeline_fandisk_";
   approximation.initialize_random_seeds(5, 0);
@@ -415,7 +415,7 @@ void pipeline_steps(const std::string& data, const std::string& out, double kapp
   approximation.flood();
   approximation.update_proxies();
   write_labels(prefix + "3_split_and_merge.xyz", model.points, approximation.labels());
-  const psx::Vsa_stop stop = approximation.run(psx::internal::defaults::vsa_max_floods);
+  const psx::Vsa_stop stop = approximation.run(psx::defaults::vsa_max_floods);
   write_labels(prefix + "4_segmentation.xyz", model.points, approximation.labels());
   psx::Vsa_segmentation segmentation;
   segmentation.labels = approximation.labels();
@@ -514,7 +514,7 @@ int main(int argc, char** argv)
 {
   std::string data = "data", out = "vsa_study", study = "all";
   std::size_t samples = 100000;
-  double kappa = psx::internal::defaults::vsa_kappa;
+  double kappa = psx::defaults::vsa_kappa;
   for(int i = 1; i + 1 < argc; i += 2) {
     const std::string a = argv[i];
     if(a == "--data")

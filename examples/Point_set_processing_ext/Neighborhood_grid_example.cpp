@@ -64,8 +64,12 @@ int main()
   cloud.add_normal_map();
   for(const auto& p : sphere.points)
     cloud.insert(p);
+  //! [use]
+  // A stable grid of the points, queried as a back end of the neighborhood layer: any algorithm
+  // that takes a search runs on its approximate neighborhoods (here the 10 nearest of the one-ring).
   const psx::Grid_search<Kernel> grid_search(sphere.points);
   psx::estimate_pca_normals<CGAL::Sequential_tag>(cloud, grid_search, 10, psx::parameters::normal_map(cloud.normal_map()));
+  //! [use]
   double mean_angle = 0.;
   for(std::size_t i = 0; i < cloud.size(); ++i) {
     const double c = std::abs(cloud.normal(i) * sphere.normals[i]) / std::sqrt(cloud.normal(i).squared_length());

@@ -22,6 +22,7 @@ int main()
   for(std::size_t i = 0; i < solid.size(); ++i)
     if(solid.labels[i] == psx::Feature_label::face)
       points.insert(solid.points[i], solid.normals[i]);
+  //! [use]
   auto proxy = points.add_property_map<std::size_t>("proxy", 0).first;
 
   // One random seed; split and merge with κ = 0.1 find the faces.
@@ -31,7 +32,9 @@ int main()
             << psx::to_string(result.stop) << "), energy "
             << result.energy << ", " << result.adjacency.size() << " neighboring pairs\n";
 
+  // The polygonal surface from the proxies, with exact constructions (§5.3).
   const psx::Vsa_reconstruction mesh = psx::vsa_reconstruct_surface(points, result);
+  //! [use]
   std::cout << "reconstruction: " << mesh.polygon_mesh.number_of_faces() << " faces, "
             << mesh.polygon_mesh.number_of_vertices() << " vertices, " << (mesh.closed ? "closed" : "open") << ", "
             << (mesh.self_intersecting ? "self-intersecting" : "no self-intersection") << "\n";

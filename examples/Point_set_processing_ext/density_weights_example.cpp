@@ -20,10 +20,13 @@ int main()
     normals.push_back({n.x(), n.y(), n.z()});
 
   for(psx::Density_weight kind : {psx::Density_weight::uniform, psx::Density_weight::rbf}) {
-    // Relaxed 12 nearest neighborhoods (6.1), the default.
+    //! [use]
+    // The weights σ_ij on the relaxed 12 nearest neighborhoods (6.1), the default, then the
+    // principal curvatures of Taubin's shape operator (6.16) they weight, per point.
     const auto weights = psx::compute_directional_density_weights<CGAL::Parallel_tag>(
       search, psx::parameters::density_weight(kind));
     const auto curvatures = psx::estimate_principal_curvatures<CGAL::Parallel_tag>(search, weights, normals);
+    //! [use]
     double largest = 0., deviation = 0.;
     for(const auto& c : curvatures)
       largest = std::max(largest, c.k1);

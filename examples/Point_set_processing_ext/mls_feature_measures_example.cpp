@@ -21,10 +21,12 @@ int main()
   // Automatic radius (§7.3), r2 = r/3, degree 2; both cores.
   const psx::Mls_feature_measures measures = psx::compute_mls_feature_measures<CGAL::Parallel_tag>(cube.points);
   std::cout << "r = " << measures.radius << ", r2 = " << measures.second_radius << "\n";
-  std::cout << "ROC AUC: 2rad " << psx::roc_auc(measures.normalized.two_radii, is_feature) << ", double "
-            << psx::roc_auc(measures.normalized.double_projection, is_feature) << ", dist "
-            << psx::roc_auc(measures.normalized.distance, is_feature) << ", func "
-            << psx::roc_auc(measures.normalized.functional, is_feature) << "\n";
+  const double auc[4] = {psx::roc_auc(measures.normalized.two_radii, is_feature),
+                          psx::roc_auc(measures.normalized.double_projection, is_feature),
+                          psx::roc_auc(measures.normalized.distance, is_feature),
+                          psx::roc_auc(measures.normalized.functional, is_feature)};
+  std::cout << "ROC AUC: 2rad " << auc[0] << ", double " << auc[1] << ", dist " << auc[2] << ", func " << auc[3]
+            << "\n";
 
   const std::vector<bool> labeled = psx::label_top_fraction(measures.normalized.functional, 0.1);
   const auto nb_labeled = std::count(labeled.begin(), labeled.end(), true);
@@ -32,5 +34,14 @@ int main()
   for(std::size_t i = 0; i < labeled.size(); ++i)
     nb_true += labeled[i] && is_feature[i];
   std::cout << "top 10 % of mu_func: " << nb_labeled << " points, " << nb_true << " on true features\n";
+  // Every measure must rank the edges above the faces far better than chance (0.5): mu_double,
+  // the weakest here, scores 0.73. And most of the top 10 % of mu_func must lie on the true
+  // edges and corners (two thirds do).
+  const bool ranked = std::all_of(auc, auc + 4, [](double a) { return a > 0.7; });
+  const bool labeled_well = 2 * nb_true > std::size_t(nb_labeled);
+  if(!ranked || !labeled_well) {
+    std::cerr << "the feature measures do not find the cube's edges\n";
+    return 1;
+  }
   return 0;
 }

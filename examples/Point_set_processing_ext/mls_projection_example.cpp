@@ -18,8 +18,11 @@ int main()
   for(const Point& p : torus.points)
     points.insert(p);
 
-  // The whole set onto its MLS surface: automatic radius (§7.3), degree 2, both cores.
+  //! [use]
+  // The whole set onto its MLS surface: automatic radius (§7.3), degree 2, both cores. The
+  // points move; the summary says the radius used and what did not converge.
   const psx::Mls_summary summary = psx::mls_project_point_set<CGAL::Parallel_tag>(points);
+  //! [use]
   std::cout << "r = " << summary.radius << ", mean displacement " << summary.mean_displacement
             << ", not converged " << summary.not_converged << "\n";
 

@@ -12,7 +12,14 @@ int main()
 {
   // A regular grid: the k nearest cut rings of equidistant points; relaxation keeps them whole.
   const auto square = psx::generate_unit_square(psx::Square_sampling::grid, 21);
+  //! [use]
+  // Build the exact back end once (CGAL's Kd_tree over the points in Morton order) ...
   const psx::Kd_tree_search<Kernel> search(square.points);
+  // ... and query it: here the relaxed 6 nearest neighbors (1.7) of every point, on both cores,
+  // as flat lists sorted by distance (the query point is never its own neighbor).
+  const psx::Neighborhoods all =
+    psx::compute_neighborhoods<CGAL::Parallel_tag>(search, psx::Neighborhood::relaxed_k_nearest(6, 1e-9));
+  //! [use]
   const double spacing = psx::compute_mean_spacing<CGAL::Sequential_tag>(search);
   const std::size_t center = 10 * 21 + 10;
 
@@ -28,8 +35,7 @@ int main()
     std::cout << name << ": " << neighbors.size() << " neighbors\n";
   }
 
-  // Materialized once, reused by algorithms that iterate.
-  const auto all = psx::compute_neighborhoods<CGAL::Parallel_tag>(search, psx::Neighborhood::relaxed_k_nearest(6, 1e-9));
+  // The lists computed at the start, materialized once and reused by algorithms that iterate.
   std::cout << "relaxed 6-neighborhoods of all " << all.size() << " points: " << all.total_size()
             << " entries, mean spacing " << spacing << "\n";
   return all.neighbors(center).size() == 8 ? 0 : 1; // the ring of 4 + the 4 diagonals

@@ -18,6 +18,7 @@ int main()
   CGAL::Point_set_3<Point> points;
   for(const Point& p : cube.points)
     points.insert(p); // no normals: PCA + MST normals are estimated
+  //! [use]
   auto feature = points.add_property_map<int>("feature", 0).first;
 
   // The defaults of §8.3.1 (ε = 2 ℓ_a, ν = 2ε, α = 0.1, D = 3) with τ = 0.3, ρ = 0.95, 20 iterations.
@@ -26,6 +27,7 @@ int main()
       std::cerr << "\r" << int(100. * done) << " %";
       return true;
     }));
+  //! [use]
   std::cerr << "\n";
   std::cout << summary.iterations << " iterations, epsilon " << summary.epsilon << ", nu " << summary.nu
             << ", mean move " << summary.moved_mean << "; " << summary.corners << " corners, " << summary.edges

@@ -12,6 +12,7 @@
 #include <CGAL/mst_orient_normals.h>
 #include <CGAL/pca_estimate_normals.h>
 
+#include <cmath>
 #include <iostream>
 #include <vector>
 
@@ -38,15 +39,24 @@ int main()
   CGAL::pca_estimate_normals<CGAL::Parallel_tag>(points, 16, points.parameters());
   CGAL::mst_orient_normals(points, 16, points.parameters());
   const auto noisy = psx::distances_to_surface(points, cube);
+  const double noisy_mad = psx::mean_angular_deviation(points.normals(), exact_normals);
 
   psx::nvt_denoise_point_set<CGAL::Parallel_tag>(points, psx::parameters::normal_map(points.normal_map()));
   const auto denoised = psx::distances_to_surface(points, cube);
+  const double denoised_mad = psx::mean_angular_deviation(points.normals(), exact_normals);
   const auto triangles = psx::advancing_front_triangles(points);
+  const double d_v = psx::vertex_distance_error(points.points(), triangles, cube);
   std::cout << "mean distance / diagonal: noisy " << noisy.relative_mean() << ", denoised "
             << denoised.relative_mean() << "\n"
-            << "MAD against the exact face normals: "
-            << psx::mean_angular_deviation(points.normals(), exact_normals) << " degrees\n"
-            << "D_v on " << triangles.size() << " reconstructed triangles: "
-            << psx::vertex_distance_error(points.points(), triangles, cube) << "\n";
+            << "MAD against the exact face normals: noisy " << noisy_mad << ", denoised " << denoised_mad
+            << " degrees\n"
+            << "D_v on " << triangles.size() << " reconstructed triangles: " << d_v << "\n";
+  // The denoising must bring the points nearer the cube (to a third here) and the normals nearer
+  // the faces' than PCA's; D_v is a mean distance, finite and positive on a noisy sample.
+  if(!(denoised.relative_mean() < 0.5 * noisy.relative_mean()) || !(denoised_mad < noisy_mad) || !(d_v > 0.) ||
+     !std::isfinite(d_v)) {
+    std::cerr << "the denoised cube is not nearer the true one\n";
+    return 1;
+  }
   return 0;
 }

@@ -292,3 +292,28 @@ TEST_CASE("bad input to the density operators throws, naming the parameter", "[d
   CHECK_THROWS_WITH(psx::compute_directional_density_weights<CGAL::Sequential_tag>(std::vector<Point>{}),
                     Catch::Contains("points"));
 }
+
+TEST_CASE("Weighted operators refuse weights computed on another search", "[density][errors]")
+{
+  const auto sphere = psx::generate_sphere(2000, 1., 21);
+  const auto other = psx::generate_sphere(1500, 1., 22);
+  const psx::Kd_tree_search<Kernel> search(sphere.points), other_search(other.points);
+  const auto weights = psx::compute_directional_density_weights<CGAL::Sequential_tag>(search);
+  const auto foreign = psx::compute_directional_density_weights<CGAL::Sequential_tag>(other_search);
+  // Fewer points than the search: reading them would run past the lists.
+  CHECK_THROWS_WITH(psx::estimate_principal_curvatures<CGAL::Sequential_tag>(search, foreign),
+                    Catch::Matchers::Contains("`weights`"));
+  CHECK_THROWS_WITH(psx::estimate_weighted_pca_normals<CGAL::Sequential_tag>(search, foreign),
+                    Catch::Matchers::Contains("`weights`"));
+  CHECK_THROWS_WITH(psx::compute_weighted_laplacian<CGAL::Sequential_tag>(search, foreign),
+                    Catch::Matchers::Contains("`weights`"));
+  // As many points, in another order: another spatial order, so another search.
+  std::vector<Point> reversed(sphere.points.rbegin(), sphere.points.rend());
+  const psx::Kd_tree_search<Kernel> reversed_search(reversed);
+  CHECK_THROWS_WITH(psx::compute_weighted_laplacian<CGAL::Sequential_tag>(reversed_search, weights),
+                    Catch::Matchers::Contains("computed on `search`"));
+  // A search built the same way on the same points is the same search: accepted, same result.
+  const psx::Kd_tree_search<Kernel> same(sphere.points);
+  const auto laplacian = psx::compute_weighted_laplacian<CGAL::Sequential_tag>(same, weights);
+  CHECK(laplacian == psx::compute_weighted_laplacian<CGAL::Sequential_tag>(search, weights));
+}

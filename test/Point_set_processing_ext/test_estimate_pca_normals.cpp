@@ -7,6 +7,8 @@
 
 #include <catch2/catch.hpp>
 
+#include <limits>
+
 namespace psx = CGAL::Point_set_processing_ext;
 using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
 using Point = Kernel::Point_3;
@@ -67,4 +69,50 @@ TEST_CASE("PCA normals: bad k throws, cancellation leaves normals untouched", "[
   REQUIRE_FALSE(done);
   for(auto it = points.begin(); it != points.end(); ++it)
     REQUIRE(points.normal(*it) == Vector(0, 0, 0));
+}
+
+TEST_CASE("PCA normals: bad data throws Invalid_input_data, bad parameters invalid_argument, input untouched",
+          "[pca_normals][errors]")
+{
+  using Data_error = psx::Invalid_input_data;
+  SECTION("an empty range")
+  {
+    Point_set empty;
+    empty.add_normal_map();
+    REQUIRE_THROWS_AS(psx::estimate_pca_normals<CGAL::Sequential_tag>(empty, 8, psx::parameters::normal_map(empty.normal_map())),
+                      Data_error);
+  }
+  SECTION("a NaN coordinate: named, and no normal written")
+  {
+    Point_set points = to_point_set(psx::generate_cube(10));
+    const auto nan = std::numeric_limits<double>::quiet_NaN();
+    points.point(*(points.begin() + 5)) = Point(nan, 0., 0.);
+    REQUIRE_THROWS_MATCHES(psx::estimate_pca_normals<CGAL::Parallel_tag>(points, 8, psx::parameters::normal_map(points.normal_map())),
+                           Data_error, Catch::Matchers::Message("`points` must have finite coordinates, got (nan, 0, 0) at index 5"));
+    for(auto it = points.begin(); it != points.end(); ++it)
+      REQUIRE(points.normal(*it) == Vector(0, 0, 0));
+  }
+  SECTION("a Point_set_3 without a normal map")
+  {
+    Point_set points;
+    for(const Point& p : psx::generate_cube(10).points)
+      points.insert(p);
+    REQUIRE_THROWS_MATCHES(psx::estimate_pca_normals<CGAL::Sequential_tag>(points, 8),
+                           Data_error, Catch::Matchers::Message("`normal_map` must be present (Point_set_3::add_normal_map()), got none"));
+    REQUIRE_FALSE(points.has_normal_map());
+  }
+  SECTION("k = 1 is a parameter error, not a data error")
+  {
+    Point_set points = to_point_set(psx::generate_cube(10));
+    bool data_error = false, parameter_error = false;
+    try {
+      psx::estimate_pca_normals<CGAL::Sequential_tag>(points, 1, psx::parameters::normal_map(points.normal_map()));
+    } catch(const Data_error&) {
+      data_error = true;
+    } catch(const std::invalid_argument&) {
+      parameter_error = true;
+    }
+    REQUIRE(parameter_error);
+    REQUIRE_FALSE(data_error);
+  }
 }

@@ -394,3 +394,57 @@ TEST_CASE("MLS rejects bad parameters and leaves the points untouched", "[mls]")
   CHECK_FALSE(summary.completed);
   CHECK(untouched());
 }
+
+TEST_CASE("Chart accessors: the frame of a sphere's chart, its degree, radius and normals", "[mls]")
+{
+  const std::vector<Point> samples = fibonacci_sphere(4000);
+  // r = 0.25: about 60 samples weigh in, enough for the 10 coefficients of a cubic.
+  const psx::Mls_surface<Kernel> surface(samples, psx::parameters::neighbor_radius(0.25).degree_fitting(3));
+  const auto chart = surface.chart(1234);
+  const Vector radial = chart.origin() - CGAL::ORIGIN;
+  const Vector a = chart.plane_normal(), e1 = chart.first_axis(), e2 = chart.second_axis();
+  // An orthonormal, right-handed frame (e2 = a x e1) whose normal is radial: on the unit sphere
+  // the local plane's normal tilts by O(h) at most, h the spacing 0.056.
+  CHECK(std::abs(a.squared_length() - 1.) < 1e-12);
+  CHECK(std::abs(e1.squared_length() - 1.) < 1e-12);
+  CHECK(std::abs(a * e1) < 1e-12);
+  CHECK(std::sqrt((CGAL::cross_product(a, e1) - e2).squared_length()) < 1e-12);
+  CHECK(std::abs(std::abs(a * radial) / std::sqrt(radial.squared_length()) - 1.) < 1e-3);
+  CHECK(chart.degree() == 3u);
+  CHECK(chart.radius() == 0.25);
+  // The origin q is the foot point, within the plane's offset of the sphere; the graph's normal at
+  // the chart's own projection is the sphere's there, to the fit's O(h^3).
+  CHECK(std::abs(radius_of(chart.origin()) - 1.) < 0.01);
+  const Point on_surface = chart.projection();
+  const Vector n = chart.normal(chart.coordinates(on_surface));
+  const Vector outward = (on_surface - CGAL::ORIGIN) / radius_of(on_surface);
+  CHECK(std::sqrt((n - (n * outward > 0. ? outward : -outward)).squared_length()) < 1e-3);
+  CHECK(std::abs(radius_of(on_surface) - 1.) < 1e-4);
+  // The height over H at (0, 0) is the lift's offset from q along a.
+  CHECK(std::abs(chart.height(Point_2(0., 0.)) - (on_surface - chart.origin()) * a) < 1e-14);
+}
+
+TEST_CASE("Shape-aware project(x, n): the query's normal picks the sheet it lands on", "[mls]")
+{
+  // Two parallel planes 0.05 apart whose normals point away from each other (a thin plate, -z
+  // below, +z above): a query between them goes to the sheet whose normals agree with its own;
+  // plain MLS lands between the sheets.
+  const double gap = 0.05;
+  const auto planes = psx::generate_parallel_planes(20, gap);
+  const Point_set set = to_point_set(planes.points, planes.normals);
+  const auto np = psx::parameters::neighbor_radius(0.2).normal_map(set.normal_map());
+  const psx::Mls_surface<Kernel> aware(set, np.shape_aware(true)), plain(set, np);
+  const Point query(0.5, 0.5, 0.3 * gap);
+  const Vector up(0., 0., 1.);
+  REQUIRE(planes.normals.front() == -up);
+  const auto to_lower = aware.project(query, -up), to_upper = aware.project(query, up);
+  REQUIRE(to_lower.status == psx::Mls_status::converged);
+  REQUIRE(to_upper.status == psx::Mls_status::converged);
+  CHECK(std::abs(to_lower.point.z() - 0.) < 0.05 * gap);
+  CHECK(std::abs(to_upper.point.z() - gap) < 0.05 * gap);
+  const double merged = plain.project(query).point.z();
+  CHECK(merged > 0.2 * gap);
+  CHECK(merged < 0.8 * gap);
+  // A zero normal cannot weigh anything: refused as data.
+  CHECK_THROWS_AS(aware.project(query, Vector(0., 0., 0.)), psx::Invalid_input_data);
+}

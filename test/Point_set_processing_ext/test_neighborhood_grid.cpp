@@ -651,3 +651,58 @@ TEST_CASE("Grid: after a point moves beyond the old largest coordinates, (d) sti
   CHECK(not_raising == 0);
   CHECK(grid.is_stable());
 }
+
+TEST_CASE("Grid_search::within_radius: the ring's points within the radius, against brute force", "[grid]")
+{
+  using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
+  std::vector<Kernel::Point_3> points;
+  for(const auto& p : random_points<3>(1728, 5)) // a 12^3 grid
+    points.emplace_back(p[0], p[1], p[2]);
+  const double radius = 0.12; // about 1.4 cells: the one-ring misses some, the two-ring fewer
+  for(std::size_t ring : {std::size_t(1), std::size_t(2)}) {
+    const psx::Grid_search<Kernel> search(points, ring);
+    const auto& grid = search.grid();
+    std::vector<psx::Neighbor> found, by_position;
+    std::size_t missed = 0;
+    for(std::size_t i = 0; i < points.size(); ++i) {
+      search.within_radius(i, radius, found);
+      // The oracle: every other point within the radius whose cell is within `ring` of i's on
+      // every axis, by brute force over all points.
+      std::vector<std::uint32_t> expected;
+      const auto center = grid.cell_coordinates(grid.cell_of(i));
+      for(std::size_t j = 0; j < points.size(); ++j) {
+        if(j == i || CGAL::squared_distance(points[i], points[j]) > radius * radius)
+          continue;
+        const auto cell = grid.cell_coordinates(grid.cell_of(j));
+        bool in_ring = true;
+        for(int axis = 0; axis < 3; ++axis)
+          in_ring = in_ring && std::max(cell[axis], center[axis]) - std::min(cell[axis], center[axis]) <= ring;
+        if(in_ring)
+          expected.push_back(std::uint32_t(j));
+        else
+          ++missed;
+      }
+      std::vector<std::uint32_t> got;
+      for(std::size_t j = 0; j < found.size(); ++j) {
+        got.push_back(found[j].index);
+        CHECK(found[j].squared_distance == CGAL::squared_distance(points[i], points[found[j].index]));
+        if(j > 0)
+          CHECK(found[j - 1].squared_distance <= found[j].squared_distance);
+        CHECK(search.spatial_order()[found[j].position] == found[j].index);
+      }
+      std::sort(got.begin(), got.end());
+      REQUIRE(got == expected);
+    }
+    // The same queries by position in the spatial order.
+    for(std::size_t s = 0; s < points.size(); s += 97) {
+      search.within_radius_in_spatial_order(s, radius, by_position);
+      search.within_radius(search.spatial_order()[s], radius, found);
+      REQUIRE(by_position.size() == found.size());
+      for(std::size_t j = 0; j < found.size(); ++j)
+        CHECK(by_position[j].index == found[j].index);
+    }
+    INFO("ring " << ring << ": " << missed << " neighbors within the radius lie beyond the ring");
+    if(ring == 1)
+      CHECK(missed > 0); // the radius reaches past the one-ring: the documented approximation
+  }
+}

@@ -7,6 +7,7 @@
 /// \file Kd_tree_search.h
 /// The exact neighbor search back end: CGAL's `Kd_tree` over the points in Morton order (ch. 2).
 
+#include <CGAL/Point_set_processing_ext/defaults.h>
 #include <CGAL/Point_set_processing_ext/internal/spatial_order.h>
 #include <CGAL/Point_set_processing_ext/internal/named_parameters.h>
 #include <CGAL/Point_set_processing_ext/neighborhoods.h>
@@ -32,16 +33,6 @@
 
 namespace CGAL {
 namespace Point_set_processing_ext {
-
-/// \cond SKIP_IN_MANUAL
-namespace internal {
-namespace defaults {
-/// Points per k-d tree leaf. CGAL's default; the ch. 2 study (benchmark/kd_tree_query_cost)
-/// measures 4..10 as the fastest range for k = 8..16 on surface samples.
-constexpr unsigned int bucket_size = 10;
-} // namespace defaults
-} // namespace internal
-/// \endcond
 
 /// \ingroup PkgPointSetProcessingExtNeighborhoods
 /// How a `Kd_tree_search` lays its points out in memory.
@@ -97,12 +88,12 @@ public:
   /// tree are built on TBB threads. `points` may have any allocator.
   template <typename ConcurrencyTag = CGAL::Sequential_tag, typename Allocator = std::allocator<Point_3>>
   explicit Kd_tree_search(const std::vector<Point_3, Allocator>& points,
-                          unsigned int bucket_size = internal::defaults::bucket_size,
+                          unsigned int bucket_size = defaults::bucket_size,
                           ConcurrencyTag = ConcurrencyTag(),
                           Point_layout layout = Point_layout::spatial_order)
   {
-    internal::require(!points.empty(), "points", "non-empty", "an empty range");
-    internal::require(points.size() < std::numeric_limits<std::uint32_t>::max(), "points",
+    internal::require_data(!points.empty(), "points", "non-empty", "an empty range");
+    internal::require_data(points.size() < std::numeric_limits<std::uint32_t>::max(), "points",
                       "fewer than 2^32 - 1 points", points.size());
     internal::require(bucket_size >= 1, "bucket_size", ">= 1", bucket_size);
     for(std::size_t i = 0; i < points.size(); ++i)
@@ -305,7 +296,7 @@ auto make_kd_tree_search(const PointRange& points, const NamedParameters& np = p
   positions.reserve(points.size());
   for(const auto& item : points)
     positions.push_back(get(point_map, item));
-  return Kd_tree_search<Kernel>(positions, internal::defaults::bucket_size, ConcurrencyTag());
+  return Kd_tree_search<Kernel>(positions, defaults::bucket_size, ConcurrencyTag());
 }
 
 } // namespace Point_set_processing_ext

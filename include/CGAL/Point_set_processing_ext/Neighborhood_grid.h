@@ -313,8 +313,8 @@ private:
   void initialize()
   {
     m_count = m_points.size();
-    internal::require(m_count >= 2, "points", "at least 2", m_count);
-    internal::require(m_count < std::numeric_limits<std::uint32_t>::max() / 2, "points", "fewer than 2^31", m_count);
+    internal::require_data(m_count >= 2, "points", "at least 2", m_count);
+    internal::require_data(m_count < std::numeric_limits<std::uint32_t>::max() / 2, "points", "fewer than 2^31", m_count);
     check_finite(m_points);
     // n = ⌈N^{1/D}⌉, corrected for the rounding of pow.
     std::size_t n = std::size_t(std::llround(std::pow(double(m_count), 1. / D)));
@@ -354,7 +354,7 @@ private:
     for(std::size_t i = 0; i < points.size(); ++i)
       for(double x : points[i])
         if(!std::isfinite(x))
-          internal::throw_invalid_parameter("points", "finite coordinates", i);
+          internal::throw_invalid_data("points", "finite coordinates", i);
   }
 
   // m_cell_of from m_cell: every point is written by its one cell, so chunks of cells can run

@@ -9,6 +9,7 @@
 /// point set into flat proxies by flooding the neighborhood graph, proxy update, re-seeding, and
 /// the split and merge steps of §5.2.4 driven by the threshold κ.
 
+#include <CGAL/Point_set_processing_ext/defaults.h>
 #include <CGAL/Point_set_processing_ext/Kd_tree_search.h>
 #include <CGAL/Point_set_processing_ext/internal/named_parameters.h>
 #include <CGAL/Point_set_processing_ext/internal/validation.h>
@@ -75,6 +76,15 @@ enum class Vsa_weighting
   area
 };
 
+namespace defaults {
+/// What κ is compared with when `vsa_kappa_measure` is not given.
+constexpr Vsa_kappa_measure vsa_kappa_measure = Vsa_kappa_measure::mean;
+/// How a region is split when `vsa_split_rule` is not given.
+constexpr Vsa_split_rule vsa_split_rule = Vsa_split_rule::normal_two_means;
+/// The point weights ω_j when `vsa_weighting` is not given.
+constexpr Vsa_weighting vsa_weighting = Vsa_weighting::uniform;
+} // namespace defaults
+
 /// \ingroup PkgPointSetProcessingExtVsa
 /// Why a run stopped.
 enum class Vsa_stop
@@ -135,8 +145,8 @@ public:
     /// κ of §5.2.4 (>= 0); infinity (the default) disables split and merge, and the number of
     /// proxies stays the number of seeds.
     double kappa = std::numeric_limits<double>::infinity();
-    Vsa_kappa_measure kappa_measure = Vsa_kappa_measure::mean; ///< what κ is compared with
-    Vsa_split_rule split_rule = Vsa_split_rule::normal_two_means; ///< how regions are split
+    Vsa_kappa_measure kappa_measure = defaults::vsa_kappa_measure; ///< what κ is compared with
+    Vsa_split_rule split_rule = defaults::vsa_split_rule; ///< how regions are split
     /// true: N_i = Σ ω_j n_j / ||Σ ω_j n_j||, the minimizer of (5.3) over unit vectors; false:
     /// (5.5) as printed, Σ ω_j n_j / Σ ω_j, the minimizer over all vectors (Theorem 14).
     bool unit_proxy_normals = true;
@@ -159,7 +169,7 @@ public:
     : m_options(options)
   {
     const std::size_t n = points.size();
-    internal::require(n > 0, "points", "non-empty", "an empty range");
+    internal::require_data(n > 0, "points", "non-empty", "an empty range");
     internal::require(normals.size() == n, "normals", "one per point", normals.size());
     internal::require(neighborhoods.size() == n, "neighborhoods", "built on the same points", neighborhoods.size());
     internal::require(options.kappa >= 0., "kappa", ">= 0", options.kappa);
@@ -178,7 +188,7 @@ public:
       m_normals[i] = internal::to_vec3(normals[i]);
       const double length2 = internal::dot3(m_normals[i], m_normals[i]);
       if(!(length2 > 0.) || !std::isfinite(length2))
-        internal::throw_invalid_parameter("normals", "non-zero and finite at every index", i);
+        internal::throw_invalid_data("normals", "non-zero and finite at every index", i);
       internal::require(weights[i] >= 0. && std::isfinite(weights[i]), "weights", "finite and >= 0", weights[i]);
     }
     m_weights = std::move(weights);
@@ -894,16 +904,6 @@ private:
 
 /// \cond SKIP_IN_MANUAL
 namespace internal {
-namespace defaults {
-/// κ on the mean measure: 0.1 keeps the faces of all five regular polyhedra apart (the closest
-/// pair, the icosahedron's, has a union measure of 0.13) while tolerating the blended normals
-/// along sampled edges (up to 0.08 on the tetrahedron's faces). See the manual.
-constexpr double vsa_kappa = 0.1;
-constexpr std::size_t vsa_initial_proxies = 1;
-constexpr std::size_t vsa_max_floods = 100;
-constexpr std::size_t vsa_k = 10;
-} // namespace defaults
-
 // The ω_j of `weighting` for the points of `neighborhoods`; empty means all 1 (the uniform
 // weights, which the approximation fills in itself).
 inline std::vector<double> vsa_point_weights(const Neighborhoods& neighborhoods, Vsa_weighting weighting)
@@ -980,16 +980,15 @@ Vsa_segmentation vsa_segment_point_set(const PointRange& points, const NamedPara
   using Kernel = typename NP_helper::Geom_traits;
   using Point_3 = typename Kernel::Point_3;
   using Vector_3 = typename Kernel::Vector_3;
-  namespace defaults = internal::defaults;
   static_assert(NP_helper::has_normal_map(), "vsa_segment_point_set requires a normal_map");
-  internal::require(internal::has_normals(points, np), "normal_map", "present", "none");
+  internal::require_data(internal::has_normals(points, np), "normal_map", "present", "none");
 
   Point_set_shape_approximation::Options options;
   options.kappa = double(internal::parameter_or(np, internal_np::vsa_kappa, defaults::vsa_kappa));
   internal::require(options.kappa >= 0., "vsa_kappa", ">= 0", options.kappa);
-  options.kappa_measure = internal::parameter_or(np, internal_np::vsa_kappa_measure, Vsa_kappa_measure::mean);
-  options.split_rule = internal::parameter_or(np, internal_np::vsa_split_rule, Vsa_split_rule::normal_two_means);
-  const Vsa_weighting weighting = internal::parameter_or(np, internal_np::vsa_weighting, Vsa_weighting::uniform);
+  options.kappa_measure = internal::parameter_or(np, internal_np::vsa_kappa_measure, defaults::vsa_kappa_measure);
+  options.split_rule = internal::parameter_or(np, internal_np::vsa_split_rule, defaults::vsa_split_rule);
+  const Vsa_weighting weighting = internal::parameter_or(np, internal_np::vsa_weighting, defaults::vsa_weighting);
   const std::size_t m = std::size_t(internal::parameter_or(np, internal_np::initial_proxies, defaults::vsa_initial_proxies));
   internal::require(m >= 1, "initial_proxies", ">= 1", m);
   const std::uint64_t seed = std::uint64_t(internal::parameter_or(np, CGAL::internal_np::random_seed, 0u));
@@ -1014,7 +1013,7 @@ Vsa_segmentation vsa_segment_point_set(const PointRange& points, const NamedPara
     const std::array<double, 3> unit = internal::unit_normal(get(normal_map, item), normals.size());
     normals.emplace_back(unit[0], unit[1], unit[2]);
   }
-  internal::require(!positions.empty(), "points", "non-empty", "an empty range");
+  internal::require_data(!positions.empty(), "points", "non-empty", "an empty range");
   for(std::size_t i = 0; i < positions.size(); ++i)
     internal::require_finite_point(positions[i], i);
 
@@ -1029,7 +1028,7 @@ Vsa_segmentation vsa_segment_point_set(const PointRange& points, const NamedPara
   // The search, the lists and the inputs live only while the approximation is set up: it keeps
   // what it needs (the graph, the normals), and the peak memory of the floods is its own.
   Point_set_shape_approximation approximation = [&] {
-    const Kd_tree_search<Kernel> search(positions, internal::defaults::bucket_size, ConcurrencyTag(),
+    const Kd_tree_search<Kernel> search(positions, defaults::bucket_size, ConcurrencyTag(),
                                         Point_layout::as_given);
     // Only the area weights read the distances; uniform weights need the graph alone.
     const Neighborhoods neighborhoods = compute_neighborhoods<ConcurrencyTag>(

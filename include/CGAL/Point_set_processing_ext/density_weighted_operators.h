@@ -11,6 +11,7 @@
 
 #include <CGAL/Point_set_processing_ext/directional_density_weights.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <limits>
@@ -109,6 +110,19 @@ Principal_curvatures shape_operator_curvatures(const std::array<double, 3>& norm
   return result;
 }
 
+// The weights must come from `search` (or from one built the same way on the same points): their
+// rows are in its spatial order, and the operators read the search's points through them.
+template <typename NeighborSearch>
+void require_weights_of(const NeighborSearch& search, const Directional_density_weights& weights)
+{
+  const auto& order = weights.neighborhoods.order();
+  const auto& spatial_order = search.spatial_order();
+  require(order.size() == spatial_order.size() && std::equal(order.begin(), order.end(), spatial_order.begin()),
+          "weights", "computed on `search` (the same points in the same spatial order)", "another search's");
+  require(weights.frames.size() == search.size() && weights.weights.size() == weights.neighborhoods.total_size(),
+          "weights", "as compute_directional_density_weights() returns them", "inconsistent sizes");
+}
+
 // The loop of the three operators: body(i, neighbors, sigma) for every point, in the rows'
 // order, so that the neighbor lists and their weights are read sequentially.
 template <typename ConcurrencyTag, typename Body>
@@ -137,7 +151,8 @@ void for_each_weighted_neighborhood(const Directional_density_weights& weights, 
 ///        empty: each point's frame normal (sign arbitrary, so is the curvature's)
 /// \param normalization see `Omega_normalization` (default `sum_two_pi`)
 /// \returns one `Principal_curvatures` per point, by input index.
-/// \throws std::invalid_argument if `normals` is neither empty nor one per point.
+/// \throws std::invalid_argument if `normals` is neither empty nor one per point, or if `weights`
+///         were not computed on `search` (another search, or other points).
 template <typename ConcurrencyTag, typename NeighborSearch>
 std::vector<Principal_curvatures>
 estimate_principal_curvatures(const NeighborSearch& search, const Directional_density_weights& weights,
@@ -145,6 +160,7 @@ estimate_principal_curvatures(const NeighborSearch& search, const Directional_de
                               Omega_normalization normalization = Omega_normalization::sum_two_pi)
 {
   const std::size_t n = search.size();
+  internal::require_weights_of(search, weights);
   internal::require(normals.empty() || normals.size() == n, "normals", "empty or one per point", normals.size());
   std::vector<Principal_curvatures> result(n);
   internal::for_each_weighted_neighborhood<ConcurrencyTag>(
@@ -166,11 +182,13 @@ estimate_principal_curvatures(const NeighborSearch& search, const Directional_de
 ///
 /// \returns one unit normal per point (sign arbitrary); zero where the weighted points have no
 ///          spread or span less than a plane (fewer than two neighbors).
+/// \throws std::invalid_argument if `weights` were not computed on `search`.
 template <typename ConcurrencyTag, typename NeighborSearch>
 std::vector<std::array<double, 3>> estimate_weighted_pca_normals(const NeighborSearch& search,
                                                                  const Directional_density_weights& weights)
 {
   const std::size_t n = search.size();
+  internal::require_weights_of(search, weights);
   std::vector<std::array<double, 3>> result(n, {0., 0., 0.});
   internal::for_each_weighted_neighborhood<ConcurrencyTag>(
     weights, [&](std::size_t i, const Neighborhoods::Range& neighbors, const double* sigma) {
@@ -194,11 +212,13 @@ std::vector<std::array<double, 3>> estimate_weighted_pca_normals(const NeighborS
 /// The weighted graph Laplacian Δp_i = Σ_j σ_ij (p_j - p_i) of every point (§6.3.3), on the
 /// weights as computed (uniform σ with `mean_one` is the plain graph Laplacian). A point
 /// without neighbors gets the zero vector.
+/// \throws std::invalid_argument if `weights` were not computed on `search`.
 template <typename ConcurrencyTag, typename NeighborSearch>
 std::vector<std::array<double, 3>> compute_weighted_laplacian(const NeighborSearch& search,
                                                               const Directional_density_weights& weights)
 {
   const std::size_t n = search.size();
+  internal::require_weights_of(search, weights);
   std::vector<std::array<double, 3>> result(n, {0., 0., 0.});
   internal::for_each_weighted_neighborhood<ConcurrencyTag>(
     weights, [&](std::size_t i, const Neighborhoods::Range& neighbors, const double* sigma) {

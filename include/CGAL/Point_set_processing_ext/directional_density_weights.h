@@ -8,6 +8,7 @@
 /// Directional density weights σ^Cov, σ^Arc, σ^RBF of thesis §6.2 on each point's tangent plane,
 /// for all points of a set or for one neighborhood.
 
+#include <CGAL/Point_set_processing_ext/defaults.h>
 #include <CGAL/Point_set_processing_ext/Kd_tree_search.h>
 #include <CGAL/Point_set_processing_ext/internal/named_parameters.h>
 #include <CGAL/Point_set_processing_ext/internal/vector3.h>
@@ -76,16 +77,17 @@ struct Tangent_frame
   bool degenerate = true;
 };
 
+namespace defaults {
+/// The weights of ch. 6 when `density_weight` is not given: σ^RBF (6.15).
+constexpr Density_weight density_weight = Density_weight::rbf;
+/// How the weights are normalized when `weight_normalization` is not given.
+constexpr Weight_normalization weight_normalization = Weight_normalization::mean_one;
+/// The orientation of σ^RBF when `rbf_orientation` is not given.
+constexpr Rbf_orientation rbf_orientation = Rbf_orientation::reciprocal;
+} // namespace defaults
+
 /// \cond SKIP_IN_MANUAL
 namespace internal {
-namespace defaults {
-constexpr std::size_t density_k = 12; ///< k of the relaxed neighborhoods of ch. 6
-constexpr Density_weight density_weight = Density_weight::rbf;
-constexpr Weight_normalization weight_normalization = Weight_normalization::mean_one;
-constexpr Rbf_orientation rbf_orientation = Rbf_orientation::reciprocal;
-/// Collinearity threshold of `Tangent_frame::degenerate`.
-constexpr double collinear_ratio = 1e-12;
-} // namespace defaults
 
 constexpr double two_pi = 6.28318530717958647692;
 
@@ -388,7 +390,7 @@ Directional_density_weights compute_directional_density_weights(const NeighborSe
 {
   const internal::Density_options options = internal::density_options(np);
   const Neighborhood definition =
-    internal::parameter_or(np, internal_np::neighborhood, Neighborhood::relaxed_k_nearest(internal::defaults::density_k));
+    internal::parameter_or(np, internal_np::neighborhood, Neighborhood::relaxed_k_nearest(defaults::density_k));
   const std::function<bool(double)> callback =
     internal::parameter_or(np, CGAL::internal_np::callback, std::function<bool(double)>());
 

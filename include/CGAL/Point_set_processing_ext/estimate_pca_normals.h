@@ -69,7 +69,7 @@ bool estimate_pca_normals(PointRange& points, unsigned int k,
   using NP_helper = CGAL::Point_set_processing_3_np_helper<PointRange, NamedParameters>;
   static_assert(NP_helper::has_normal_map(), "estimate_pca_normals requires a normal_map");
   internal::require(k >= 2, "k", ">= 2", k);
-  internal::require(internal::has_normals(points, np), "normal_map", "present (Point_set_3::add_normal_map())", "none");
+  internal::require_data(internal::has_normals(points, np), "normal_map", "present (Point_set_3::add_normal_map())", "none");
   return estimate_pca_normals<ConcurrencyTag>(points, make_kd_tree_search<ConcurrencyTag>(points, np), k, np);
 }
 
@@ -88,7 +88,7 @@ bool estimate_pca_normals(PointRange& points, const NeighborSearch& search, unsi
   static_assert(NP_helper::has_normal_map(), "estimate_pca_normals requires a normal_map");
   using Kernel = typename NP_helper::Geom_traits;
   internal::require(k >= 2, "k", ">= 2", k);
-  internal::require(internal::has_normals(points, np), "normal_map", "present (Point_set_3::add_normal_map())", "none");
+  internal::require_data(internal::has_normals(points, np), "normal_map", "present (Point_set_3::add_normal_map())", "none");
   internal::require(search.size() == std::size_t(std::distance(points.begin(), points.end())), "search",
                     "built on the same points", search.size());
   auto normal_map = NP_helper::get_normal_map(points, np);

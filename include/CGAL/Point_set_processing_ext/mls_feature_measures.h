@@ -8,6 +8,7 @@
 /// Feature detection from MLS (thesis ch. 7): the measures μ^2rad (7.1), μ^double (7.3),
 /// μ^dist (7.4) and μ^Func (7.5), normalized by (7.6).
 
+#include <CGAL/Point_set_processing_ext/defaults.h>
 #include <CGAL/Point_set_processing_ext/feature_labeling.h>
 #include <CGAL/Point_set_processing_ext/mls_projection.h>
 
@@ -19,15 +20,6 @@
 
 namespace CGAL {
 namespace Point_set_processing_ext {
-
-/// \cond SKIP_IN_MANUAL
-namespace internal {
-namespace defaults {
-/// r2 = r1 / 3 of §7.3.
-constexpr double second_radius_ratio = 1. / 3.;
-} // namespace defaults
-} // namespace internal
-/// \endcond
 
 /// \ingroup PkgPointSetProcessingExtFeatures
 /// The four MLS feature measures of §7.2, per point in range order.
@@ -108,7 +100,7 @@ Mls_feature_measures compute_mls_feature_measures(const PointRange& points,
 
   const Mls_surface<Kernel> surface(points, np, ConcurrencyTag());
   const double r1 = surface.radius();
-  const double r2 = double(internal::parameter_or(np, internal_np::second_radius, internal::defaults::second_radius_ratio * r1));
+  const double r2 = double(internal::parameter_or(np, internal_np::second_radius, defaults::second_radius_ratio * r1));
   // Samples all at one place give the automatic radius 0: none can be projected, and every
   // measure is NaN (not_projected = n), as Mls_surface reports for such samples.
   const bool coincident = r1 == 0. && !internal::has_parameter(np, internal_np::second_radius);

@@ -9,6 +9,7 @@
 /// hyperplane of (4.2), the local polynomial of (4.4), the projection (4.5), the local charts and
 /// transition maps of §4.4.2, and the automatic radius of §7.3.
 
+#include <CGAL/Point_set_processing_ext/defaults.h>
 #include <CGAL/Point_set_processing_ext/Kd_tree_search.h>
 #include <CGAL/Point_set_processing_ext/internal/named_parameters.h>
 #include <CGAL/Point_set_processing_ext/internal/validation.h>
@@ -34,21 +35,6 @@ namespace Point_set_processing_ext {
 
 /// \cond SKIP_IN_MANUAL
 namespace internal {
-namespace defaults {
-/// Total degree m of the local polynomial (4.4); 2 as the issue asks (ch. 7 used 3).
-constexpr unsigned int mls_degree = 2;
-/// Highest supported degree: 15 coefficients.
-constexpr unsigned int mls_max_degree = 4;
-/// M of §7.3: the automatic radius gives every point at least this many neighbors with
-/// θ >= `mls_min_weight`; three times the 10 unknowns of a cubic, as the thesis argues.
-constexpr std::size_t mls_min_neighbors = 30;
-constexpr double mls_min_weight = 0.1;
-/// Step one stops when the foot point q moves less than this times r in one iteration.
-constexpr double mls_tolerance = 1e-10;
-/// Step one gives up after this many iterations (the last iterate is used, and reported).
-constexpr std::size_t mls_max_iterations = 100;
-} // namespace defaults
-
 constexpr std::size_t nb_monomials(unsigned int degree) { return std::size_t(degree + 1) * (degree + 2) / 2; }
 
 /// θ of (4.3): exp(-x^2 / (x - r)^2) on [0, r), 0 from r on. θ(0) = 1; all derivatives vanish
@@ -469,8 +455,8 @@ struct Mls_projection
 /// \throws std::invalid_argument if `min_neighbors == 0` or `min_weight` is not in (0, 1).
 template <typename ConcurrencyTag, typename NeighborSearch>
 std::vector<double> mls_support_radii(const NeighborSearch& search,
-                                      std::size_t min_neighbors = internal::defaults::mls_min_neighbors,
-                                      double min_weight = internal::defaults::mls_min_weight,
+                                      std::size_t min_neighbors = defaults::mls_min_neighbors,
+                                      double min_weight = defaults::mls_min_weight,
                                       const std::function<bool(double)>& callback = {})
 {
   internal::require(min_neighbors >= 1, "mls_min_neighbors", ">= 1", min_neighbors);
@@ -517,7 +503,7 @@ Mls_options mls_options(const NamedParameters& np)
   o.shape_aware = bool(parameter_or(np, internal_np::shape_aware, false));
   o.sigmoid_a = double(parameter_or(np, internal_np::sigmoid_a, defaults::sigmoid_a));
   o.sigmoid_b = double(parameter_or(np, internal_np::sigmoid_b, defaults::sigmoid_b));
-  check_sigmoid(o.sigmoid_a, o.sigmoid_b);
+  check_sigmoid_parameters(o.sigmoid_a, o.sigmoid_b);
   const int degree = int(parameter_or(np, CGAL::internal_np::degree_fitting, int(defaults::mls_degree)));
   require(degree >= 0 && degree <= int(defaults::mls_max_degree), "degree_fitting", "in [0, 4]", degree);
   o.settings.degree = unsigned(degree);
@@ -578,7 +564,7 @@ public:
   {
     using NP_helper = CGAL::Point_set_processing_3_np_helper<PointRange, NamedParameters>;
     if(m_options.shape_aware) {
-      internal::require(internal::has_normals(points, np), "normal_map", "given with shape_aware(true)", "none");
+      internal::require_data(internal::has_normals(points, np), "normal_map", "given with shape_aware(true)", "none");
       if constexpr(NP_helper::has_normal_map()) {
         const auto normal_map = NP_helper::get_normal_map(points, np);
         std::size_t i = 0;

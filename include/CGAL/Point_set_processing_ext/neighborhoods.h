@@ -8,6 +8,7 @@
 /// The neighborhood definitions of thesis §1.1 and the back-end independent queries over them.
 
 #include <CGAL/assertions.h>
+#include <CGAL/Point_set_processing_ext/defaults.h>
 #include <CGAL/Point_set_processing_ext/internal/parallel_chunks.h>
 #include <CGAL/Point_set_processing_ext/internal/uninitialized_vector.h>
 #include <CGAL/Point_set_processing_ext/internal/validation.h>
@@ -25,18 +26,6 @@
 
 namespace CGAL {
 namespace Point_set_processing_ext {
-
-/// \cond SKIP_IN_MANUAL
-namespace internal {
-namespace defaults {
-/// ε_m of (1.7), (1.8), (6.1): neighbors closer than this are dropped (they make directions and
-/// distance quotients numerically meaningless). The thesis says "machine accuracy".
-constexpr double machine_epsilon = std::numeric_limits<double>::epsilon();
-/// ε_r of (1.7), (1.8): (6.1) relaxes by ε_m as well, so the default is the same value.
-constexpr double relaxation_epsilon = machine_epsilon;
-} // namespace defaults
-} // namespace internal
-/// \endcond
 
 /// \ingroup PkgPointSetProcessingExtNeighborhoods
 /// One neighbor of a query point: its index in the input range, where the back end stores it,
@@ -109,8 +98,8 @@ public:
   /// The relaxed k nearest neighbors (1.7)/(6.1), with relaxation range `epsilon_r` and
   /// exclusion distance `epsilon_m` (both >= 0, lengths in the units of the points).
   static Neighborhood relaxed_k_nearest(std::size_t k,
-                                        double epsilon_r = internal::defaults::relaxation_epsilon,
-                                        double epsilon_m = internal::defaults::machine_epsilon)
+                                        double epsilon_r = defaults::relaxation_epsilon,
+                                        double epsilon_m = defaults::machine_epsilon)
   {
     check_k(k);
     check_epsilons(epsilon_r, epsilon_m);
@@ -118,8 +107,8 @@ public:
   }
   /// The relaxed radius neighborhood (1.8).
   static Neighborhood relaxed_radius(double radius,
-                                     double epsilon_r = internal::defaults::relaxation_epsilon,
-                                     double epsilon_m = internal::defaults::machine_epsilon)
+                                     double epsilon_r = defaults::relaxation_epsilon,
+                                     double epsilon_m = defaults::machine_epsilon)
   {
     check_radius(radius);
     check_epsilons(epsilon_r, epsilon_m);

@@ -8,6 +8,7 @@
 /// Feature-preserving denoising with the normal voting tensor and restricted quadric error
 /// metrics (thesis ch. 8, Algorithm 5).
 
+#include <CGAL/Point_set_processing_ext/defaults.h>
 #include <CGAL/Point_set_processing_ext/Kd_tree_search.h>
 #include <CGAL/Point_set_processing_ext/estimate_pca_normals.h>
 #include <CGAL/Point_set_processing_ext/internal/named_parameters.h>
@@ -28,31 +29,6 @@
 
 namespace CGAL {
 namespace Point_set_processing_ext {
-
-/// \cond SKIP_IN_MANUAL
-namespace internal {
-namespace defaults {
-// §8.3.1: α = 0.1, D = 3, ε = 2 ℓ_a (ℓ_a the mean distance to the 6 nearest neighbors), ν = 2ε
-// are fixed there; τ, ρ and I are tuned per model (τ in 0.25..0.4 on synthetic data, ρ in
-// 0.8..0.95, high on CAD models, I in 20..100). ρ = 0.95: on the noisy cube of the tests it
-// halves the normal error of PCA away from the edges (0.48x) where 0.9 gives 0.79x and 0.8
-// makes it worse (1.18x) by letting normals diffuse across the edges; τ hardly matters there.
-constexpr double nvt_tau = 0.3;
-constexpr double nvt_rho = 0.95;
-constexpr std::size_t nvt_iterations = 20;
-constexpr double nvt_alpha = 0.1;
-constexpr double nvt_damping = 3.;
-constexpr double nvt_epsilon_in_spacing = 2.;
-constexpr std::size_t nvt_spacing_k = 6;
-constexpr double nvt_nu_in_epsilon = 2.;
-/// The feature threshold of §8.2.2 on the covariance eigenvalues divided by ε² (see
-/// `classify_point()`): classifies every point of a clean grid cube by its label (tested).
-constexpr double feature_threshold = 0.05;
-/// k of the PCA normals estimated when the input has none (then MST-oriented).
-constexpr unsigned int nvt_normal_k = 16;
-} // namespace defaults
-} // namespace internal
-/// \endcond
 
 /// \cond SKIP_IN_MANUAL
 namespace internal {
@@ -86,9 +62,9 @@ Nvt_options nvt_options(const NamedParameters& np)
   if(o.automatic_rho)
     require(!has_parameter(np, internal_np::nvt_rho), "nvt_rho", "left out with nvt_automatic_rho(true)", o.rho);
   o.bandwidths.normal =
-    double(parameter_or(np, internal_np::nvt_normal_bandwidth, Flat_update_bandwidths::defaults_normal));
+    double(parameter_or(np, internal_np::nvt_normal_bandwidth, defaults::nvt_normal_bandwidth));
   o.bandwidths.distance =
-    double(parameter_or(np, internal_np::nvt_distance_bandwidth, Flat_update_bandwidths::defaults_distance));
+    double(parameter_or(np, internal_np::nvt_distance_bandwidth, defaults::nvt_distance_bandwidth));
   require(o.bandwidths.normal >= 0. && std::isfinite(o.bandwidths.normal), "nvt_normal_bandwidth",
           "non-negative and finite", o.bandwidths.normal);
   require(o.bandwidths.distance >= 0. && std::isfinite(o.bandwidths.distance), "nvt_distance_bandwidth",
@@ -97,7 +73,7 @@ Nvt_options nvt_options(const NamedParameters& np)
   o.sigmoid_a = double(parameter_or(np, internal_np::sigmoid_a, o.rho));
   o.sigmoid_b = double(parameter_or(np, internal_np::sigmoid_b, defaults::sigmoid_b));
   if(o.shape_aware)
-    check_sigmoid(o.sigmoid_a, o.sigmoid_b);
+    check_sigmoid_parameters(o.sigmoid_a, o.sigmoid_b);
   require(o.tau > 0. && o.tau < 1., "nvt_tau", "in (0, 1)", o.tau);
   require(o.rho >= -1. && o.rho <= 1., "nvt_rho", "in [-1, 1]", o.rho);
   require(o.feature_threshold > 0. && o.feature_threshold < 1., "feature_threshold", "in (0, 1)", o.feature_threshold);
@@ -109,6 +85,18 @@ Nvt_options nvt_options(const NamedParameters& np)
 
 } // namespace internal
 /// \endcond
+
+/// \ingroup PkgPointSetProcessingExtDenoising
+/// Checks the named parameters of `nvt_denoise_point_set()` as that function does before it
+/// touches anything, without running it: a front end can so refuse bad options before it reads
+/// any data.
+/// \throws std::invalid_argument naming the first parameter out of its range (see
+/// `nvt_denoise_point_set()` for the ranges).
+template <typename NamedParameters = parameters::Default_named_parameters>
+void check_nvt_parameters(const NamedParameters& np = parameters::default_values())
+{
+  internal::nvt_options(np);
+}
 
 /// \ingroup PkgPointSetProcessingExtDenoising
 /// The class stage 2 gave a point (§8.2.2), as written to `feature_map`.
@@ -190,10 +178,9 @@ Nvt_denoising_summary nvt_denoise_point_set(PointRange& points, const NamedParam
   using Point_3 = typename Kernel::Point_3;
   using Vector_3 = typename Kernel::Vector_3;
   using internal::Vec3;
-  namespace defaults = internal::defaults;
 
   const internal::Nvt_options o = internal::nvt_options(np); // checked before anything is touched
-  internal::require(points.size() >= 4, "points", "at least 4 points", points.size());
+  internal::require_data(points.size() >= 4, "points", "at least 4 points", points.size());
   const std::function<bool(double)> callback =
     internal::parameter_or(np, CGAL::internal_np::callback, std::function<bool(double)>());
 
@@ -226,7 +213,7 @@ Nvt_denoising_summary nvt_denoise_point_set(PointRange& points, const NamedParam
   }
   if(!has_normals) {
     summary.estimated_normals = true;
-    const std::vector<Vector_3> estimated = internal::oriented_pca_normals(input, defaults::nvt_normal_k);
+    const std::vector<Vector_3> estimated = internal::oriented_pca_normals(input, defaults::pca_k);
     for(std::size_t i = 0; i < n; ++i)
       normals[i] = internal::normalized3(internal::to_vec3(estimated[i]));
   }
@@ -246,9 +233,9 @@ Nvt_denoising_summary nvt_denoise_point_set(PointRange& points, const NamedParam
   if(internal::has_parameter(np, CGAL::internal_np::neighbor_radius))
     internal::require(epsilon > 0. && std::isfinite(epsilon), "neighbor_radius", "positive and finite", epsilon);
   else {
-    search.emplace(input, internal::defaults::bucket_size, ConcurrencyTag(), Point_layout::as_given);
+    search.emplace(input, defaults::bucket_size, ConcurrencyTag(), Point_layout::as_given);
     epsilon = defaults::nvt_epsilon_in_spacing * compute_mean_spacing<ConcurrencyTag>(*search, defaults::nvt_spacing_k);
-    internal::require(epsilon > 0., "points", "not all at one place", "all coincident");
+    internal::require_data(epsilon > 0., "points", "not all at one place", "all coincident");
   }
   const double nu = double(internal::parameter_or(np, internal_np::nvt_nu, defaults::nvt_nu_in_epsilon * epsilon));
   internal::require(nu > 0. && std::isfinite(nu), "nvt_nu", "positive and finite", nu);
@@ -265,7 +252,7 @@ Nvt_denoising_summary nvt_denoise_point_set(PointRange& points, const NamedParam
   std::vector<internal::Feature_class> classes(n);
   for(long iteration = 0; iteration < o.iterations; ++iteration) {
     if(iteration > 0 || !search)
-      search.emplace(positions, internal::defaults::bucket_size, ConcurrencyTag(), Point_layout::as_given);
+      search.emplace(positions, defaults::bucket_size, ConcurrencyTag(), Point_layout::as_given);
     // Indices only: δ below is the one distance read, and it comes from the positions. The
     // distances were 8 bytes more per entry, in fresh memory at every iteration.
     const Neighborhoods neighborhoods = compute_neighborhoods<ConcurrencyTag>(

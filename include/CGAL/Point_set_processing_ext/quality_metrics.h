@@ -47,7 +47,7 @@ std::vector<double> angular_deviations(const VectorRange& normals, const Referen
   const std::size_t n = std::size_t(std::distance(normals.begin(), normals.end()));
   const std::size_t m = std::size_t(std::distance(reference_normals.begin(), reference_normals.end()));
   internal::require(n == m, "reference_normals", "as many as `normals`", m);
-  internal::require(n > 0, "normals", "non-empty", n);
+  internal::require_data(n > 0, "normals", "non-empty", n);
   std::vector<double> degrees;
   degrees.reserve(n);
   auto r = reference_normals.begin();
@@ -55,8 +55,8 @@ std::vector<double> angular_deviations(const VectorRange& normals, const Referen
   for(const auto& normal : normals) {
     const Vec3 a = internal::normalized3(internal::to_vec3(normal));
     const Vec3 b = internal::normalized3(internal::to_vec3(*r));
-    internal::require(internal::dot3(a, a) > 0., "normals", "non-zero and finite at every index", i);
-    internal::require(internal::dot3(b, b) > 0., "reference_normals", "non-zero and finite at every index", i);
+    internal::require_data(internal::dot3(a, a) > 0., "normals", "non-zero and finite at every index", i);
+    internal::require_data(internal::dot3(b, b) > 0., "reference_normals", "non-zero and finite at every index", i);
     // atan2 of |a x b| and a.b: accurate at small angles, where acos of a rounded cosine is not.
     const Vec3 c = internal::cross3(a, b);
     degrees.push_back(std::atan2(std::sqrt(internal::dot3(c, c)), internal::dot3(a, b)) * (180. / CGAL_PI));
@@ -95,7 +95,7 @@ double sphere_shrinkage_measure(const PointRange& points, const Point_3& center,
                                 const NamedParameters& np = parameters::default_values())
 {
   using NP_helper = CGAL::Point_set_processing_3_np_helper<PointRange, NamedParameters>;
-  internal::require(points.size() > 0, "points", "non-empty", points.size());
+  internal::require_data(points.size() > 0, "points", "non-empty", points.size());
   internal::require(radius > 0. && std::isfinite(radius), "radius", "positive and finite", radius);
   const auto point_map = NP_helper::get_const_point_map(points, np);
   const internal::Vec3 c = internal::to_vec3(center);
@@ -167,7 +167,7 @@ struct Face_tree
 
   explicit Face_tree(const TriangleMesh& mesh) : tree(faces(mesh).first, faces(mesh).second, mesh)
   {
-    internal::require(!tree.empty(), "reference", "a mesh with at least one face", "no face");
+    internal::require_data(!tree.empty(), "reference", "a mesh with at least one face", "no face");
     for(auto v : vertices(mesh))
       box += get(CGAL::vertex_point, mesh, v).bbox();
     tree.accelerate_distance_queries();
@@ -196,7 +196,7 @@ Distance_statistics distances_to_surface(const PointRange& points, const Triangl
                                          const NamedParameters& np = parameters::default_values())
 {
   using NP_helper = CGAL::Point_set_processing_3_np_helper<PointRange, NamedParameters>;
-  internal::require(points.size() > 0, "points", "non-empty", points.size());
+  internal::require_data(points.size() > 0, "points", "non-empty", points.size());
   const internal::Face_tree<TriangleMesh> tree(reference);
   const auto point_map = NP_helper::get_const_point_map(points, np);
   std::vector<double> distances;
@@ -220,9 +220,9 @@ Distance_statistics distances_to_points(const PointRange& points, const Referenc
 {
   using NP_helper = CGAL::Point_set_processing_3_np_helper<PointRange, NamedParameters>;
   using Kernel = typename NP_helper::Geom_traits;
-  internal::require(points.size() > 0, "points", "non-empty", points.size());
+  internal::require_data(points.size() > 0, "points", "non-empty", points.size());
   const std::vector<typename Kernel::Point_3> reference(reference_points.begin(), reference_points.end());
-  internal::require(!reference.empty(), "reference_points", "non-empty", 0);
+  internal::require_data(!reference.empty(), "reference_points", "non-empty", 0);
   const Kd_tree_search<Kernel> search(reference);
   Bbox_3 box;
   for(const auto& p : reference)
@@ -268,7 +268,7 @@ double vertex_distance_error(const PointRange& points, const TriangleRange& tria
       incident_area[std::size_t(t[k])] += area;
     total += 3. * area;
   }
-  internal::require(total > 0., "triangles", "of positive total area", total);
+  internal::require_data(total > 0., "triangles", "of positive total area", total);
   const internal::Face_tree<TriangleMesh> tree(reference);
   double sum = 0.;
   std::size_t i = 0;
@@ -298,7 +298,7 @@ std::vector<std::array<std::size_t, 3>> advancing_front_triangles(const PointRan
 {
   using NP_helper = CGAL::Point_set_processing_3_np_helper<PointRange, NamedParameters>;
   using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel; // what the reconstruction uses
-  internal::require(points.size() >= 3, "points", "at least 3 points", points.size());
+  internal::require_data(points.size() >= 3, "points", "at least 3 points", points.size());
   const auto point_map = NP_helper::get_const_point_map(points, np);
   std::vector<Kernel::Point_3> copy;
   copy.reserve(points.size());

@@ -8,6 +8,7 @@
 /// Shape-aware neighborhoods (thesis §1.3): the cosine sigmoid, the weights (1.13), the weighted
 /// covariance (1.14), the eigen-entropy measures (1.10)-(1.12) and the per-point choice of k.
 
+#include <CGAL/Point_set_processing_ext/defaults.h>
 #include <CGAL/Point_set_processing_ext/Kd_tree_search.h>
 #include <CGAL/Point_set_processing_ext/internal/named_parameters.h>
 #include <CGAL/Point_set_processing_ext/internal/symmetric_eigenvalues.h>
@@ -28,24 +29,18 @@
 namespace CGAL {
 namespace Point_set_processing_ext {
 
+/// \ingroup PkgPointSetProcessingExtShapeAware
+/// Checks the parameters (a, b) of the cosine sigmoid (Definition 1) as every function that takes
+/// them does, so that a front end can refuse them before it reads any data.
+/// \throws std::invalid_argument unless 0 <= a < 1 and b >= 1 (b may be infinite).
+inline void check_sigmoid_parameters(double a, double b)
+{
+  internal::require(a >= 0. && a < 1., "sigmoid_a", "in [0, 1)", a);
+  internal::require(b >= 1., "sigmoid_b", ">= 1 (or infinity)", b); // NaN fails both comparisons
+}
+
 /// \cond SKIP_IN_MANUAL
 namespace internal {
-namespace defaults {
-/// Sigmoid shift a of Definition 1. 0.75 with b = 1 gave the lowest or near-lowest averages on
-/// all four models of Tables B.1-B.4 without empty neighborhoods (0.9 fails on two of them).
-constexpr double sigmoid_a = 0.75;
-/// Sigmoid steepness b of Definition 1 (see sigmoid_a).
-constexpr double sigmoid_b = 1.;
-/// The range of k scanned per point, {6, ..., 20} as in §1.4 (after [Pau+03]).
-constexpr std::size_t k_min = 6;
-constexpr std::size_t k_max = 20;
-} // namespace defaults
-
-inline void check_sigmoid(double a, double b)
-{
-  require(a >= 0. && a < 1., "sigmoid_a", "in [0, 1)", a);
-  require(b >= 1., "sigmoid_b", ">= 1 (or infinity)", b); // NaN fails both comparisons
-}
 
 // Definition 1 without parameter checks, for inner loops.
 inline double cosine_sigmoid_unchecked(double x, double a, double b)
@@ -80,7 +75,7 @@ inline double shape_aware_weight_of_dot(double dot, double a, double b)
 /// [0, 1] (all NaN included).
 inline double cosine_sigmoid(double x, double a, double b)
 {
-  internal::check_sigmoid(a, b);
+  check_sigmoid_parameters(a, b);
   internal::require(x >= 0. && x <= 1., "x", "in [0, 1]", x);
   return internal::cosine_sigmoid_unchecked(x, a, b);
 }
@@ -93,7 +88,7 @@ inline double cosine_sigmoid(double x, double a, double b)
 template <typename Vector_3>
 double shape_aware_weight(const Vector_3& n_i, const Vector_3& n_j, double a, double b)
 {
-  internal::check_sigmoid(a, b);
+  check_sigmoid_parameters(a, b);
   return internal::shape_aware_weight_of_dot(CGAL::to_double(n_i * n_j), a, b);
 }
 
@@ -317,7 +312,7 @@ Shape_aware_params shape_aware_params(const NamedParameters& np)
   p.k_min = parameter_or(np, internal_np::k_min, defaults::k_min);
   p.k_max = parameter_or(np, internal_np::k_max, defaults::k_max);
   p.callback = parameter_or(np, CGAL::internal_np::callback, std::function<bool(double)>());
-  check_sigmoid(p.a, p.b);
+  check_sigmoid_parameters(p.a, p.b);
   require(p.k_min >= 2, "k_min", ">= 2 (a covariance needs two points)", p.k_min);
   require(p.k_max >= p.k_min, "k_max", ">= k_min", p.k_max);
   return p;
@@ -370,7 +365,7 @@ std::array<double, 3> unit_normal(const Vector_3& v, std::size_t index)
     std::ostringstream message;
     message << "`normal_map` must give non-zero finite normals, got (" << x << ", " << y << ", "
             << z << ") at index " << index;
-    throw std::invalid_argument(message.str());
+    throw Invalid_input_data(message.str());
   }
   return {x / length, y / length, z / length};
 }
@@ -494,7 +489,7 @@ select_shape_aware_neighborhood_sizes(const PointRange& points,
   using Kernel = typename NP_helper::Geom_traits;
   using Vector_3 = typename Kernel::Vector_3;
   internal::shape_aware_params(np); // reject bad parameters before the tree is built
-  internal::require(internal::has_normals(points, np), "normal_map", "present (Point_set_3::add_normal_map())", "none");
+  internal::require_data(internal::has_normals(points, np), "normal_map", "present (Point_set_3::add_normal_map())", "none");
   const auto normal_map = NP_helper::get_normal_map(points, np);
   std::vector<Vector_3> normals;
   normals.reserve(points.size());

@@ -9,6 +9,7 @@
 /// Algorithm 4), with exact constructions for the plane intersections and exact predicates for
 /// every ordering decision.
 
+#include <CGAL/Point_set_processing_ext/defaults.h>
 #include <CGAL/Point_set_processing_ext/Kd_tree_search.h>
 #include <CGAL/Point_set_processing_ext/Point_set_shape_approximation.h>
 #include <CGAL/Point_set_processing_ext/internal/named_parameters.h>
@@ -57,6 +58,11 @@ enum class Vsa_face_ordering
   angle_around_center
 };
 
+namespace defaults {
+/// How the faces' corners are ordered when `vsa_face_ordering` is not given.
+constexpr Vsa_face_ordering vsa_face_ordering = Vsa_face_ordering::boundary_chain;
+} // namespace defaults
+
 /// \ingroup PkgPointSetProcessingExtVsa
 /// The result of `vsa_reconstruct_surface()`.
 struct Vsa_reconstruction
@@ -84,15 +90,6 @@ struct Vsa_reconstruction
 
 /// \cond SKIP_IN_MANUAL
 namespace internal {
-namespace defaults {
-/// A vertex farther than this fraction of the bounding-box diagonal from the points witnessing
-/// its triple is replaced by their centroid.
-constexpr double vsa_max_vertex_offset = 0.1;
-/// The witness neighborhoods of K: twice the segmentation graph's 10. With 10, no point of a
-/// randomly sampled cube (6,000 points) saw all three faces at one of its corners.
-constexpr std::size_t vsa_witness_k = 20;
-} // namespace defaults
-
 using Exact_kernel = CGAL::Exact_predicates_exact_constructions_kernel;
 
 // Sorts `items` counterclockwise around the axis `normal` through `center`, by the exact angle
@@ -338,7 +335,6 @@ Vsa_reconstruction vsa_reconstruct_surface(const PointRange& points, const Vsa_s
   using Kernel = typename NP_helper::Geom_traits;
   using Point_3 = typename Kernel::Point_3;
   using EK = internal::Exact_kernel;
-  namespace defaults = internal::defaults;
 
   const double max_offset =
     double(internal::parameter_or(np, internal_np::max_vertex_offset, defaults::vsa_max_vertex_offset));
@@ -351,7 +347,7 @@ Vsa_reconstruction vsa_reconstruct_surface(const PointRange& points, const Vsa_s
   const Neighborhood definition =
     internal::parameter_or(np, internal_np::neighborhood, Neighborhood::k_nearest(defaults::vsa_witness_k));
   const Vsa_face_ordering ordering =
-    internal::parameter_or(np, internal_np::vsa_face_ordering, Vsa_face_ordering::boundary_chain);
+    internal::parameter_or(np, internal_np::vsa_face_ordering, defaults::vsa_face_ordering);
   const auto point_map = NP_helper::get_const_point_map(points, np);
   std::vector<Point_3> positions;
   for(const auto& item : points)

@@ -10,6 +10,7 @@
 // returned offset is the move; the bound ν (measured from the original noisy position) is
 // applied by `bounded_move`.
 
+#include <CGAL/Point_set_processing_ext/defaults.h>
 #include <CGAL/Point_set_processing_ext/internal/vector3.h>
 
 #include <Eigen/Dense>
@@ -28,10 +29,8 @@ namespace internal {
 /// as printed: it is kept in that form, with the factor a parameter.
 struct Flat_update_bandwidths
 {
-  double normal = defaults_normal;
-  double distance = defaults_distance;
-  static constexpr double defaults_normal = 16.;   ///< the printed 16 of (8.17)
-  static constexpr double defaults_distance = 4.;  ///< the printed 4 of (8.17)
+  double normal = defaults::nvt_normal_bandwidth;
+  double distance = defaults::nvt_distance_bandwidth;
 };
 
 /// The minimizer of x^T A x - 2 b^T x with A = `base` + Σ_j v_j v_j^T and b = Σ_j v_j v_j^T d_j

@@ -1,24 +1,5 @@
-// The neighborhood grid's experiments, shared by the benchmark programs and `psx`:
-// - the speed benchmark (issue 7 §6) against CGAL's Kd_tree (`grid_benchmark`, `psx grid-bench`);
-// - the thesis's Figure 3.17 study (`grid_studies --study fig3.17`, `psx grid-study`);
-// - the rounds of Conjecture 2 and the 3D neighborhood quality (`grid_studies`).
-//
-// The speed benchmark:
-// Inputs: N points (default 10^6) in random order, uniform in the unit cube and uniform on a
-// torus (R = 1, r = 0.4, a surface sample). Contenders, side by side in one process:
-// - build: CGAL `Kd_tree` (construct + build(), Sequential_tag and Parallel_tag) against
-//   `Neighborhood_grid<3>` (construct + build(direct));
-// - all-points k nearest, k = 8 and 16: exact, CGAL `Orthogonal_k_neighbor_search` on the tree,
-//   against the grid's one-ring and two-ring, with recall (the fraction of the exact k nearest
-//   found); both query the points in the grid's cell order, which is the faster order for both;
-// - after moving every point by a Gaussian of σ = 0.1 ℓ per coordinate (ℓ the mean distance
-//   to the nearest neighbor): re-stabilizing the previous grid with (b) against a full
-//   kd-tree rebuild (and, for reference, a direct grid rebuild). The grid keeps the work space
-//   of its last build, as in a denoising loop.
-// One thread is Sequential_tag; two threads is Parallel_tag with TBB's default arena (this
-// machine has two cores). Times are the best of `repeats` runs, contenders taking turns.
-#ifndef PSX_BENCHMARK_GRID_EXPERIMENTS_H
-#define PSX_BENCHMARK_GRID_EXPERIMENTS_H
+// The grid experiments of grid_experiments.h.
+#include "grid_experiments.h"
 
 #include "benchmark_support.h"
 
@@ -52,12 +33,13 @@
 #include <string>
 #include <vector>
 
-namespace psx_benchmark {
+namespace psx_studies {
 namespace grid {
 
-namespace psx = CGAL::Point_set_processing_ext;
-using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
-using Point_3 = Kernel::Point_3;
+using psx_benchmark::best_seconds_taking_turns;
+
+namespace {
+
 using Grid = psx::Neighborhood_grid<3>;
 using Search = psx::Grid_search<Kernel>;
 
@@ -70,7 +52,7 @@ using Tree = Knn::Tree;
 
 // N points in random order: uniform in [0,1]^3, or uniform on the torus of radii 1 and 0.4 (by
 // rejection on the area element (R + r cos v)).
-inline std::vector<Grid::Point> make_input(const std::string& kind, std::size_t n, std::uint64_t seed)
+std::vector<Grid::Point> make_input(const std::string& kind, std::size_t n, std::uint64_t seed)
 {
   std::mt19937_64 random(seed);
   std::uniform_real_distribution<double> unit(0., 1.);
@@ -90,7 +72,7 @@ inline std::vector<Grid::Point> make_input(const std::string& kind, std::size_t 
   return points;
 }
 
-inline std::vector<Point_3> to_points(const std::vector<Grid::Point>& arrays)
+std::vector<Point_3> to_points(const std::vector<Grid::Point>& arrays)
 {
   std::vector<Point_3> points;
   points.reserve(arrays.size());
@@ -136,7 +118,7 @@ void for_all(std::size_t n, bool parallel, const Body& body)
 
 // The exact k nearest other points of every point, queried in `order`: the s-th point's k
 // neighbors at [s k, s k + k).
-inline void exact_knn(const Tree& tree, const std::vector<Point_3>& points, const std::vector<std::uint32_t>& order,
+void exact_knn(const Tree& tree, const std::vector<Point_3>& points, const std::vector<std::uint32_t>& order,
                       std::size_t k, bool parallel, std::vector<std::uint32_t>& out)
 {
   const Point_map map = CGAL::make_property_map(points);
@@ -152,7 +134,7 @@ inline void exact_knn(const Tree& tree, const std::vector<Point_3>& points, cons
 
 // The grid back end's approximate k nearest of every point from its ring, queried in its
 // spatial (cell) order, laid out as exact_knn() lays them out for that order.
-inline void grid_knn(const Search& search, std::size_t k, bool parallel, std::vector<std::uint32_t>& out)
+void grid_knn(const Search& search, std::size_t k, bool parallel, std::vector<std::uint32_t>& out)
 {
   const auto query = [&](std::size_t s, std::vector<psx::Neighbor>& found) {
     search.k_nearest_in_spatial_order(s, k, found);
@@ -173,7 +155,7 @@ inline void grid_knn(const Search& search, std::size_t k, bool parallel, std::ve
 }
 
 // The fraction of the exact lists' entries that the approximate lists hold.
-inline double recall(const std::vector<std::uint32_t>& exact, const std::vector<std::uint32_t>& approximate, std::size_t k)
+double recall(const std::vector<std::uint32_t>& exact, const std::vector<std::uint32_t>& approximate, std::size_t k)
 {
   std::size_t found = 0;
   for(std::size_t i = 0; i * k < exact.size(); ++i)
@@ -194,7 +176,7 @@ struct Input_result
   double spacing = 0.;
 };
 
-inline Input_result run_input(const std::string& kind, std::size_t n, int repeats)
+Input_result run_input(const std::string& kind, std::size_t n, int repeats)
 {
   Input_result result;
   result.input = kind;
@@ -288,9 +270,11 @@ inline Input_result run_input(const std::string& kind, std::size_t n, int repeat
   return result;
 }
 
+} // namespace
+
 // Runs both inputs, prints the table (or JSON, with the floors' four figures first); returns
 // whether the floors are met.
-inline bool run_benchmark(std::size_t n, bool json, int repeats, std::ostream& out)
+bool run_benchmark(std::size_t n, bool json, int repeats, std::ostream& out)
 {
   std::vector<Input_result> results;
   for(const char* kind : {"uniform", "torus"})
@@ -360,26 +344,17 @@ inline bool run_benchmark(std::size_t n, bool json, int repeats, std::ostream& o
 // initial placements each, methods (a)-(d): the percentage of points whose 1st, 1st-2nd, ...,
 // 1st-8th nearest neighbors all lie in their one-ring of 8 cells, and each method's mean time.
 
-struct Figure_3_17
-{
-  static constexpr int methods = 4;
-  std::array<std::array<double, 8>, methods> percent{}; // [method][m - 1]: 1st..m-th NN in the ring
-  std::array<double, methods> seconds{};                // mean seconds per build
-  std::array<double, methods> work{};                   // mean rounds / exchanges
-  std::size_t sets = 0, placements = 0, points = 0;
-};
 
-inline const char* method_name(int method)
+const char* method_name(int method)
 {
   static const char* names[] = {"(a) direct, Theorem 3", "(b) Algorithm 3, sorting lines",
                                 "(c) odd-even steps", "(d) largest energy gain"};
   return names[method];
 }
 
-using Grid_2D = psx::Neighborhood_grid<2>;
 
 // n uniform random points of the unit square.
-inline std::vector<Grid_2D::Point> random_square(std::size_t n, std::uint64_t seed)
+std::vector<Grid_2D::Point> random_square(std::size_t n, std::uint64_t seed)
 {
   std::mt19937_64 random(seed);
   std::uniform_real_distribution<double> unit(0., 1.);
@@ -389,7 +364,7 @@ inline std::vector<Grid_2D::Point> random_square(std::size_t n, std::uint64_t se
   return points;
 }
 
-inline Figure_3_17 figure_3_17(std::size_t sets, std::size_t placements, std::uint64_t seed = 1)
+Figure_3_17 figure_3_17(std::size_t sets, std::size_t placements, std::uint64_t seed)
 {
   constexpr std::size_t side = 42, n = side * side, nearest = 8;
   Figure_3_17 result;
@@ -450,7 +425,7 @@ inline Figure_3_17 figure_3_17(std::size_t sets, std::size_t placements, std::ui
   return result;
 }
 
-inline void print_figure_3_17(const Figure_3_17& f, bool json, std::ostream& out)
+void print_figure_3_17(const Figure_3_17& f, bool json, std::ostream& out)
 {
   out << std::setprecision(4);
   if(json) {
@@ -495,16 +470,13 @@ inline void print_figure_3_17(const Figure_3_17& f, bool json, std::ostream& out
 // both axes of a stable one (a stable grid rotated by 180 degrees, every line reversed), and
 // for N <= 4096 the slowest placement a local search finds from it.
 
-struct Rounds_row
-{
-  std::size_t side = 0, points = 0;
-  double random_mean = 0., random_max = 0., reversed = 0., searched = 0.;
-};
+
+namespace {
 
 // The slowest placement a local search finds for one point set: from the reversed stable
 // placement, exchange two random cells and keep the exchange when (c) needs at least as many
 // rounds; `steps` exchanges tried.
-inline double slowest_by_search(const Grid_2D& start, std::size_t steps, std::mt19937_64& random)
+double slowest_by_search(const Grid_2D& start, std::size_t steps, std::mt19937_64& random)
 {
   std::vector<std::uint32_t> cells(start.number_of_cells());
   for(std::size_t c = 0; c < cells.size(); ++c)
@@ -527,7 +499,9 @@ inline double slowest_by_search(const Grid_2D& start, std::size_t steps, std::mt
   return double(best);
 }
 
-inline std::vector<Rounds_row> conjecture_2(const std::vector<std::size_t>& sides, std::size_t trials)
+} // namespace
+
+std::vector<Rounds_row> conjecture_2(const std::vector<std::size_t>& sides, std::size_t trials)
 {
   std::vector<Rounds_row> rows;
   std::mt19937_64 random(5);
@@ -563,7 +537,7 @@ inline std::vector<Rounds_row> conjecture_2(const std::vector<std::size_t>& side
 }
 
 // The least-squares slope of log(rounds) against log(N), over the rows that have the figure.
-inline double fitted_exponent(const std::vector<Rounds_row>& rows, double Rounds_row::*rounds)
+double fitted_exponent(const std::vector<Rounds_row>& rows, double Rounds_row::*rounds)
 {
   double sx = 0., sy = 0., sxx = 0., sxy = 0., m = 0.;
   for(const Rounds_row& r : rows) {
@@ -582,15 +556,8 @@ inline double fitted_exponent(const std::vector<Rounds_row>& rows, double Rounds
 // exact k nearest neighbors (k = 8, 16), and the mean angle between PCA normals (k = 16) from
 // grid neighborhoods and from exact ones.
 
-struct Quality_row
-{
-  std::string model;
-  std::size_t points = 0;
-  double recall[2][2] = {};     // [k = 8, 16][ring 1, 2]
-  double normal_angle[2] = {};  // [ring 1, 2], radians, unoriented
-};
 
-inline Quality_row quality_3d(const std::string& model, const std::vector<Point_3>& points)
+Quality_row quality_3d(const std::string& model, const std::vector<Point_3>& points)
 {
   Quality_row row;
   row.model = model;
@@ -639,6 +606,5 @@ inline Quality_row quality_3d(const std::string& model, const std::vector<Point_
 }
 
 } // namespace grid
-} // namespace psx_benchmark
+} // namespace psx_studies
 
-#endif // PSX_BENCHMARK_GRID_EXPERIMENTS_H

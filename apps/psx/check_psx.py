@@ -1,0 +1,366 @@
+#!/usr/bin/python3
+"""Value tests of the psx commands: each runs psx on an input with a known answer (a sphere, a
+cube, CGAL's fandisk with the thesis's table), reads what psx printed and wrote, and checks the
+values against that answer or a stated floor. One case per CTest test.
+
+usage: check_psx.py CASE --psx PSX --scripts SCRIPTS_DIR --data DATA_DIR --work WORK_DIR
+"""
+import argparse
+import json
+import math
+import os
+import subprocess
+import sys
+
+import numpy as np
+
+arguments = argparse.ArgumentParser()
+arguments.add_argument("case")
+arguments.add_argument("--psx", required=True)
+arguments.add_argument("--scripts", required=True)
+arguments.add_argument("--data", required=True)
+arguments.add_argument("--work", required=True)
+options = arguments.parse_args()
+sys.path.insert(0, options.scripts)
+import psx_figures  # noqa: E402  (its PLY, OFF and XYZ readers)
+
+os.makedirs(options.work, exist_ok=True)
+failures = []
+
+
+def check(condition, what):
+    print(("ok:     " if condition else "FAILED: ") + what)
+    if not condition:
+        failures.append(what)
+
+
+def work(name):
+    return os.path.join(options.work, name)
+
+
+def psx(*words, expect=0):
+    """Runs psx; returns its stdout. Fails the case on another exit code than `expect`."""
+    command = [options.psx] + [str(w) for w in words]
+    done = subprocess.run(command, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    sys.stderr.write(done.stderr)
+    if expect is not None and done.returncode != expect:
+        print("FAILED: %s exited with %d, not %d" % (" ".join(command), done.returncode, expect))
+        sys.exit(1)
+    return done.stdout
+
+
+def psx_json(*words, expect=0):
+    return json.loads(psx(*words, "--json", expect=expect))
+
+
+def read(path):
+    return psx_figures.read_point_file(path)
+
+
+def write_xyz(path, xyz, normals=None):
+    with open(path, "w") as f:
+        for i, p in enumerate(xyz):
+            extra = "" if normals is None else " %.17g %.17g %.17g" % tuple(normals[i])
+            f.write("%.17g %.17g %.17g%s\n" % (p[0], p[1], p[2], extra))
+
+
+def fibonacci_sphere(n, radius):
+    """n points spread evenly on a sphere (the golden-angle spiral), and their outward normals."""
+    i = np.arange(n) + 0.5
+    z = 1.0 - 2.0 * i / n
+    phi = math.pi * (3.0 - math.sqrt(5.0)) * i
+    r = np.sqrt(1.0 - z * z)
+    normals = np.column_stack([r * np.cos(phi), r * np.sin(phi), z])
+    return radius * normals, normals
+
+
+def cube_samples(side_samples):
+    """A grid of side_samples^2 points on each face of the cube [-0.5, 0.5]^3, the faces' normals,
+    and whether each point lies within one spacing of an edge."""
+    t = (np.arange(side_samples) + 0.5) / side_samples - 0.5
+    u, v = [a.ravel() for a in np.meshgrid(t, t)]
+    points, normals = [], []
+    for axis in range(3):
+        for sign in (-1.0, 1.0):
+            p = np.zeros((u.size, 3))
+            p[:, axis] = 0.5 * sign
+            p[:, (axis + 1) % 3] = u
+            p[:, (axis + 2) % 3] = v
+            n = np.zeros((u.size, 3))
+            n[:, axis] = sign
+            points.append(p)
+            normals.append(n)
+    points, normals = np.vstack(points), np.vstack(normals)
+    spacing = 1.0 / side_samples
+    near_edge = np.sum(np.abs(points) > 0.5 - spacing, axis=1) >= 2
+    return points, normals, near_edge
+
+
+def distance_to_cube(points):
+    """The distance of each point to the surface of the cube [-0.5, 0.5]^3."""
+    q = np.abs(points) - 0.5
+    outside = np.linalg.norm(np.maximum(q, 0.0), axis=1)
+    inside = np.minimum(np.max(q, axis=1), 0.0)
+    return outside - inside
+
+
+def unoriented_angles(normals, truth):
+    """Degrees between each normal and the true one, up to orientation."""
+    cosine = np.abs(np.sum(normals * truth, axis=1)) / (
+        np.linalg.norm(normals, axis=1) * np.linalg.norm(truth, axis=1))
+    return np.degrees(np.arccos(np.clip(cosine, 0.0, 1.0)))
+
+
+def roc_auc(score, positive):
+    """The probability that a positive point scores above a negative one (ties count half)."""
+    order = np.argsort(score, kind="mergesort")
+    ranks = np.empty(len(score))
+    ranks[order] = np.arange(1, len(score) + 1)
+    s = np.asarray(score)[order]
+    start = 0
+    for end in range(1, len(s) + 1):  # average ranks of ties
+        if end == len(s) or s[end] != s[start]:
+            ranks[order[start:end]] = 0.5 * (start + 1 + end)
+            start = end
+    positives = np.count_nonzero(positive)
+    negatives = len(score) - positives
+    return (np.sum(ranks[positive]) - positives * (positives + 1) / 2.0) / (positives * negatives)
+
+
+def normals_of(properties):
+    return np.column_stack([properties["nx"], properties["ny"], properties["nz"]]).astype(float)
+
+
+fandisk = os.path.join(options.data, "meshes", "fandisk.off")
+
+# --- the cases -----------------------------------------------------------------------------------
+
+
+def case_normals():
+    """PCA (k-d tree and grid) and jet normals of a sphere: close to the radial directions, all
+    turned outward by MST, the points kept in their order."""
+    xyz, truth = fibonacci_sphere(2000, 1.0)
+    write_xyz(work("sphere.xyz"), xyz)
+    # 2000 even samples: 12 neighbors span about 8 degrees of the sphere; a plane fit through
+    # them tilts by well under a degree, a jet fit less. The grid's neighbors are approximate
+    # (its one-ring holds about a third of the 8 nearest), so its fit leans more.
+    for method, extra, floor in (("pca", [], 1.0), ("pca", ["--backend", "grid"], 5.0), ("jet", [], 0.5)):
+        name = "normals_%s%s.ply" % (method, "_grid" if extra else "")
+        psx("normals", work("sphere.xyz"), work(name), "--method", method, "--k", 12, *extra)
+        out_xyz, properties = read(work(name))
+        normals = normals_of(properties)
+        check(np.allclose(out_xyz, xyz, atol=1e-12), "%s: the points keep their order" % name)
+        error = unoriented_angles(normals, truth)
+        check(np.mean(error) < floor, "%s: mean error %.3f deg < %.1f deg" % (name, np.mean(error), floor))
+        outward = np.mean(np.sum(normals * truth, axis=1) > 0.0)
+        check(outward == 1.0, "%s: MST turned all normals outward (%.4f)" % (name, outward))
+    psx("normals", work("sphere.xyz"), work("normals_unoriented.ply"), "--orient", "none", "--k", 12)
+    error = unoriented_angles(normals_of(read(work("normals_unoriented.ply"))[1]), truth)
+    check(np.mean(error) < 1.0, "--orient none: the same directions up to sign (%.3f deg)" % np.mean(error))
+
+
+def case_neighborhoods():
+    """Table B.2 (fandisk, vertex normals of the mesh, a = 0, b = inf): E_dim average 0.3549."""
+    summary = psx_json("neighborhoods", fandisk, work("fandisk_sizes.ply"), "--normals", "mesh",
+                       "--sigmoid-a", 0, "--sigmoid-b", "inf")
+    check(summary["points"] == 6475, "6475 points (%d)" % summary["points"])
+    # The thesis prints 0.3549; we reproduce it to four digits (the study's table).
+    check(abs(summary["e_dim_avg"] - 0.3549) < 5e-4, "E_dim average %.5f = 0.3549 of Table B.2" % summary["e_dim_avg"])
+    check(summary["failed_points"] == 0, "no point without a size")
+    _, properties = read(work("fandisk_sizes.ply"))
+    k_dim = properties["k_dim"]
+    check(np.all((k_dim >= 6) & (k_dim <= 20)), "every k_dim in the scanned range [6, 20]")
+    check(abs(np.mean(properties["e_dim"]) - summary["e_dim_avg"]) < 1e-5,
+          "the written e_dim average %.6f is the printed one" % np.mean(properties["e_dim"]))
+
+
+def case_density():
+    """Taubin's shape operator on an evenly sampled sphere of radius 2: the mean curvature
+    (k1 + k2) / 2, the trace of (6.16), is 1/2; k1 and k2 themselves split apart (the bias of
+    random tangent directions that the curvature issue takes up), less with σ^RBF."""
+    xyz, truth = fibonacci_sphere(5000, 2.0)
+    write_xyz(work("sphere2.xyz"), xyz, truth)
+    split = {}
+    for weights in ("uniform", "rbf"):
+        out = work("sphere2_density_%s.ply" % weights)
+        summary = psx_json("density", work("sphere2.xyz"), out, "--weights", weights, "--k", 12)
+        _, properties = read(out)
+        k1, k2 = properties["k1"], properties["k2"]
+        mean_curvature = float(np.median(0.5 * (k1 + k2)))
+        check(abs(mean_curvature - 0.5) < 0.005, "%s: median mean curvature %.4f within 1 %% of 1/2"
+              % (weights, mean_curvature))
+        check(np.all(k1 >= k2), "%s: k1 >= k2 at every point" % weights)
+        split[weights] = float(np.median(k1 - k2))
+        low, high = summary["max_curvature_range"]
+        check(abs(low - np.min(k1)) <= 1e-5 * abs(low) and abs(high - np.max(k1)) <= 1e-5 * abs(high),
+              "%s: the printed range [%g, %g] is the written k1's" % (weights, low, high))
+        deviation = summary["mean_abs_weight_deviation"]
+        written = np.mean(properties["mean_weight_deviation"])
+        check(abs(deviation - written) <= 1e-5 * max(deviation, 1e-12) + 1e-12,
+              "%s: the printed weight deviation %g is the written one's mean" % (weights, deviation))
+        if weights == "uniform":
+            check(deviation == 0, "uniform: the weights are all 1 (deviation %g)" % deviation)
+        normals = normals_of(properties)
+        check(np.mean(np.sum(normals * truth, axis=1) > 0.0) == 1.0, "%s: weighted normals on the input's side" % weights)
+    # Measured: median k1 - k2 0.55 with uniform weights, 0.28 with σ^RBF.
+    check(split["rbf"] < 0.7 * split["uniform"], "σ^RBF narrows the split k1 - k2 from %.3f to %.3f (< 0.7x)"
+          % (split["uniform"], split["rbf"]))
+
+
+def case_mls():
+    """MLS on a noisy unit sphere: the projected points lie nearer the sphere than the input."""
+    rng = np.random.default_rng(7)
+    xyz, truth = fibonacci_sphere(3000, 1.0)
+    noisy = xyz + truth * rng.normal(0.0, 0.01, size=(len(xyz), 1))
+    write_xyz(work("noisy_sphere.xyz"), noisy)
+    summary = psx_json("mls", work("noisy_sphere.xyz"), work("noisy_sphere_mls.ply"))
+    check(summary["not_converged"] == 0 and summary["too_few_neighbors"] == 0, "every point projected")
+    out_xyz, properties = read(work("noisy_sphere_mls.ply"))
+    before = math.sqrt(np.mean((np.linalg.norm(noisy, axis=1) - 1.0) ** 2))
+    after = math.sqrt(np.mean((np.linalg.norm(out_xyz, axis=1) - 1.0) ** 2))
+    # σ = 0.01; the automatic radius spans ~30 neighbors: the fit averages the noise away to a
+    # third or less.
+    check(after < 0.35 * before, "RMS distance to the sphere %.2e -> %.2e (< 0.35x)" % (before, after))
+    moved = np.mean(np.linalg.norm(out_xyz - noisy, axis=1))
+    check(abs(moved - summary["mean_displacement"]) < 1e-6, "the printed mean displacement is the written one")
+    error = unoriented_angles(normals_of(properties), truth)
+    # σ = 1 % of the radius: the tilt of a fit through ~30 noisy neighbors is a degree or so.
+    check(np.mean(error) < 2.0, "polynomial normals within %.3f deg (< 2) of the radial ones on average"
+          % np.mean(error))
+    given = psx_json("mls", work("noisy_sphere.xyz"), work("mls_radius.ply"), "--radius", 0.15, "--degree", 1)
+    check(given["radius"] == 0.15, "--radius 0.15 is the radius used (%g)" % given["radius"])
+
+
+def case_features():
+    """The MLS feature measures on a sampled cube: they rank the points near the edges first."""
+    xyz, _, near_edge = cube_samples(30)
+    write_xyz(work("cube30.xyz"), xyz)
+    summary = psx_json("features", work("cube30.xyz"), work("cube30_features.ply"))
+    check(summary["not_projected"] == 0, "every point projected")
+    _, properties = read(work("cube30_features.ply"))
+    # Measured: 0.97, 0.64, 0.97, 0.995. mu_double, the distance between two projections, is the
+    # weakest of the four on a clean cube, as on the pipeline's noisy one (0.78 there).
+    for name, floor in (("mu_2rad", 0.9), ("mu_double", 0.6), ("mu_dist", 0.9), ("mu_func", 0.9)):
+        values = properties[name]
+        auc = roc_auc(values, near_edge)
+        check(auc > floor, "%s: ROC AUC %.3f against the points within a spacing of an edge > %g" % (name, auc, floor))
+        check(abs(np.mean(values) - summary[name + "_mean"]) < 1e-5, "%s: the printed mean is the written one" % name)
+    one = psx_json("features", work("cube30.xyz"), work("cube30_dist.ply"), "--measure", "dist")
+    _, properties = read(work("cube30_dist.ply"))
+    check("mu_dist" in properties and "mu_2rad" not in properties and "mu_2rad_mean" not in one,
+          "--measure dist writes mu_dist alone")
+
+
+def case_denoise():
+    """NVT denoising of a noisy cube: nearer the true surface, edges found where they are."""
+    rng = np.random.default_rng(11)
+    xyz, normals, near_edge = cube_samples(30)
+    spacing = 1.0 / 30
+    noisy = xyz + normals * rng.normal(0.0, 0.2 * spacing, size=(len(xyz), 1))
+    write_xyz(work("noisy_cube.xyz"), noisy)
+    summary = psx_json("denoise", work("noisy_cube.xyz"), work("noisy_cube_denoised.ply"), "--iterations", 10)
+    out_xyz, properties = read(work("noisy_cube_denoised.ply"))
+    before, after = np.mean(distance_to_cube(noisy)), np.mean(distance_to_cube(out_xyz))
+    check(after < 0.7 * before, "mean distance to the cube %.2e -> %.2e (< 0.7x)" % (before, after))
+    feature = properties["feature"]
+    check(summary["edges"] == np.count_nonzero(feature == 1) and summary["corners"] == np.count_nonzero(feature == 2),
+          "the printed class counts are the written ones")
+    found = np.mean(feature[near_edge] > 0)
+    wrong = np.mean(feature[~near_edge & (np.sum(np.abs(xyz) > 0.5 - 3 * spacing, axis=1) < 2)] > 0)
+    check(found > 0.5, "%.2f of the points within a spacing of an edge classified edge or corner (> 0.5)" % found)
+    check(wrong < 0.01, "%.4f of the points three spacings from every edge classified edge or corner (< 0.01)" % wrong)
+    check(summary["iterations"] == 10, "10 iterations run")
+
+
+def case_compare():
+    """The denoised fandisk against the fandisk mesh: within a thousandth of the diagonal; a point
+    set against itself: zero."""
+    psx_json("denoise", fandisk, work("fandisk_denoised.ply"), "--auto", "--iterations", 5)
+    to_mesh = psx_json("compare", work("fandisk_denoised.ply"), fandisk)
+    check(to_mesh["reference"] == "mesh", "the fandisk is read as a mesh")
+    check(to_mesh["relative_mean"] < 1e-3, "mean distance / diagonal %.2e < 1e-3" % to_mesh["relative_mean"])
+    to_itself = psx_json("compare", work("fandisk_denoised.ply"), work("fandisk_denoised.ply"))
+    check(to_itself["reference"] == "points" and to_itself["max"] == 0 and to_itself["mad"] == 0,
+          "against itself: max distance %g, MAD %g" % (to_itself["max"], to_itself["mad"]))
+
+
+def case_vsa():
+    """VSA on a sampled cube with its normals: six proxies, a closed model with the cube's corners."""
+    xyz, normals, _ = cube_samples(20)
+    write_xyz(work("cube20.xyz"), xyz, normals)
+    summary = psx_json("vsa", work("cube20.xyz"), work("cube20_vsa.off"), "--labels", work("cube20_labels.ply"))
+    check(summary["proxies"] == 6 and summary["stop"] == "converged", "6 proxies, converged (%d, %s)"
+          % (summary["proxies"], summary["stop"]))
+    check(summary["closed"] and summary["manifold"] and not summary["self_intersecting"],
+          "closed, manifold, no self-intersection")
+    check(summary["dropped_proxies_count"] == 0 and summary["dropped_proxies"] == [], "no proxy dropped")
+    vertices, faces = psx_figures.read_off(work("cube20_vsa.off"))
+    check(len(faces) == 6 and len(vertices) == 8, "the model has 6 faces and 8 vertices (%d, %d)"
+          % (len(faces), len(vertices)))
+    corner_error = np.max(np.abs(np.abs(vertices) - 0.5))
+    check(corner_error < 1e-6, "its vertices are the cube's corners (within %.1e)" % corner_error)
+    _, properties = read(work("cube20_labels.ply"))
+    proxy = properties["proxy"]
+    same_face = all(len(set(proxy[i * 400:(i + 1) * 400])) == 1 for i in range(6))
+    check(same_face and len(set(proxy)) == 6, "each face's points carry one proxy label, six in all")
+
+
+def case_vsa_bounded_list():
+    """A segmentation with many small proxies: the JSON lists at most 20 dropped ids, and counts all."""
+    # κ = 0.01 on the fandisk's PCA normals: 348 proxies, 123 of them dropped by the reconstruction.
+    summary = psx_json("vsa", fandisk, work("fandisk_vsa.off"), "--kappa", 0.01, expect=None)
+    check(len(summary["dropped_proxies"]) == min(20, summary["dropped_proxies_count"]),
+          "%d ids printed of %d dropped" % (len(summary["dropped_proxies"]), summary["dropped_proxies_count"]))
+    check(summary["dropped_proxies_count"] > 20, "the case drops more than 20 proxies (%d)"
+          % summary["dropped_proxies_count"])
+
+
+def case_grid_study():
+    """Figure 3.17 on one set: each method's share of points whose m nearest lie in the one-ring
+    falls with m; about 70-90 % for the 1st nearest (the thesis's Figure 3.17)."""
+    summary = psx_json("grid-study", "--sets", 1, "--placements", 2)
+    check(summary["points"] == 1764 and len(summary["methods"]) == 4, "1764 points, four methods")
+    for method in summary["methods"]:
+        percent = method["percent"]
+        check(all(a >= b for a, b in zip(percent, percent[1:])), "(%s): falls with m" % method["method"])
+        check(60 < percent[0] <= 100 and percent[-1] >= 0, "(%s): %.1f %% for the 1st nearest" % (method["method"], percent[0]))
+
+
+def case_grid_bench():
+    """The grid benchmark on 5000 points: the one-ring holds a third to a half of the 8 nearest."""
+    summary = psx_json("grid-bench", "--points", 5000)
+    recall = summary["recall_at_8_ring1"]
+    check(0.25 < recall < 0.6, "recall at 8 of the one-ring %.3f in (0.25, 0.6)" % recall)
+    for key in ("build_speedup_vs_kdtree", "query_speedup_vs_knn", "restabilize_speedup_vs_rebuild"):
+        check(summary[key] > 0, "%s %.3f is a positive ratio" % (key, summary[key]))
+
+
+def case_help():
+    """psx --help and psx CMD --help: exit 0, every option of the command in its text; the manual's
+    psx page shows psx --help as it prints."""
+    overview = psx("--help")
+    commands = [line.split()[0] for line in overview.splitlines()[1:] if line.startswith("  ") and line[2] != " "]
+    check(len(commands) == 11, "psx --help lists 11 commands (%d)" % len(commands))
+    for command in commands:
+        text = psx(command, "--help")
+        check(text.startswith("usage: psx " + command), "psx %s --help starts with its usage" % command)
+        for line in text.splitlines():
+            if line.startswith("  --"):
+                option = line.split()[0]
+                check(option in text.split("\n\n")[0] or option == "--help", "psx %s: %s is in the usage line"
+                      % (command, option))
+    manual = open(os.path.join(options.scripts, "..", "doc", "Point_set_processing_ext", "psx.md")).read()
+    check("```\n" + overview + "```" in manual, "doc/.../psx.md shows psx --help as it prints")
+    psx("normals", "--k", 3, expect=2)
+    psx("normals", "a.xyz", "b.ply", "--frobnicate", expect=2)
+
+
+cases = {name[5:]: f for name, f in globals().items() if name.startswith("case_")}
+if options.case not in cases:
+    print("unknown case %s; cases: %s" % (options.case, ", ".join(sorted(cases))))
+    sys.exit(2)
+cases[options.case]()
+if failures:
+    print("%d check(s) failed" % len(failures))
+    sys.exit(1)
+print("all checks passed")

@@ -1,0 +1,88 @@
+// psx denoise: feature-preserving denoising (thesis ch. 8, Algorithm 5; sigmoid votes of §1.5.1).
+#include "commands.h"
+
+#include "../shared_steps.h"
+#include "json_writer.h"
+
+#include <CGAL/Point_set_processing_ext/nvt_denoise_point_set.h>
+
+namespace psx_cli {
+
+namespace {
+
+namespace psx = CGAL::Point_set_processing_ext;
+
+int run_denoise(const Arguments& args)
+{
+  if(args.has("auto") && args.has("tau"))
+    throw Failure(usage_error, "--tau and --auto exclude each other (--auto chooses tau)");
+  const unsigned iterations = args.count("iterations");
+  const double tau = args.number("tau"), rho = args.number("rho");
+  const bool shape_aware = args.has("sigmoid-a") || args.has("sigmoid-b");
+  // The sigmoid's a follows ρ unless given (nvt_denoise_point_set's own default).
+  const double a = args.has("sigmoid-a") ? args.number("sigmoid-a") : rho;
+  const double b = args.number("sigmoid-b");
+  if(shape_aware)
+    psx::check_sigmoid_parameters(a, b);
+  psx::check_nvt_parameters(psx::parameters::number_of_iterations(iterations).nvt_tau(tau).nvt_rho(rho));
+  Point_set points = read_points(args.operand(0));
+  ensure_normals(points, "the votes");
+  // The output's `feature` property: an input one of that name (as from an earlier run) is
+  // overwritten.
+  auto feature = points.add_property_map<int>("feature", 0).first;
+  const auto np = psx::parameters::normal_map(points.normal_map())
+                    .feature_map(feature)
+                    .number_of_iterations(iterations)
+                    .shape_aware(shape_aware)
+                    .sigmoid_b(b)
+                    .callback(progress_bar("denoising"));
+  progress(std::string(shape_aware ? "shape-aware " : "") + "NVT denoising, " + std::to_string(iterations) +
+           " iterations");
+  // --auto chooses τ, and ρ unless --rho gives it.
+  const auto run = [&](auto with_rho) {
+    const auto with_tau = [&](auto p) {
+      return args.has("auto") ? psx::nvt_denoise_point_set<CGAL::Parallel_tag>(points, p.nvt_automatic_tau(true))
+                              : psx::nvt_denoise_point_set<CGAL::Parallel_tag>(points, p.nvt_tau(tau));
+    };
+    return args.has("sigmoid-a") ? with_tau(with_rho.sigmoid_a(a)) : with_tau(with_rho);
+  };
+  const psx::Nvt_denoising_summary summary = args.has("auto") && !args.has("rho") ? run(np.nvt_automatic_rho(true))
+                                                                                   : run(np.nvt_rho(rho));
+  write_points(args.operand(1), points);
+  const std::string json = psx_studies::Json_object()
+                             .add("points", points.size())
+                             .add("iterations", summary.iterations)
+                             .add("tau", summary.tau)
+                             .add("rho", summary.rho)
+                             .add("epsilon", summary.epsilon)
+                             .add("moved_mean", summary.moved_mean)
+                             .add("corners", summary.corners)
+                             .add("edges", summary.edges)
+                             .add("flats", summary.flats)
+                             .str();
+  print_result(args, args.operand(1), "denoised points, filtered normals, feature 0 flat 1 edge 2 corner", json);
+  return ok;
+}
+
+} // namespace
+
+Command denoise_command()
+{
+  namespace defaults = psx::defaults;
+  return {"denoise",
+          "IN OUT",
+          2,
+          2,
+          "Denoises the points and their normals by the normal voting tensor and restricted quadric error "
+          "metrics (thesis ch. 8, Algorithm 5).",
+          {{"iterations", "I", std::to_string(defaults::nvt_iterations), "iterations of Algorithm 5"},
+           {"tau", "T", default_text(defaults::nvt_tau), "τ of the binary eigenvalue optimization"},
+           flag("auto", "choose τ (and ρ unless --rho is given) from the data"),
+           {"rho", "R", default_text(defaults::nvt_rho), "ρ, the cosine of the voters' cone (8.1)"},
+           {"sigmoid-a", "A", "", "shape-aware votes (§1.5.1) with this sigmoid shift a (default ρ)"},
+           {"sigmoid-b", "B", default_text(defaults::sigmoid_b), "shape-aware votes with this steepness b"},
+           flag("json", "print the summary as JSON")},
+          run_denoise};
+}
+
+} // namespace psx_cli

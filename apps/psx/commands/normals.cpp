@@ -1,0 +1,54 @@
+// psx normals: PCA normals through the package's neighborhood layer (on the exact k-d tree or the
+// neighborhood grid of ch. 3) or CGAL's jet normals, MST-oriented unless --orient none.
+#include "commands.h"
+
+#include "../shared_steps.h"
+
+#include <CGAL/Point_set_processing_ext/defaults.h>
+
+#include <iostream>
+
+namespace psx_cli {
+
+namespace {
+
+int run_normals(const Arguments& args)
+{
+  Normal_estimation how;
+  how.method = args.choice("method", {"pca", "jet"});
+  how.k = args.count("k");
+  if(how.k < 2)
+    throw Failure(usage_error, "--k must be >= 2");
+  how.orient = args.choice("orient", {"mst", "none"}) == "mst";
+  how.backend = args.choice("backend", {"kd", "grid"});
+  if(how.backend == "grid" && how.method != "pca")
+    throw Failure(usage_error, "--backend grid works with --method pca only");
+  Point_set points = read_points(args.operand(0));
+  progress("estimating normals (" + how.method + ", k = " + std::to_string(how.k) + ")");
+  const std::size_t unoriented = estimate_normals(points, how);
+  if(unoriented > 0)
+    std::cerr << "psx: warning: " << unoriented << " normals could not be oriented\n";
+  write_points(args.operand(1), points);
+  std::cout << "wrote " << args.operand(1) << " (" << points.size() << " points with normals)\n";
+  return ok;
+}
+
+} // namespace
+
+Command normals_command()
+{
+  namespace defaults = CGAL::Point_set_processing_ext::defaults;
+  return {"normals",
+          "IN OUT",
+          2,
+          2,
+          "Estimates a normal per point: PCA through the package's neighborhood layer or CGAL's jet fit, "
+          "then CGAL's MST orientation.",
+          {{"method", "pca|jet", "pca", "normal estimator"},
+           {"k", "K", std::to_string(defaults::pca_k), "neighbors of the fit and of the orientation"},
+           {"orient", "mst|none", "mst", "orientation"},
+           {"backend", "kd|grid", "kd", "neighbors from the exact k-d tree or the neighborhood grid (PCA only)"}},
+          run_normals};
+}
+
+} // namespace psx_cli

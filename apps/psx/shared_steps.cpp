@@ -1,0 +1,174 @@
+#include "shared_steps.h"
+
+#include <CGAL/Point_set_processing_ext/Neighborhood_grid.h>
+#include <CGAL/Point_set_processing_ext/defaults.h>
+#include <CGAL/Point_set_processing_ext/estimate_pca_normals.h>
+#include <CGAL/Point_set_processing_ext/mesh_vertex_normals.h>
+
+#include <CGAL/Polygon_mesh_processing/IO/polygon_mesh_io.h>
+#include <CGAL/Surface_mesh.h>
+#include <CGAL/jet_estimate_normals.h>
+#include <CGAL/mst_orient_normals.h>
+
+#include <algorithm>
+#include <iomanip>
+#include <iostream>
+#include <sstream>
+
+#include "json_writer.h"
+
+namespace psx_cli {
+
+namespace psx = CGAL::Point_set_processing_ext;
+
+Normal_estimation default_normal_estimation()
+{
+  Normal_estimation how;
+  how.k = psx::defaults::pca_k;
+  return how;
+}
+
+std::size_t estimate_normals(Point_set& points, const Normal_estimation& how)
+{
+  if(how.backend == "grid" && how.method != "pca")
+    throw Failure(usage_error, "--backend grid works with --method pca only");
+  if(!points.has_normal_map())
+    points.add_normal_map();
+  const auto normals = psx::parameters::normal_map(points.normal_map());
+  if(how.method == "pca" && how.backend == "grid") {
+    const psx::Grid_search<Kernel> grid(std::vector<Point>(points.points().begin(), points.points().end()));
+    psx::estimate_pca_normals<CGAL::Parallel_tag>(points, grid, how.k, normals.callback(progress_bar("PCA normals (grid)")));
+  } else if(how.method == "pca")
+    psx::estimate_pca_normals<CGAL::Parallel_tag>(points, how.k, normals.callback(progress_bar("PCA normals")));
+  else
+    CGAL::jet_estimate_normals<CGAL::Parallel_tag>(points, how.k, CGAL::parameters::normal_map(points.normal_map()));
+  if(!how.orient)
+    return 0;
+  // mst_orient_normals moves the points it cannot orient to the end of the range: remember the
+  // input order and restore it, so that every output keeps the input's order.
+  auto input_index = points.add_property_map<std::size_t>("psx_input_index", 0).first;
+  std::size_t i = 0;
+  for(auto it = points.begin(); it != points.end(); ++it)
+    input_index[*it] = i++;
+  const auto unoriented = CGAL::mst_orient_normals(
+    points, how.k, CGAL::parameters::point_map(points.point_map()).normal_map(points.normal_map()));
+  const std::size_t nb_unoriented = std::size_t(std::distance(unoriented, points.end()));
+  std::sort(points.begin(), points.end(), [&](auto a, auto b) { return input_index[a] < input_index[b]; });
+  points.remove_property_map(input_index);
+  return nb_unoriented;
+}
+
+void ensure_normals(Point_set& points, const std::string& for_what)
+{
+  if(points.has_normal_map())
+    return;
+  const Normal_estimation how = default_normal_estimation();
+  std::cerr << "psx: the input has no normals: estimating them for " << for_what << " (PCA, k = " << how.k
+            << ", MST orientation)\n";
+  const std::size_t unoriented = estimate_normals(points, how);
+  if(unoriented > 0)
+    std::cerr << "psx: warning: " << unoriented << " normals could not be oriented\n";
+}
+
+std::vector<Vector> mesh_vertex_normals(const std::string& path, std::size_t expected)
+{
+  CGAL::Surface_mesh<Point> mesh;
+  if(!CGAL::IO::read_polygon_mesh(path, mesh) || mesh.number_of_faces() == 0)
+    throw Failure(input_error, "psx: invalid input " + path + ": --normals mesh needs a mesh with faces");
+  if(mesh.number_of_vertices() != expected)
+    throw Failure(input_error, "psx: invalid input " + path + ": mesh and point counts differ");
+  const std::vector<Vector> normals = psx::compute_mean_face_normals_at_vertices(mesh);
+  for(std::size_t i = 0; i < normals.size(); ++i)
+    if(normals[i] == CGAL::NULL_VECTOR)
+      throw Failure(input_error, "psx: invalid input " + path + ": isolated or degenerate vertex " + std::to_string(i));
+  return normals;
+}
+
+std::vector<Option> shape_aware_size_options()
+{
+  return {{"k-min", "K", std::to_string(psx::defaults::k_min), "smallest neighborhood size scanned (§1.4)"},
+          {"k-max", "K", std::to_string(psx::defaults::k_max), "largest neighborhood size scanned"},
+          {"sigmoid-a", "A", default_text(psx::defaults::sigmoid_a), "sigmoid shift a of Definition 1, in [0, 1)"},
+          {"sigmoid-b", "B", default_text(psx::defaults::sigmoid_b), "sigmoid steepness b, >= 1 or inf"}};
+}
+
+void check_shape_aware_size_options(const Arguments& args)
+{
+  const unsigned k_min = args.count("k-min");
+  if(k_min < 2 || args.count("k-max") < k_min)
+    throw Failure(usage_error, "--k-min must be >= 2 and --k-max >= --k-min");
+  psx::check_sigmoid_parameters(args.number("sigmoid-a"), args.number("sigmoid-b"));
+}
+
+Sizes_summary add_shape_aware_sizes(Point_set& points, const Arguments& args)
+{
+  check_shape_aware_size_options(args);
+  const double a = args.number("sigmoid-a"), b = args.number("sigmoid-b");
+  progress("choosing shape-aware neighborhood sizes (a = " + default_text(a) + ", b = " + default_text(b) + ")");
+  Sizes_summary summary;
+  summary.sizes = psx::select_shape_aware_neighborhood_sizes<CGAL::Parallel_tag>(
+    points, psx::parameters::normal_map(points.normal_map())
+              .sigmoid_a(a)
+              .sigmoid_b(b)
+              .k_min(std::size_t(args.count("k-min")))
+              .k_max(std::size_t(args.count("k-max")))
+              .callback(progress_bar("sizes")));
+  const auto& s = summary.sizes;
+  auto k_dim = points.add_property_map<int>("k_dim", 0).first;
+  auto k_lambda = points.add_property_map<int>("k_lambda", 0).first;
+  auto e_dim = points.add_property_map<double>("e_dim", 0.).first;
+  auto e_lambda = points.add_property_map<double>("e_lambda", 0.).first;
+  std::size_t i = 0;
+  for(auto it = points.begin(); it != points.end(); ++it, ++i) {
+    k_dim[*it] = int(s.k_dim[i]);
+    k_lambda[*it] = int(s.k_lambda[i]);
+    e_dim[*it] = s.e_dim[i]; // NaN for failed points
+    e_lambda[*it] = s.e_lambda[i];
+  }
+  const auto d = s.e_dim_statistics(), l = s.e_lambda_statistics();
+  summary.json = psx_studies::Json_object()
+                   .add("points", points.size())
+                   .add("e_dim_avg", d.mean)
+                   .add("e_lambda_avg", l.mean)
+                   .add("e_dim_std", d.standard_deviation)
+                   .add("e_lambda_std", l.standard_deviation)
+                   .add("failed_points", s.failed_points.size())
+                   .str();
+  if(!s.failed_points.empty())
+    std::cerr << "psx: " << s.failed_points.size()
+              << " points have no non-degenerate neighborhood for any k (k_dim = 0, e_dim = nan)\n";
+  return summary;
+}
+
+std::vector<Option> mls_options()
+{
+  return {{"radius", "R", "", "support radius r of θ (4.3), instead of the automatic one"},
+          flag("auto", "the automatic radius of §7.3 (the default when --radius is not given)"),
+          {"min-neighbors", "M", std::to_string(psx::defaults::mls_min_neighbors),
+           "M of §7.3: neighbors every point gets within the automatic radius"},
+          {"degree", "D", std::to_string(psx::defaults::mls_degree),
+           "total degree of the local polynomial (4.4), 0 to " + std::to_string(psx::defaults::mls_max_degree)}};
+}
+
+Mls_choice mls_choice(const Arguments& args)
+{
+  Mls_choice choice;
+  if(args.has("radius") && args.has("auto"))
+    throw Failure(usage_error, "--radius and --auto exclude each other");
+  if(args.has("radius")) {
+    choice.automatic = false;
+    choice.radius = args.number("radius");
+    if(!(choice.radius > 0.) || !std::isfinite(choice.radius))
+      throw Failure(usage_error, "--radius must be a positive number");
+  }
+  choice.min_neighbors = args.count("min-neighbors");
+  if(choice.min_neighbors < 1)
+    throw Failure(usage_error, "--min-neighbors must be >= 1");
+  const unsigned degree = args.count("degree");
+  if(degree > psx::defaults::mls_max_degree)
+    throw Failure(usage_error, "--degree must be in [0, " + std::to_string(psx::defaults::mls_max_degree) + "]");
+  choice.degree = int(degree);
+  return choice;
+}
+
+} // namespace psx_cli

@@ -1,0 +1,69 @@
+// The steps that several psx commands share: normals (estimated, or where the input has none),
+// the shape-aware sizes as properties, the MLS radius options. Each is written once here.
+#ifndef PSX_SHARED_STEPS_H
+#define PSX_SHARED_STEPS_H
+
+#include "cli.h"
+
+#include <CGAL/Point_set_processing_ext/shape_aware_neighborhoods.h>
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+namespace psx_cli {
+
+/// How `estimate_normals` works: PCA through the package's layer (on the exact k-d tree or the
+/// neighborhood grid of ch. 3) or CGAL's jet fit; MST orientation or none.
+struct Normal_estimation
+{
+  std::string method = "pca"; ///< pca or jet
+  unsigned k;                 ///< neighbors of the fit and of the MST
+  bool orient = true;         ///< MST orientation (CGAL's mst_orient_normals)
+  std::string backend = "kd"; ///< kd or grid (PCA only)
+};
+
+/// The default estimation: PCA with k = defaults::pca_k, MST-oriented, on the k-d tree.
+Normal_estimation default_normal_estimation();
+
+/// Estimates the normals into the point set's normal map (added if absent), keeping the points'
+/// order. Returns the number of normals MST could not orient.
+std::size_t estimate_normals(Point_set& points, const Normal_estimation& how);
+
+/// Makes sure the points have normals: the input's if it has them, else the default estimation,
+/// said on stderr with what they are `for_what` ("the curvature signs", ...).
+void ensure_normals(Point_set& points, const std::string& for_what);
+
+/// Vertex normals of the mesh in `path` as the plain mean of the incident face normals (the
+/// thesis's choice for Tables B.1-B.4), in vertex order; input errors if there is no such mesh.
+std::vector<Vector> mesh_vertex_normals(const std::string& path, std::size_t expected);
+
+/// The options of the shape-aware size selection (§1.5), shared by `neighborhoods` and `pipeline`.
+std::vector<Option> shape_aware_size_options();
+
+/// Runs the size selection with the options of `shape_aware_size_options()` and stores k_dim,
+/// k_lambda, e_dim, e_lambda as properties; returns the sizes and a JSON summary.
+struct Sizes_summary
+{
+  CGAL::Point_set_processing_ext::Shape_aware_neighborhood_sizes sizes;
+  std::string json;
+};
+Sizes_summary add_shape_aware_sizes(Point_set& points, const Arguments& args);
+/// Checks the options of `shape_aware_size_options()` (a usage error), before the input is read.
+void check_shape_aware_size_options(const Arguments& args);
+
+/// The MLS radius options shared by `mls` and `features`: --radius R, or --auto (the default,
+/// the rule of §7.3 with --min-neighbors M), and --degree.
+std::vector<Option> mls_options();
+struct Mls_choice
+{
+  bool automatic = true;
+  double radius = 0.;
+  unsigned min_neighbors = 0;
+  int degree = 0;
+};
+Mls_choice mls_choice(const Arguments& args);
+
+} // namespace psx_cli
+
+#endif // PSX_SHARED_STEPS_H

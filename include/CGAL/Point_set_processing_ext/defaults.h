@@ -1,0 +1,134 @@
+// Copyright (c) 2026 Point_set_processing_ext contributors.
+// SPDX-License-Identifier: LGPL-3.0-or-later
+
+#ifndef CGAL_POINT_SET_PROCESSING_EXT_DEFAULTS_H
+#define CGAL_POINT_SET_PROCESSING_EXT_DEFAULTS_H
+
+/// \file defaults.h
+/// The default value of every numeric parameter of the package, written once. The algorithms,
+/// the `psx` command line, the benchmarks and the manual read them from here. Defaults of an
+/// enumeration type (`defaults::density_weight`, `defaults::vsa_split_rule`, ...) are in the
+/// same namespace, next to their enumeration in the family's header.
+
+#include <cstddef>
+#include <limits>
+
+namespace CGAL {
+namespace Point_set_processing_ext {
+
+/// \ingroup PkgPointSetProcessingExtRef
+/// The package's defaults, one `constexpr` each, named as the parameter they fill in.
+namespace defaults {
+
+// --- the neighborhood layer (ch. 1.1, ch. 2) -----------------------------------------------------
+
+/// Points per k-d tree leaf. CGAL's default; the ch. 2 study (benchmark/kd_tree_query_cost)
+/// measures 4..10 as the fastest range for k = 8..16 on surface samples.
+constexpr unsigned int bucket_size = 10;
+/// ε_m of (1.7), (1.8), (6.1): neighbors closer than this are dropped (they make directions and
+/// distance quotients numerically meaningless). The thesis says "machine accuracy".
+constexpr double machine_epsilon = std::numeric_limits<double>::epsilon();
+/// ε_r of (1.7), (1.8): (6.1) relaxes by ε_m as well, so the default is the same value.
+constexpr double relaxation_epsilon = machine_epsilon;
+
+// --- normals ---------------------------------------------------------------------------------------
+
+/// k of the PCA normals (then MST-oriented) estimated where an algorithm or `psx` needs normals
+/// and the input has none; CGAL's examples of `pca_estimate_normals` use the same 16.
+constexpr unsigned int pca_k = 16;
+
+// --- shape-aware neighborhoods (ch. 1.3-1.5) ------------------------------------------------------
+
+/// Sigmoid shift a of Definition 1. 0.75 with b = 1 gave the lowest or near-lowest averages on
+/// all four models of Tables B.1-B.4 without empty neighborhoods (0.9 fails on two of them).
+constexpr double sigmoid_a = 0.75;
+/// Sigmoid steepness b of Definition 1 (see `sigmoid_a`).
+constexpr double sigmoid_b = 1.;
+/// The smallest k scanned per point, {6, ..., 20} as in §1.4 (after [Pau+03]).
+constexpr std::size_t k_min = 6;
+/// The largest k scanned per point (see `k_min`).
+constexpr std::size_t k_max = 20;
+
+// --- directional density weights (ch. 6) -----------------------------------------------------------
+
+/// k of the relaxed neighborhoods of ch. 6.
+constexpr std::size_t density_k = 12;
+/// A tangent frame is degenerate (collinear neighbors) when its middle eigenvalue is below this
+/// fraction of the largest: the relative accuracy of the eigen-solve is near 1e-15.
+constexpr double collinear_ratio = 1e-12;
+
+// --- MLS projection (ch. 4) and feature measures (ch. 7) -----------------------------------------
+
+/// Total degree m of the local polynomial (4.4); 2 as the MLS issue asks (ch. 7 used 3).
+constexpr unsigned int mls_degree = 2;
+/// Highest supported degree: 15 coefficients.
+constexpr unsigned int mls_max_degree = 4;
+/// M of §7.3: the automatic radius gives every point at least this many neighbors with
+/// θ >= `mls_min_weight`; three times the 10 unknowns of a cubic, as the thesis argues.
+constexpr std::size_t mls_min_neighbors = 30;
+/// The weight θ a neighbor must reach to count among the M of §7.3.
+constexpr double mls_min_weight = 0.1;
+/// Step one stops when the foot point q moves less than this times r in one iteration.
+constexpr double mls_tolerance = 1e-10;
+/// Step one gives up after this many iterations (the last iterate is used, and reported).
+constexpr std::size_t mls_max_iterations = 100;
+/// r2 = r1 / 3 of §7.3, the second radius of μ^2rad.
+constexpr double second_radius_ratio = 1. / 3.;
+
+// --- NVT denoising (ch. 8) ---------------------------------------------------------------------------
+
+// §8.3.1 fixes α = 0.1, D = 3, ε = 2 ℓ_a (ℓ_a the mean distance to the 6 nearest neighbors) and
+// ν = 2ε; τ, ρ and I are tuned per model there (τ in 0.25..0.4 on synthetic data, ρ in 0.8..0.95,
+// high on CAD models, I in 20..100).
+
+/// τ of the binary eigenvalue optimization (8.5). It hardly matters on the noisy cube of the tests.
+constexpr double nvt_tau = 0.3;
+/// ρ of the voters' cone (8.1): on the noisy cube of the tests 0.95 lowers the normal error of PCA
+/// away from the edges most; 0.9 lowers it less, and 0.8 raises it by letting normals diffuse
+/// across the edges (design_notes.md has the figures).
+constexpr double nvt_rho = 0.95;
+/// I, the iterations of Algorithm 5.
+constexpr std::size_t nvt_iterations = 20;
+/// α, the step of the position update (8.16).
+constexpr double nvt_alpha = 0.1;
+/// D, the damping of the position update (8.16).
+constexpr double nvt_damping = 3.;
+/// ε in units of ℓ_a, the mean distance to the `nvt_spacing_k` nearest neighbors.
+constexpr double nvt_epsilon_in_spacing = 2.;
+/// The k of ℓ_a.
+constexpr std::size_t nvt_spacing_k = 6;
+/// ν in units of ε.
+constexpr double nvt_nu_in_epsilon = 2.;
+/// The feature threshold of §8.2.2 on the covariance eigenvalues divided by ε²: it classifies
+/// every point of a clean grid cube by its label (tested).
+constexpr double feature_threshold = 0.05;
+/// The normal bandwidth of W_ij (8.17), a factor of 1/δ²: the printed 16.
+constexpr double nvt_normal_bandwidth = 16.;
+/// The distance bandwidth of W_ij (8.17), a factor of 1/δ²: the printed 4.
+constexpr double nvt_distance_bandwidth = 4.;
+
+// --- variational shape approximation (ch. 5) ------------------------------------------------------
+
+/// κ on the mean measure: 0.1 keeps the faces of all five regular polyhedra apart (the closest
+/// pair, the icosahedron's, has a union measure of 0.13) while tolerating the blended normals
+/// along sampled edges (up to 0.08 on the tetrahedron's faces). See the manual.
+constexpr double vsa_kappa = 0.1;
+/// The proxies seeded before the first flood.
+constexpr std::size_t vsa_initial_proxies = 1;
+/// The most floods of one segmentation.
+constexpr std::size_t vsa_max_floods = 100;
+/// k of the segmentation graph (symmetrized k nearest neighbors).
+constexpr std::size_t vsa_k = 10;
+/// A reconstructed vertex farther than this fraction of the bounding-box diagonal from the points
+/// witnessing its triple is replaced by their centroid.
+constexpr double vsa_max_vertex_offset = 0.1;
+/// The witness neighborhoods of the reconstruction: twice the segmentation graph's 10. With 10,
+/// no point of a randomly sampled cube (6,000 points) saw all three faces at one of its corners.
+constexpr std::size_t vsa_witness_k = 20;
+
+} // namespace defaults
+
+} // namespace Point_set_processing_ext
+} // namespace CGAL
+
+#endif // CGAL_POINT_SET_PROCESSING_EXT_DEFAULTS_H
