@@ -5,6 +5,7 @@
 
 #include <CGAL/Point_set_processing_ext/Kd_tree_search.h>
 #include <CGAL/Point_set_processing_ext/Neighborhood_grid.h>
+#include <CGAL/Point_set_processing_ext/Grid_search.h>
 #include <CGAL/Point_set_processing_ext/estimate_pca_normals.h>
 
 #include <CGAL/Point_set_3.h>

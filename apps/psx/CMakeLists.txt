@@ -9,7 +9,7 @@ target_compile_definitions(psx PRIVATE PSX_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 install(TARGETS psx RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(FILES ${PROJECT_SOURCE_DIR}/scripts/psx_figures.py DESTINATION ${CMAKE_INSTALL_DATADIR}/Point_set_processing_ext)
 
-# The fuzz target of psx's input path (issue 8 §5). psx_fuzz_replay runs it, with any compiler,
+# The fuzz target of psx's input path. psx_fuzz_replay runs it, with any compiler,
 # on the files it is given: CTest gives it the committed corpus (seeds and the inputs that once
 # failed). psx_fuzz is the libFuzzer build with sanitizers (clang, -DPSX_FUZZ=ON; scripts/fuzz).
 psx_add_executable(psx_fuzz_replay fuzz/fuzz_psx_input.cpp)
@@ -59,7 +59,7 @@ if(PSX_BUILD_TESTS)
                      --scripts ${PROJECT_SOURCE_DIR}/scripts --data ${PSX_DATA_DIR}
                      --work ${CMAKE_CURRENT_BINARY_DIR}/check_${case})
   endforeach()
-  # The malformed-input corpus (issue 8 §5): no crash, exit codes 0/2/3/4, malformed refused.
+  # The malformed-input corpus: no crash, exit codes 0/2/3/4, malformed refused.
   add_test(NAME psx_malformed_corpus
            COMMAND ${CMAKE_COMMAND} -DPSX=$<TARGET_FILE:psx> -DDIR=${CMAKE_CURRENT_BINARY_DIR}/corpus
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/run_corpus.cmake)
@@ -98,7 +98,7 @@ if(PSX_BUILD_TESTS)
   add_test(NAME psx_normals_bad_backend COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:psx> -DEXPECTED=2
            "-DARGS=normals;${bad}/ok.xyz;${bad}/out.ply;--backend;octree"
            -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit_code.cmake)
-  # The demo's pipeline (issue 8 §1-2): the report's table and a rendered figure per stage; on
+  # The demo's pipeline: the report's table and a rendered figure per stage; on
   # the cube, VSA finds its 6 faces and the reconstruction closes.
   add_test(NAME psx_pipeline COMMAND ${CMAKE_COMMAND} -DPSX=$<TARGET_FILE:psx> -DOUT=${CMAKE_CURRENT_BINARY_DIR}/pipeline_out
            "-DEXPECT=| stage | what | seconds | metrics |;| reconstruction | polygonal surface;6 proxies;6 faces, closed;Figures rendered;![normals](stage1_normals_normal_error.png)"

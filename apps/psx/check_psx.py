@@ -177,7 +177,7 @@ def case_neighborhoods():
 def case_density():
     """Taubin's shape operator on an evenly sampled sphere of radius 2: the mean curvature
     (k1 + k2) / 2, the trace of (6.16), is 1/2; k1 and k2 themselves split apart (the bias of
-    random tangent directions that the curvature issue takes up), less with σ^RBF."""
+    random tangent directions that Taubin's estimator assumes away), less with σ^RBF."""
     xyz, truth = fibonacci_sphere(5000, 2.0)
     write_xyz(work("sphere2.xyz"), xyz, truth)
     split = {}

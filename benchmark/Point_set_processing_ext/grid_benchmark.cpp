@@ -1,4 +1,4 @@
-// Speed of the neighborhood grid against CGAL's Kd_tree (issue 7 §6); see grid_experiments.h.
+// Speed of the neighborhood grid against CGAL's Kd_tree ; see studies/grid_experiments.h.
 //
 //   grid_benchmark [--points N] [--json]
 //

@@ -112,7 +112,7 @@ Flat_neighbors nanoflann_all_knn(const std::vector<Point>& points, unsigned k)
 template <typename ConcurrencyTag>
 psx::Neighborhoods our_all_knn(const std::vector<Point>& points, unsigned k)
 {
-  const psx::Kd_tree_search<Kernel> search(points, psx::defaults::bucket_size, ConcurrencyTag());
+  const psx::Kd_tree_search<Kernel> search(points, psx::defaults::bucket_size, psx::Point_layout::spatial_order, ConcurrencyTag());
   return psx::compute_neighborhoods<ConcurrencyTag>(search, psx::Neighborhood::k_nearest(k));
 }
 

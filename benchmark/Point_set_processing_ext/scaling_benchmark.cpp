@@ -1,4 +1,4 @@
-// Time and memory from N to 10 N points (issue 8 §5) for PCA normals, shape-aware neighborhood
+// Time and memory from N to 10 N points for PCA normals, shape-aware neighborhood
 // sizes, directional density weights, one NVT denoising iteration and VSA, on random samples of
 // a torus with exact normals.
 //
@@ -21,6 +21,7 @@
 // (glibc 2.35 on, transparent huge pages on "madvise" or "always") faults 2 MiB at a time and
 // shows the algorithms' own growth.
 #include <CGAL/Point_set_processing_ext/Point_set_shape_approximation.h>
+#include <CGAL/Point_set_processing_ext/vsa_segment_point_set.h>
 #include <CGAL/Point_set_processing_ext/directional_density_weights.h>
 #include <CGAL/Point_set_processing_ext/estimate_pca_normals.h>
 #include <CGAL/Point_set_processing_ext/nvt_denoise_point_set.h>

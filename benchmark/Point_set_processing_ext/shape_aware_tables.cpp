@@ -150,7 +150,7 @@ int main(int argc, char** argv)
       std::cerr << "cannot read " << model.file << "\n";
       return 1;
     }
-    const psx::Kd_tree_search<Kernel> search(model.points, 10, CGAL::Parallel_tag());
+    const psx::Kd_tree_search<Kernel> search(model.points, 10, psx::Point_layout::spatial_order, CGAL::Parallel_tag());
     for(const auto& [source, normals] : model.normals) {
       md << "\n### " << name << " (" << model.points.size() << " points), normals: " << source << "\n\n";
       const bool compare = name == "fandisk" && source == "mesh";

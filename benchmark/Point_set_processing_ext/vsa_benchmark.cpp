@@ -15,6 +15,7 @@
 #include "benchmark_support.h"
 
 #include <CGAL/Point_set_processing_ext/Point_set_shape_approximation.h>
+#include <CGAL/Point_set_processing_ext/vsa_segment_point_set.h>
 #include <CGAL/Point_set_processing_ext/mesh_vertex_normals.h>
 
 #include <CGAL/Point_set_3.h>
@@ -55,7 +56,7 @@ Run ours(const Point_set& points, std::size_t proxies, std::size_t iterations)
   // settles earlier: the stopping rule of vsa_segment_point_set() would make the counts differ.
   const std::vector<Point> positions(points.points().begin(), points.points().end());
   const std::vector<Vector> normals(points.normals().begin(), points.normals().end());
-  const psx::Kd_tree_search<Kernel> search(positions, psx::defaults::bucket_size, ConcurrencyTag());
+  const psx::Kd_tree_search<Kernel> search(positions, psx::defaults::bucket_size, psx::Point_layout::spatial_order, ConcurrencyTag());
   const psx::Neighborhoods neighborhoods =
     psx::compute_neighborhoods<ConcurrencyTag>(search, psx::Neighborhood::k_nearest(psx::defaults::vsa_k));
   psx::Point_set_shape_approximation approximation(positions, normals, neighborhoods);

@@ -27,6 +27,7 @@
 #include "benchmark_support.h"
 
 #include <CGAL/Point_set_processing_ext/Point_set_shape_approximation.h>
+#include <CGAL/Point_set_processing_ext/vsa_segment_point_set.h>
 #include <CGAL/Point_set_processing_ext/estimate_pca_normals.h>
 #include <CGAL/Point_set_processing_ext/mesh_vertex_normals.h>
 #include <CGAL/Point_set_processing_ext/quality_metrics.h>
@@ -119,10 +120,15 @@ struct Two_sided
 Two_sided compare(const Mesh& reference, const Mesh& simplified, std::size_t samples)
 {
   std::vector<Point> on_reference, on_simplified;
-  PMP::sample_triangle_mesh(reference, std::back_inserter(on_reference),
-                            CGAL::parameters::number_of_points_on_faces(samples).do_sample_edges(false).do_sample_vertices(false));
-  PMP::sample_triangle_mesh(simplified, std::back_inserter(on_simplified),
-                            CGAL::parameters::number_of_points_on_faces(samples).do_sample_edges(false).do_sample_vertices(false));
+  // Seeded, so that a study run twice prints the same distances: `random_seed` for the uniform
+  // sampling, and CGAL's default generator (seeded from the clock) for what draws from it.
+  CGAL::get_default_random() = CGAL::Random(1);
+  const auto sampling = CGAL::parameters::number_of_points_on_faces(samples)
+                          .do_sample_edges(false)
+                          .do_sample_vertices(false)
+                          .random_seed(1);
+  PMP::sample_triangle_mesh(reference, std::back_inserter(on_reference), sampling);
+  PMP::sample_triangle_mesh(simplified, std::back_inserter(on_simplified), sampling);
   const psx::Distance_statistics a = psx::distances_to_surface(on_reference, simplified);
   const psx::Distance_statistics b = psx::distances_to_surface(on_simplified, reference);
   const double diagonal = psx::internal::bbox_diagonal(PMP::bbox(reference));

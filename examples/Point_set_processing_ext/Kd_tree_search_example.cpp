@@ -22,7 +22,7 @@ int main(int argc, char** argv)
   }
   // Built in parallel: Morton sort + CGAL Kd_tree. Leaves of 10 points (the default) are a
   // good compromise; smaller leaves examine fewer points but walk a deeper tree.
-  const psx::Kd_tree_search<Kernel> search(points, 10, CGAL::Parallel_tag());
+  const psx::Kd_tree_search<Kernel> search(points, 10, psx::Point_layout::spatial_order, CGAL::Parallel_tag());
 
   std::vector<psx::Neighbor> neighbors;
   search.k_nearest(0, 8, neighbors); // the query point itself is not among its neighbors
@@ -43,7 +43,7 @@ int main(int argc, char** argv)
   std::vector<Kernel::Point_3> sorted;
   for(std::uint32_t i : search.spatial_order())
     sorted.push_back(search.point(i));
-  const psx::Kd_tree_search<Kernel> kept(sorted, 10, CGAL::Sequential_tag(), psx::Point_layout::as_given);
+  const psx::Kd_tree_search<Kernel> kept(sorted, 10, psx::Point_layout::as_given, CGAL::Sequential_tag());
   kept.k_nearest(0, 1, neighbors);
   std::cout << "kept layout: point 0 is point " << search.spatial_order()[0] << " above; its nearest neighbor is "
             << "point " << search.spatial_order()[neighbors.front().index] << "\n";

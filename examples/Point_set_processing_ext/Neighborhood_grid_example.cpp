@@ -4,6 +4,7 @@
 // Last, the grid as a back end of the neighborhood layer: PCA normals of a sphere from grid
 // neighborhoods (Grid_search) against the exact k-d tree.
 #include <CGAL/Point_set_processing_ext/Neighborhood_grid.h>
+#include <CGAL/Point_set_processing_ext/Grid_search.h>
 #include <CGAL/Point_set_processing_ext/estimate_pca_normals.h>
 #include <CGAL/Point_set_processing_ext/synthetic_point_sets.h>
 

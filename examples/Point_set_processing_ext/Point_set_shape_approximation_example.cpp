@@ -3,6 +3,7 @@
 // as for CGAL's mesh VSA, and rebuilds a U prism, whose caps are not star-shaped, with both
 // face orderings.
 #include <CGAL/Point_set_processing_ext/Point_set_shape_approximation.h>
+#include <CGAL/Point_set_processing_ext/vsa_segment_point_set.h>
 #include <CGAL/Point_set_processing_ext/vsa_reconstruct_surface.h>
 #include <CGAL/Point_set_processing_ext/synthetic_point_sets.h>
 

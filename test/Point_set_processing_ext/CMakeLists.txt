@@ -29,7 +29,7 @@ add_test(NAME install_and_consume
     -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install_test
     -P ${CMAKE_CURRENT_SOURCE_DIR}/install_and_consume.cmake)
 
-# The figure renderer (scripts/psx_figures.py, issue 8 §2): a small labelled point set from ASCII
+# The figure renderer (scripts/psx_figures.py): a small labelled point set from ASCII
 # and binary PLY, and a mesh, rendered and checked pixel by pixel for the label colors.
 set(PSX_PYTHON /usr/bin/python3 CACHE FILEPATH "Python with matplotlib (python3-matplotlib)")
 add_test(NAME figures_render_small

@@ -1,7 +1,8 @@
-// Cancellation through the callback (issue 8 §5): every long-running function, with either
+// Cancellation through the callback: every long-running function, with either
 // concurrency tag, cancelled part-way returns its documented cancelled result and leaves the
 // input as it was: positions, normals and an unrelated property, bit for bit.
 #include <CGAL/Point_set_processing_ext/Point_set_shape_approximation.h>
+#include <CGAL/Point_set_processing_ext/vsa_segment_point_set.h>
 #include <CGAL/Point_set_processing_ext/directional_density_weights.h>
 #include <CGAL/Point_set_processing_ext/estimate_pca_normals.h>
 #include <CGAL/Point_set_processing_ext/mls_feature_measures.h>

@@ -1,4 +1,5 @@
 // Tests of the neighborhood layer (thesis §1.1): every query against a brute-force oracle.
+#include <CGAL/Point_set_processing_ext/Grid_search.h>
 #include <CGAL/Point_set_processing_ext/Kd_tree_search.h>
 #include <CGAL/Point_set_processing_ext/neighborhoods.h>
 #include <CGAL/Point_set_processing_ext/internal/spatial_order.h>
@@ -111,7 +112,7 @@ TEST_CASE("a search keeping the given layout answers as the sorted one, with the
 {
   const auto points = lattice_points(400, 5, 9); // ties and duplicates
   const psx::Kd_tree_search<Kernel> sorted(points);
-  const psx::Kd_tree_search<Kernel> given(points, 3, CGAL::Parallel_tag(), psx::Point_layout::as_given);
+  const psx::Kd_tree_search<Kernel> given(points, 3, psx::Point_layout::as_given, CGAL::Parallel_tag());
   REQUIRE(given.size() == points.size());
   for(std::size_t i = 0; i < points.size(); ++i) {
     REQUIRE(given.spatial_order()[i] == i);
@@ -259,7 +260,7 @@ TEST_CASE("relaxation on a regular grid adds the whole ring of equidistant point
 TEST_CASE("batch neighborhoods equal single queries, sequential and parallel", "[neighborhoods]")
 {
   const auto points = random_points(5000, 3);
-  const psx::Kd_tree_search<Kernel> search(points, 10, CGAL::Parallel_tag());
+  const psx::Kd_tree_search<Kernel> search(points, 10, psx::Point_layout::spatial_order, CGAL::Parallel_tag());
   for(const auto& definition : {psx::Neighborhood::k_nearest(16), psx::Neighborhood::radius(0.15),
                                 psx::Neighborhood::relaxed_k_nearest(12)}) {
     const auto sequential = psx::compute_neighborhoods<CGAL::Sequential_tag>(search, definition);
@@ -443,4 +444,37 @@ TEST_CASE("coordinates whose differences overflow or underflow: the spatial orde
       CHECK(found[1].squared_distance == expected[1].squared_distance);
     }
   }
+}
+
+namespace {
+// A back end that lacks one member of the concept: the queries by position.
+struct Search_without_positions
+{
+  std::vector<psx::Neighbor> none;
+  std::vector<std::uint32_t> order;
+  std::size_t size() const { return 0; }
+  Kernel::Point_3 point(std::size_t) const { return Kernel::Point_3(0., 0., 0.); }
+  const std::vector<std::uint32_t>& spatial_order() const { return order; }
+  Kernel::Point_3 point_in_spatial_order(std::size_t) const { return Kernel::Point_3(0., 0., 0.); }
+  void k_nearest(std::size_t, std::size_t, std::vector<psx::Neighbor>&) const {}
+  void k_nearest_in_spatial_order(std::size_t, std::size_t, std::vector<psx::Neighbor>&) const {}
+  void within_radius(std::size_t, double, std::vector<psx::Neighbor>&) const {}
+};
+// The same with every member: a model.
+struct Complete_search : Search_without_positions
+{
+  void within_radius_in_spatial_order(std::size_t, double, std::vector<psx::Neighbor>&) const {}
+};
+} // namespace
+
+TEST_CASE("is_neighbor_search checks every member of the NeighborSearch concept", "[neighborhoods]")
+{
+  STATIC_REQUIRE(psx::is_neighbor_search_v<psx::Kd_tree_search<Kernel>>);
+  STATIC_REQUIRE(psx::is_neighbor_search_v<psx::Grid_search<Kernel>>);
+  STATIC_REQUIRE(psx::is_neighbor_search_v<Complete_search>);
+  STATIC_REQUIRE_FALSE(psx::is_neighbor_search_v<Search_without_positions>);
+  STATIC_REQUIRE_FALSE(psx::is_neighbor_search_v<std::vector<Kernel::Point_3>>);
+  // A model runs through the layer: no point, so no neighborhood.
+  const Complete_search empty;
+  CHECK(psx::compute_neighborhoods<CGAL::Sequential_tag>(empty, psx::Neighborhood::k_nearest(4)).size() == 0);
 }

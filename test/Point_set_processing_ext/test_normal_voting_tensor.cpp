@@ -33,14 +33,14 @@ TEST_CASE("NVT/BEO keeps the normals of a perfect dihedral edge (Fig. 8.3)", "[n
   {
     const auto r = update(a, neighbors, 0.9);
     CHECK(r.nb_voters == 8);
-    CHECK(r.kind == psx::internal::Nvt_kind::flat);
+    CHECK(r.kind == psx::Feature_label::face);
     CHECK(angle(r.normal, a) < 1e-12);
   }
   SECTION("rho below cos 60: both faces vote, the tensor is an edge, and n stays")
   {
     const auto r = update(a, neighbors, 0.);
     CHECK(r.nb_voters == 16);
-    CHECK(r.kind == psx::internal::Nvt_kind::edge);
+    CHECK(r.kind == psx::Feature_label::edge);
     CHECK(r.eigenvalues[2] < 1e-12); // nothing along the edge direction
     CHECK(angle(r.normal, a) < 1e-12);
     // Without the binary eigenvalues, T n itself would pull n towards face B.
@@ -60,7 +60,7 @@ TEST_CASE("NVT/BEO at a cube corner keeps the normal, on a noisy plane it pulls 
   std::vector<Vec3> corner{x, x, x, y, y, y, z, z, z};
   const Vec3 tilted = psx::internal::normalized3({1., 1., 1.});
   const auto at_corner = update(tilted, corner, -1.);
-  CHECK(at_corner.kind == psx::internal::Nvt_kind::corner);
+  CHECK(at_corner.kind == psx::Feature_label::corner);
   CHECK(angle(at_corner.normal, tilted) < 1e-12); // T~ = I
 
   std::mt19937 random(5);
@@ -70,7 +70,7 @@ TEST_CASE("NVT/BEO at a cube corner keeps the normal, on a noisy plane it pulls 
     plane.push_back(psx::internal::normalized3({noise(random), noise(random), 1.}));
   const Vec3 n = psx::internal::normalized3({std::tan(10. * M_PI / 180.), 0., 1.});
   const auto smoothed = update(n, plane, 0.9);
-  CHECK(smoothed.kind == psx::internal::Nvt_kind::flat);
+  CHECK(smoothed.kind == psx::Feature_label::face);
   INFO("angle to z: " << angle(n, z) << " before, " << angle(smoothed.normal, z) << " after");
   CHECK(angle(smoothed.normal, z) < 0.8 * angle(n, z)); // D = 3: about 3/4 of the angle per step
   // No voter (all neighbors beyond rho): the normal is kept.
@@ -233,9 +233,9 @@ TEST_CASE("Stage 2 classifies a clean cube's points as its labels say", "[nvt]")
     const auto c = psx::internal::classify_point(
       normals[i], neighbors.size(), [&](std::size_t j) { return psx::internal::offset(search, i, neighbors[j].index); },
       [&](std::size_t j) { return normals[neighbors[j].index]; }, 0.9, 0.05, epsilon);
-    const auto expected = cube.labels[i] == psx::Feature_label::face   ? psx::internal::Nvt_kind::flat
-                          : cube.labels[i] == psx::Feature_label::edge ? psx::internal::Nvt_kind::edge
-                                                                       : psx::internal::Nvt_kind::corner;
+    const auto expected = cube.labels[i] == psx::Feature_label::face   ? psx::Feature_label::face
+                          : cube.labels[i] == psx::Feature_label::edge ? psx::Feature_label::edge
+                                                                       : psx::Feature_label::corner;
     wrong += c.kind != expected;
     if(cube.labels[i] == psx::Feature_label::edge) {
       // The edge direction is one of the axes.

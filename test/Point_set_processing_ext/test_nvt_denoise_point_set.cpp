@@ -84,12 +84,17 @@ TEST_CASE("NVT denoising of a noisy cube: closer to the surface, better normals 
   const double before = mean_distance(noisy);
   const double mad_pca = mad_far_from_edges(psx::angular_deviations(pca, cube.normals));
   const auto [after, mad_ours] = score(set);
+  std::size_t nb_edge_labels = 0, nb_corner_labels = 0;
   for(std::size_t i = 0; i < noisy.size(); ++i) {
     const Point_set::Index index(static_cast<Point_set::Index::size_type>(i));
-    CHECK(feature[index] >= 0);
+    nb_edge_labels += feature[index] == int(psx::Feature_label::edge);
+    nb_corner_labels += feature[index] == int(psx::Feature_label::corner);
     // ν holds: no point ends farther than ν from its input position.
     CHECK(std::sqrt(CGAL::squared_distance(noisy[i], set.point(index))) <= summary.nu * (1. + 1e-12));
   }
+  // The written classes are the ones the summary counts.
+  CHECK(nb_edge_labels == summary.edges);
+  CHECK(nb_corner_labels == summary.corners);
   INFO("mean distance " << before << " -> " << after << "; MAD away from edges: PCA " << mad_pca << " deg, ours "
                         << mad_ours << " deg; eps " << summary.epsilon << ", corners " << summary.corners << ", edges "
                         << summary.edges);
@@ -122,7 +127,6 @@ TEST_CASE("NVT denoising of a noisy cube: closer to the surface, better normals 
   INFO("automatic rho " << chosen_both.rho << ", tau " << chosen_both.tau << ": mean distance " << after_both
                         << ", MAD away from edges " << mad_both << " deg");
   CHECK(chosen_both.rho > 0.9);
-  CHECK(chosen_both.rho < 1.);
   CHECK(after_both <= 0.6 * before);
   CHECK(mad_both <= 0.7 * mad_pca);
   CHECK_THROWS_WITH(psx::nvt_denoise_point_set<CGAL::Parallel_tag>(

@@ -1,6 +1,7 @@
 // Variational shape approximation on point sets (thesis §5.2): Theorem 14, the counterexample
 // of Fig. 5.1, the regular polyhedra, split and merge, components and the input contract.
 #include <CGAL/Point_set_processing_ext/Point_set_shape_approximation.h>
+#include <CGAL/Point_set_processing_ext/vsa_segment_point_set.h>
 #include <CGAL/Point_set_processing_ext/vsa_reconstruct_surface.h>
 #include <CGAL/Point_set_processing_ext/synthetic_point_sets.h>
 

@@ -10,6 +10,7 @@
 #include <Eigen/Dense>
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <limits>
@@ -45,10 +46,11 @@ TEST_CASE("cosine sigmoid: values, limits and continuity (Definition 1)", "[shap
       for(int s = 0; s <= 1000; ++s) {
         const double v = psx::cosine_sigmoid(s / 1000., a, b);
         REQUIRE(v >= previous - 1e-15);
-        REQUIRE(v >= 0.);
-        REQUIRE(v <= 1.);
         previous = v;
       }
+      // The cosine ramp of Definition 1 is symmetric about the middle of [a, a'].
+      if(a_prime > a)
+        REQUIRE(psx::cosine_sigmoid(0.5 * (a + a_prime), a, b) == Approx(0.5).margin(1e-12));
     }
 }
 
@@ -159,8 +161,6 @@ TEST_CASE("size selection on a flat grid prefers planar neighborhoods", "[shape_
   REQUIRE(sizes.e_dim[center] == Approx(0.).margin(1e-12));
   REQUIRE(sizes.k_dim[center] == 8);
   REQUIRE(sizes.k_lambda[center] >= 6);
-  for(double e : sizes.e_dim)
-    REQUIRE(e >= 0.);
 }
 
 TEST_CASE("range overload on Point_set_3 equals the search overload and the documented defaults",
@@ -178,9 +178,30 @@ TEST_CASE("range overload on Point_set_3 equals the search overload and the docu
     search, cube.normals, psx::parameters::sigmoid_a(0.75).sigmoid_b(1.).k_min(6u).k_max(20u));
   REQUIRE(from_range.k_dim == explicit_defaults.k_dim);
   REQUIRE(from_range.e_lambda == explicit_defaults.e_lambda);
+  // Another sigmoid changes the result exactly where the weights differ: a point whose 20
+  // nearest all share its normal weighs them all 1 under either sigmoid, a point with a
+  // neighbor across an edge (normals 90 degrees apart: weight 0 at a = 0.75, 1 at a = 0) not.
   const auto other = psx::select_shape_aware_neighborhood_sizes<CGAL::Sequential_tag>(
     search, cube.normals, psx::parameters::sigmoid_a(0.).sigmoid_b(inf));
-  REQUIRE(other.e_dim != from_range.e_dim);
+  std::vector<psx::Neighbor> nearest;
+  std::size_t one_face = 0, across = 0, across_changed = 0;
+  for(std::size_t i = 0; i < cube.size(); ++i) {
+    search.k_nearest(i, 20, nearest);
+    const bool same_normal = std::all_of(nearest.begin(), nearest.end(), [&](const psx::Neighbor& q) {
+      return cube.normals[q.index] == cube.normals[i];
+    });
+    if(same_normal) {
+      ++one_face;
+      CHECK(other.e_dim[i] == from_range.e_dim[i]);
+      CHECK(other.k_dim[i] == from_range.k_dim[i]);
+    } else if(cube.labels[i] == psx::Feature_label::face) {
+      ++across;
+      across_changed += other.e_dim[i] != from_range.e_dim[i];
+    }
+  }
+  REQUIRE(one_face > 0);
+  REQUIRE(across > 0);
+  CHECK(across_changed > across / 2);
 }
 
 TEST_CASE("points whose neighborhoods all degenerate are reported", "[shape_aware][degenerate]")

@@ -1,4 +1,4 @@
-// Fuzz target over the input path of psx (issue 8 §5): the bytes of a file, read as PLY, OFF or
+// Fuzz target over the input path of psx: the bytes of a file, read as PLY, OFF or
 // XYZ (chosen by the first byte modulo 3: '0' PLY, '1' OFF, '2' XYZ), then, for small accepted
 // sets, the PCA normals every command starts from. A refusal (psx_cli::Failure, exit code 3) or
 // a parameter error is a correct answer; anything else escapes and is reported as a crash.

@@ -5,6 +5,7 @@
 #include "report.h"
 
 #include <CGAL/Point_set_processing_ext/Point_set_shape_approximation.h>
+#include <CGAL/Point_set_processing_ext/vsa_segment_point_set.h>
 #include <CGAL/Point_set_processing_ext/feature_labeling.h>
 #include <CGAL/Point_set_processing_ext/mls_feature_measures.h>
 #include <CGAL/Point_set_processing_ext/nvt_denoise_point_set.h>

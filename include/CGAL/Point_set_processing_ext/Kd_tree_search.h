@@ -83,14 +83,15 @@ public:
   /// \endcond
 
   /// Builds the search over `points` (copied), laid out by `layout`. Throws
-  /// `std::invalid_argument` if `points` is empty, holds more than 2^32 - 1 points or a
-  /// non-finite coordinate, or `bucket_size == 0`. With `CGAL::Parallel_tag` the sort and the
-  /// tree are built on TBB threads. `points` may have any allocator.
+  /// `Invalid_input_data` (a `std::invalid_argument`) if `points` is empty, holds more than
+  /// 2^32 - 1 points or a non-finite coordinate, `std::invalid_argument` if `bucket_size == 0`. With `CGAL::Parallel_tag` the sort and the
+  /// tree are built on TBB threads. `points` may have any allocator. As in every constructor of
+  /// the package, the concurrency tag comes last.
   template <typename ConcurrencyTag = CGAL::Sequential_tag, typename Allocator = std::allocator<Point_3>>
   explicit Kd_tree_search(const std::vector<Point_3, Allocator>& points,
                           unsigned int bucket_size = defaults::bucket_size,
-                          ConcurrencyTag = ConcurrencyTag(),
-                          Point_layout layout = Point_layout::spatial_order)
+                          Point_layout layout = Point_layout::spatial_order,
+                          ConcurrencyTag = ConcurrencyTag())
   {
     internal::require_data(!points.empty(), "points", "non-empty", "an empty range");
     internal::require_data(points.size() < std::numeric_limits<std::uint32_t>::max(), "points",
@@ -296,7 +297,7 @@ auto make_kd_tree_search(const PointRange& points, const NamedParameters& np = p
   positions.reserve(points.size());
   for(const auto& item : points)
     positions.push_back(get(point_map, item));
-  return Kd_tree_search<Kernel>(positions, defaults::bucket_size, ConcurrencyTag());
+  return Kd_tree_search<Kernel>(positions, defaults::bucket_size, Point_layout::spatial_order, ConcurrencyTag());
 }
 
 } // namespace Point_set_processing_ext

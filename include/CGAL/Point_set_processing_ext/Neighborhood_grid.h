@@ -8,7 +8,9 @@
 /// The neighborhood grid of Joselli et al. (thesis ch. 3): N points of R^d stored in a
 /// d-dimensional grid of side n = ⌈N^{1/d}⌉ that is sorted along every grid axis, its four
 /// building algorithms, and approximate nearest neighbors from the cells around a point's cell.
+/// `Grid_search` (Grid_search.h) serves it as a back end of the neighborhood layer.
 
+#include <CGAL/Point_set_processing_ext/internal/grid_keys.h>
 #include <CGAL/Point_set_processing_ext/internal/parallel_chunks.h>
 #include <CGAL/Point_set_processing_ext/internal/validation.h>
 #include <CGAL/Point_set_processing_ext/neighborhoods.h>
@@ -391,61 +393,14 @@ private:
     return t % stride + (t / stride) * stride * m_side;
   }
 
-  // A point with its D keys, so that the sorts of (a) and (b) read only what they move.
-  struct Record
-  {
-    std::array<std::uint32_t, D> key;
-    std::uint32_t id;
-  };
+  using Record = internal::Grid_record<D>;
+  using Key_map = internal::Grid_key_map<D>;
 
-  // Per axis, an affine map of the coordinate onto [0, 2^32 - 1], truncated: a 32-bit key that
-  // never decreases along the coordinate (each step is monotone in floating point), so a
-  // smaller key means a smaller coordinate, and equal keys need the exact comparison. The map
-  // works on halved coordinates, whose differences cannot overflow (±1e308 in one input); a
-  // NaN product (0 times the infinite scale of a subnormal extent) maps to key 0, still monotone.
-  struct Key_map
-  {
-    std::array<double, D> half_low, scale;
-    Record operator()(const Point& p, std::uint32_t id, std::size_t axes = D) const
-    {
-      Record r;
-      for(std::size_t l = 0; l < axes; ++l) {
-        const double key = (0.5 * p[l] - half_low[l]) * scale[l];
-        r.key[l] = key >= 0. ? std::uint32_t((std::min)(key, 4294967295.)) : 0u;
-      }
-      r.id = id;
-      return r;
-    }
-  };
-
-  // The map of the points' bounding box, in one pass (in chunks, in parallel with TBB).
+  // The key map of the points' bounding box (internal/grid_keys.h).
   template <typename ConcurrencyTag>
   Key_map key_map() const
   {
-    constexpr std::size_t chunk = 65536;
-    using Bounds = std::array<std::array<double, D>, 2>; // low, high
-    std::vector<Bounds> bounds((m_count + chunk - 1) / chunk);
-    internal::for_each_chunk<ConcurrencyTag>(m_count, [&](std::size_t begin, std::size_t end) {
-      Bounds& b = bounds[begin / chunk];
-      b[0].fill(std::numeric_limits<double>::infinity());
-      b[1].fill(-std::numeric_limits<double>::infinity());
-      for(std::size_t p = begin; p < end; ++p)
-        for(std::size_t l = 0; l < std::size_t(D); ++l) {
-          b[0][l] = (std::min)(b[0][l], m_points[p][l]);
-          b[1][l] = (std::max)(b[1][l], m_points[p][l]);
-        }
-    }, {}, chunk);
-    Key_map map;
-    for(std::size_t l = 0; l < std::size_t(D); ++l) {
-      double low = std::numeric_limits<double>::infinity(), high = -low;
-      for(const Bounds& b : bounds) {
-        low = (std::min)(low, b[0][l]);
-        high = (std::max)(high, b[1][l]);
-      }
-      map.half_low[l] = 0.5 * low;
-      map.scale[l] = high > low ? 4294967295. / (0.5 * high - 0.5 * low) : 0.;
-    }
-    return map;
+    return internal::grid_key_map<ConcurrencyTag, D>(m_points, m_count);
   }
 
   // Whether record a precedes record b along axis l: by key, equal keys by (3.3) itself.
@@ -455,76 +410,24 @@ private:
     return a.key[axis] != b.key[axis] ? a.key[axis] < b.key[axis] : precedes(l, a.id, b.id);
   }
 
-  // Sorts records by precedes(l). The key orders nearly all pairs: up to 256 records are
-  // sorted as (key, position) pairs packed in 64 bits; more get a counting pass on the top
-  // bits of key l (about 8 records per bucket) and a std::sort of each bucket by (key, index).
-  // Runs of equal keys are then sorted by precedes() itself, so the order is exactly (3.3),
-  // ties included.
+  // Sorts records exactly by precedes(l), ties included (internal/grid_keys.h).
   void sort_records(Record* first, std::size_t size, int l, std::vector<Record>& spare,
                     std::vector<std::size_t>& begin) const
   {
-    const std::size_t axis = std::size_t(l);
-    if(size <= 256) {
-      std::uint64_t packed[256];
-      for(std::size_t e = 0; e < size; ++e)
-        packed[e] = std::uint64_t(first[e].key[axis]) << 32 | e;
-      std::sort(packed, packed + size);
-      spare.assign(first, first + size);
-      for(std::size_t e = 0; e < size; ++e)
-        first[e] = spare[std::uint32_t(packed[e])];
-    }
-    else {
-      const unsigned int bits = bucket_bits(size), shift = 32 - bits;
-      begin.assign((std::size_t(1) << bits) + 1, 0);
-      for(std::size_t e = 0; e < size; ++e)
-        ++begin[(first[e].key[axis] >> shift) + 1];
-      std::partial_sum(begin.begin(), begin.end(), begin.begin());
-      spare.resize(size);
-      std::vector<std::size_t> next(begin.begin(), begin.end() - 1);
-      for(std::size_t e = 0; e < size; ++e)
-        spare[next[first[e].key[axis] >> shift]++] = first[e];
-      std::copy(spare.begin(), spare.begin() + std::ptrdiff_t(size), first);
-      sort_buckets(first, begin, l);
-    }
-    sort_ties(first, size, l);
+    internal::sort_grid_records(first, size, l, spare, begin, precedes_along());
   }
-
-  // Bits of the counting pass for `size` records: about 8 records per bucket, 8 to 16 bits.
-  static unsigned int bucket_bits(std::size_t size)
-  {
-    unsigned int bits = 8;
-    while(bits < 16 && (std::size_t(8) << bits) < size)
-      ++bits;
-    return bits;
-  }
-
-  static auto by_key(int l)
-  {
-    return [axis = std::size_t(l)](const Record& a, const Record& b) {
-      return a.key[axis] < b.key[axis] || (a.key[axis] == b.key[axis] && a.id < b.id);
-    };
-  }
-
-  // Sorts each bucket [begin[b], begin[b + 1]) of records by (key l, index).
-  static void sort_buckets(Record* first, const std::vector<std::size_t>& begin, int l)
-  {
-    for(std::size_t b = 0; b + 1 < begin.size(); ++b)
-      if(begin[b + 1] - begin[b] > 1)
-        std::sort(first + begin[b], first + begin[b + 1], by_key(l));
-  }
-
-  // Sorts the runs of equal key l, already in key order, by precedes(l).
   void sort_ties(Record* first, std::size_t size, int l) const
   {
-    const std::size_t axis = std::size_t(l);
-    for(std::size_t run = 0; run < size;) {
-      std::size_t end = run + 1;
-      while(end < size && first[end].key[axis] == first[run].key[axis])
-        ++end;
-      if(end - run > 1)
-        std::sort(first + run, first + end, [&](const Record& a, const Record& b) { return precedes(l, a.id, b.id); });
-      run = end;
-    }
+    internal::sort_grid_record_ties(first, size, l, precedes_along());
+  }
+  auto precedes_along() const
+  {
+    return [this](int l, std::uint32_t a, std::uint32_t b) { return precedes(l, a, b); };
+  }
+  static unsigned int bucket_bits(std::size_t size) { return internal::grid_bucket_bits(size); }
+  static void sort_buckets(Record* first, const std::vector<std::size_t>& begin, int l)
+  {
+    internal::sort_grid_buckets(first, begin, l);
   }
 
   // (a): the slab recursion of Theorem 3. Auxiliary points sort last along every axis, so
@@ -761,178 +664,6 @@ private:
   // per iteration of a denoising loop, say) do not allocate: 16 + 2 bytes per cell.
   std::vector<Record> m_records;
   std::vector<std::uint16_t> m_stale;
-};
-
-/// \ingroup PkgPointSetProcessingExtGrid
-/// The neighborhood grid as a back end of the neighborhood layer: the same queries as
-/// `Kd_tree_search`, answered approximately from the cells around a point's cell, so that
-/// `find_neighbors()`, `compute_neighborhoods()` and the algorithms that take a search back end
-/// run on grid neighborhoods.
-///
-/// - `k_nearest(i, k)`: the k closest points of the r-ring of i's cell (default r = 1, the
-///   one-ring); while the ring holds fewer than min(k, n - 1) points, it grows by one cell.
-/// - `within_radius(i, radius)`: the points of the r-ring within `radius`, without growing:
-///   points beyond the ring are missed, by design of the structure.
-///
-/// Results are sorted by `closer()`. `spatial_order()` is the order of the cells.
-///
-/// \tparam GeomTraits a CGAL kernel with `Point_3`; coordinates are converted to `double`.
-template <typename GeomTraits = CGAL::Exact_predicates_inexact_constructions_kernel>
-class Grid_search
-{
-public:
-  using Geom_traits = GeomTraits;             ///< the kernel
-  using Point_3 = typename GeomTraits::Point_3; ///< its point type
-
-  /// Builds a stable grid of `points` (copied) with `method` (default the direct build of
-  /// Theorem 3); queries look `ring` cells around (>= 1). Throws `std::invalid_argument` for
-  /// fewer than two points, a non-finite coordinate, or `ring == 0`.
-  template <typename ConcurrencyTag = CGAL::Sequential_tag>
-  explicit Grid_search(const std::vector<Point_3>& points, std::size_t ring = 1,
-                       Grid_build method = Grid_build::direct, ConcurrencyTag = ConcurrencyTag())
-    : m_grid(to_arrays(points)), m_ring(ring)
-  {
-    m_one_ring = one_ring_offsets(m_grid.side());
-    internal::require(ring >= 1, "ring", ">= 1", ring);
-    m_grid.template build<ConcurrencyTag>(method);
-    m_grid.release_work_space(); // built once: its work space would only hold memory
-    // The points are stored in cell order, with their positions, so that a ring's cells along
-    // axis 0 are adjacent in memory too.
-    m_cell_entry.resize(m_grid.number_of_cells());
-    for(std::size_t c = 0; c < m_grid.number_of_cells(); ++c) {
-      const std::uint32_t p = m_grid.point_in(c);
-      if(p < points.size()) {
-        m_cell_entry[c] = Cell_entry{points[p], std::uint32_t(m_order.size()), p};
-        m_order.push_back(p);
-        m_order_cell.push_back(std::uint32_t(c));
-      }
-    }
-  }
-
-  std::size_t size() const { return m_order.size(); }                   ///< number of points
-  const Point_3& point(std::size_t i) const { return m_cell_entry[m_grid.cell_of(i)].point; } ///< point i
-  const std::vector<std::uint32_t>& spatial_order() const { return m_order; } ///< indices in cell order
-  const Point_3& point_in_spatial_order(std::size_t s) const { return m_cell_entry[m_order_cell[s]].point; } ///< by position
-  const Neighborhood_grid<3>& grid() const { return m_grid; }           ///< the stable grid
-  std::size_t ring() const { return m_ring; }                           ///< the query ring r
-
-  /// The approximate k nearest other points of point i (see the class).
-  void k_nearest(std::size_t i, std::size_t k, std::vector<Neighbor>& out) const
-  {
-    k_nearest_in_cell(m_grid.cell_of(i), k, out);
-  }
-  /// `k_nearest()` of the point at position s of `spatial_order()`.
-  void k_nearest_in_spatial_order(std::size_t s, std::size_t k, std::vector<Neighbor>& out) const
-  {
-    k_nearest_in_cell(m_order_cell[s], k, out);
-  }
-  /// The other points of the r-ring of point i within `radius` (see the class).
-  void within_radius(std::size_t i, double radius, std::vector<Neighbor>& out) const
-  {
-    within_radius_in_cell(m_grid.cell_of(i), radius, out);
-  }
-  /// `within_radius()` of the point at position s of `spatial_order()`.
-  void within_radius_in_spatial_order(std::size_t s, double radius, std::vector<Neighbor>& out) const
-  {
-    within_radius_in_cell(m_order_cell[s], radius, out);
-  }
-
-private:
-  static std::vector<std::array<double, 3>> to_arrays(const std::vector<Point_3>& points)
-  {
-    std::vector<std::array<double, 3>> arrays;
-    arrays.reserve(points.size());
-    for(const Point_3& p : points)
-      arrays.push_back({CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())});
-    return arrays;
-  }
-
-  // The points of the ring of cell `center` within `radius` of its point, sorted by closer().
-  void within_radius_in_cell(std::size_t center, double radius, std::vector<Neighbor>& out) const
-  {
-    out.clear();
-    const Point_3& p = m_cell_entry[center].point;
-    const double limit = radius * radius;
-    m_grid.for_each_cell_in_ring(center, m_ring, [&](std::size_t c, std::uint32_t q) {
-      const double d = CGAL::to_double(CGAL::squared_distance(p, m_cell_entry[c].point));
-      if(d <= limit)
-        out.push_back(Neighbor{q, m_cell_entry[c].position, d});
-    });
-    std::sort(out.begin(), out.end(), closer);
-  }
-
-  // The k nearest of the point in cell `center`, widening the ring while it holds fewer than
-  // min(k, N - 1) points.
-  void k_nearest_in_cell(std::size_t center, std::size_t k, std::vector<Neighbor>& out) const
-  {
-    const std::size_t wanted = (std::min)(k, size() - 1);
-    out.clear();
-    for(std::size_t r = m_ring; out.size() < wanted && r <= m_grid.side(); ++r)
-      nearest_in_ring(center, r, wanted, out);
-  }
-
-  // The `wanted` points of the r-ring of cell `center` closest to its point, nearest first by
-  // `closer()`: each candidate is inserted into the sorted list, which keeps at most `wanted`.
-  // The one-ring of a cell off the grid's faces is visited by fixed offsets, nearest cells
-  // first (fewer insertions); the result does not depend on the order of the visit.
-  void nearest_in_ring(std::size_t center, std::size_t r, std::size_t wanted, std::vector<Neighbor>& out) const
-  {
-    out.clear();
-    const Point_3& p = m_cell_entry[center].point;
-    const auto offer = [&](std::size_t c, std::uint32_t q) {
-      const Neighbor candidate{q, m_cell_entry[c].position,
-                               CGAL::to_double(CGAL::squared_distance(p, m_cell_entry[c].point))};
-      if(out.size() == wanted && !closer(candidate, out.back()))
-        return;
-      if(out.size() < wanted)
-        out.push_back(candidate);
-      std::size_t j = out.size() - 1;
-      for(; j > 0 && closer(candidate, out[j - 1]); --j)
-        out[j] = out[j - 1];
-      out[j] = candidate;
-    };
-    const std::size_t n = m_grid.side();
-    const std::size_t c0 = center % n, c1 = (center / n) % n, c2 = center / (n * n);
-    if(r == 1 && c0 > 0 && c1 > 0 && c2 > 0 && c0 + 1 < n && c1 + 1 < n && c2 + 1 < n) {
-      for(const std::ptrdiff_t offset : m_one_ring) {
-        const std::size_t c = std::size_t(std::ptrdiff_t(center) + offset);
-        const std::uint32_t q = m_cell_entry[c].index;
-        if(q < size())
-          offer(c, q);
-      }
-      return;
-    }
-    m_grid.for_each_cell_in_ring(center, r, offer);
-  }
-
-  // The 26 cell offsets of the one-ring, by grid distance: 6 faces, 12 edges, 8 corners.
-  static std::array<std::ptrdiff_t, 26> one_ring_offsets(std::size_t side)
-  {
-    std::array<std::ptrdiff_t, 26> offsets;
-    std::size_t next = 0;
-    for(int distance = 1; distance <= 3; ++distance)
-      for(int z = -1; z <= 1; ++z)
-        for(int y = -1; y <= 1; ++y)
-          for(int x = -1; x <= 1; ++x)
-            if(std::abs(x) + std::abs(y) + std::abs(z) == distance)
-              offsets[next++] = x + std::ptrdiff_t(side) * (y + std::ptrdiff_t(side) * z);
-    return offsets;
-  }
-
-  // A cell's point, its position in spatial_order() and its index (auxiliary cells: an index
-  // of at least size(), so that the one-ring loop reads this array only).
-  struct Cell_entry
-  {
-    Point_3 point;
-    std::uint32_t position = 0;
-    std::uint32_t index = std::numeric_limits<std::uint32_t>::max();
-  };
-
-  Neighborhood_grid<3> m_grid;
-  std::size_t m_ring;
-  std::array<std::ptrdiff_t, 26> m_one_ring;
-  std::vector<Cell_entry> m_cell_entry;        // by cell
-  std::vector<std::uint32_t> m_order, m_order_cell; // by position in spatial_order(): point, cell
 };
 
 } // namespace Point_set_processing_ext

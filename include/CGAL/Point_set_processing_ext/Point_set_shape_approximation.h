@@ -5,21 +5,22 @@
 #define CGAL_POINT_SET_PROCESSING_EXT_POINT_SET_SHAPE_APPROXIMATION_H
 
 /// \file Point_set_shape_approximation.h
-/// Variational shape approximation on point sets (thesis ch. 5, §5.2): the segmentation of a
-/// point set into flat proxies by flooding the neighborhood graph, proxy update, re-seeding, and
-/// the split and merge steps of §5.2.4 driven by the threshold κ.
+/// Variational shape approximation on point sets (thesis ch. 5, §5.2), step by step: the
+/// segmentation of a point set into flat proxies by flooding the neighborhood graph, proxy
+/// update, re-seeding, and the split and merge steps of §5.2.4 driven by the threshold κ.
+/// `vsa_segment_point_set()` (vsa_segment_point_set.h) runs it in one call.
 
 #include <CGAL/Point_set_processing_ext/defaults.h>
 #include <CGAL/Point_set_processing_ext/Kd_tree_search.h>
 #include <CGAL/Point_set_processing_ext/internal/named_parameters.h>
 #include <CGAL/Point_set_processing_ext/internal/validation.h>
+#include <CGAL/Point_set_processing_ext/internal/vsa_graph.h>
+#include <CGAL/Point_set_processing_ext/internal/vsa_metric.h>
 #include <CGAL/Point_set_processing_ext/internal/vector3.h>
+#include <CGAL/Point_set_processing_ext/internal/weighted_covariance.h>
 #include <CGAL/Point_set_processing_ext/neighborhoods.h>
-#include <CGAL/Point_set_processing_ext/shape_aware_neighborhoods.h>
 
 #include <CGAL/boost/graph/named_params_helper.h>
-
-#include <Eigen/Dense>
 
 #include <algorithm>
 #include <array>
@@ -43,9 +44,10 @@ namespace Point_set_processing_ext {
 /// How a proxy whose region deviates more than κ is split (§5.2.4).
 enum class Vsa_split_rule
 {
-  /// Two-means of the region's normals, started from the proxy normal and the normal of the
-  /// worst-fitting point: the halves are the two normal clusters, wherever their points lie.
-  /// The default: a region that covers parts of two faces is cut between the faces.
+  /// Two-means of the region's normals, started one standard deviation on either side of their
+  /// weighted mean along their principal axis: the halves are the two normal clusters, wherever
+  /// their points lie. The default: a region that covers parts of two faces is cut between the
+  /// faces.
   normal_two_means,
   /// The thesis's rule: the weighted principal direction of the region's positions, cut at the
   /// weighted center. Halves cut across the most spread direction can still straddle the same
@@ -530,44 +532,17 @@ public:
   /// \cond SKIP_IN_MANUAL
 private:
   static constexpr std::uint32_t unassigned = std::numeric_limits<std::uint32_t>::max();
+  using Region_sums = internal::Vsa_region_sums;
 
-  struct Region_sums
+  std::optional<std::array<double, 3>> fitted_normal(const Region_sums& sums) const
   {
-    std::array<double, 3> weighted_normal{}; // Σ ω n
-    double weight = 0.;                      // Σ ω
-    std::size_t count = 0;
-    void add(const std::array<double, 3>& n, double w)
-    {
-      for(int c = 0; c < 3; ++c)
-        weighted_normal[c] += w * n[c];
-      weight += w;
-      ++count;
-    }
-    void merge(const Region_sums& other)
-    {
-      for(int c = 0; c < 3; ++c)
-        weighted_normal[c] += other.weighted_normal[c];
-      weight += other.weight;
-      count += other.count;
-    }
-  };
-
-  // (5.5), normalized to unit length or divided by Σ ω; empty when it is undefined.
-  std::optional<std::array<double, 3>> fitted_normal(const Region_sums& s) const
-  {
-    const auto& v = s.weighted_normal;
-    const double length = std::sqrt(internal::dot3(v, v));
-    if(!(length > 0.) || !(s.weight > 0.))
-      return std::nullopt;
-    const double scale = m_options.unit_proxy_normals ? 1. / length : 1. / s.weight;
-    return std::array<double, 3>{v[0] * scale, v[1] * scale, v[2] * scale};
+    return internal::vsa_fitted_normal(sums, m_options.unit_proxy_normals);
   }
-
   static double squared_deviation(const std::array<double, 3>& n, const std::array<double, 3>& normal)
   {
-    const double d0 = n[0] - normal[0], d1 = n[1] - normal[1], d2 = n[2] - normal[2];
-    return d0 * d0 + d1 * d1 + d2 * d2; // ||n_j - N_i||²
+    return internal::squared_normal_deviation(n, normal);
   }
+
   double squared_deviation(std::size_t j, const std::array<double, 3>& normal) const
   {
     return squared_deviation(m_normals[j], normal);
@@ -596,7 +571,6 @@ private:
   // for in stages, each from addresses an earlier pop's stage made cheap to read: the labels
   // and normals of the top's neighbors; the graph rows and labels of the top's two children in
   // the heap (one is the pop after next); the row offsets of the four entries below those.
-  // One flood of 32 proxies, one thread: 0.44 s -> 0.27 s at 10^6 points, 7.8 s -> 3.2 s at 10^7.
   void prefetch_ahead(const std::vector<Flood_entry>& heap) const
   {
     if(heap.empty())
@@ -635,65 +609,10 @@ private:
     internal::require(!m_proxies.empty(), "seeds", "set by a seeding call first", "none");
   }
 
-  // Symmetric closure of the lists, as offsets + targets, and its connected components.
-  // Row i is i's own list, then every p that lists i but is not in i's list: the reverse edges
-  // not already there. Sized exactly by a counting pass and written in place, with no sort and
-  // no duplicate to remove (writing both directions of every edge and removing the duplicates
-  // after wrote 2k entries a point, 800 MB at 10^7 points, for about 1.3k kept). Rows are not
-  // sorted: the flood takes the same points in the same order whatever the order of a row,
-  // since its heap's keys are unique. Rows are free of duplicates as long as each list holds
-  // distinct points, as every back end's does. The membership test is run in both passes rather
-  // than stored: a flag per entry would be a fresh array of kn bytes, and both passes of the
-  // test together were 3% of a VSA run of 10^6 or 10^7 points in perf.
   void build_graph(const Neighborhoods& neighborhoods)
   {
-    const std::size_t n = size();
-    const auto lists = [&neighborhoods](std::uint32_t p, std::uint32_t q) {
-      const auto nbrs = neighborhoods.neighbors(p);
-      return std::find(nbrs.begin(), nbrs.end(), q) != nbrs.end();
-    };
-    auto& start = m_graph_offsets;
-    start.assign(n + 1, 0);
-    for(std::uint32_t i = 0; i < n; ++i)
-      for(const std::uint32_t q : neighborhoods.neighbors(i))
-        if(q != i) {
-          ++start[i + 1];
-          if(!lists(q, i))
-            ++start[q + 1];
-        }
-    for(std::size_t i = 0; i < n; ++i)
-      start[i + 1] += start[i];
-    m_graph.resize(start[n]); // every entry is written below
-    // start[i] is row i's write cursor, so that it ends at row i + 1's start; shifted back below.
-    for(std::uint32_t i = 0; i < n; ++i)
-      for(const std::uint32_t q : neighborhoods.neighbors(i))
-        if(q != i) {
-          m_graph[start[i]++] = q;
-          if(!lists(q, i))
-            m_graph[start[q]++] = i;
-        }
-    for(std::size_t i = n; i > 0; --i)
-      start[i] = start[i - 1];
-    start[0] = 0;
-    m_component.assign(n, unassigned);
-    m_nb_components = 0;
-    std::vector<std::uint32_t> stack;
-    for(std::uint32_t start = 0; start < n; ++start) {
-      if(m_component[start] != unassigned)
-        continue;
-      const std::uint32_t c = std::uint32_t(m_nb_components++);
-      m_component[start] = c;
-      stack.push_back(start);
-      while(!stack.empty()) {
-        const std::uint32_t p = stack.back();
-        stack.pop_back();
-        for(std::size_t e = m_graph_offsets[p]; e < m_graph_offsets[p + 1]; ++e)
-          if(m_component[m_graph[e]] == unassigned) {
-            m_component[m_graph[e]] = c;
-            stack.push_back(m_graph[e]);
-          }
-      }
-    }
+    internal::build_symmetric_graph(neighborhoods, m_graph_offsets, m_graph);
+    m_nb_components = internal::connected_components(m_graph_offsets, m_graph, m_component);
   }
 
   // Adds a seed to every component without one: a random member (with `random`) or the first.
@@ -754,112 +673,27 @@ private:
     return Region_members{m_split.members.data() + first, m_split.region_begin[i + 1] - first};
   }
 
-  // Normal two-means of a region: 1 marks the second cluster. Started one standard deviation on
-  // either side of the mean normal along the normals' principal axis: the worst-fitting normal
-  // as a start (tried first) is often a lone corner point, and the split then cuts off that
-  // point alone, which the next merge undoes, round after round.
-  // Writes the sides to m_split.side.
+  // The normal two-means split (internal/vsa_metric.h) of a region, on its normals and weights
+  // gathered once: the rounds read them in one contiguous array, not spread over all n points
+  // (at 10^7 points those reads went to main memory in every round). Writes m_split.side.
   void split_by_normals(const Region_members& members)
   {
-    // The region's normals and weights, gathered once: the rounds below read them in one
-    // contiguous array, not spread over all n points (at 10^7 points those reads went to main
-    // memory in every round).
-    std::vector<std::array<double, 3>>& normals = m_split.normals;
-    std::vector<double>& weights = m_split.weights;
-    normals.clear();
-    weights.clear();
+    m_split.normals.clear();
+    m_split.weights.clear();
     for(std::uint32_t j : members) {
-      normals.push_back(m_normals[j]);
-      weights.push_back(m_weights[j]);
+      m_split.normals.push_back(m_normals[j]);
+      m_split.weights.push_back(m_weights[j]);
     }
-    Region_sums all;
-    for(std::size_t k = 0; k < members.size(); ++k)
-      all.add(normals[k], weights[k]);
-    std::vector<char>& side = m_split.side;
-    side.assign(members.size(), 0);
-    if(!(all.weight > 0.))
-      return;
-    const Eigen::Vector3d mean =
-      Eigen::Vector3d(all.weighted_normal[0], all.weighted_normal[1], all.weighted_normal[2]) / all.weight;
-    Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
-    for(std::size_t k = 0; k < members.size(); ++k) {
-      const Eigen::Vector3d d = Eigen::Vector3d(normals[k][0], normals[k][1], normals[k][2]) - mean;
-      covariance += weights[k] * d * d.transpose();
-    }
-    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(covariance / all.weight);
-    const Eigen::Vector3d offset = std::sqrt((std::max)(0., solver.eigenvalues()(2))) * solver.eigenvectors().col(2);
-    std::array<std::array<double, 3>, 2> centers;
-    for(int c = 0; c < 2; ++c) {
-      const Eigen::Vector3d v = c == 0 ? Eigen::Vector3d(mean + offset) : Eigen::Vector3d(mean - offset);
-      centers[std::size_t(c)] = {v.x(), v.y(), v.z()};
-    }
-    // Lloyd on normals. From the second round on (both centers fitted) every round lowers the
-    // clusters' energy Σ ω ||n - center||²; the rounds stop when no normal changes side, or when
-    // a round lowers that energy by less than a relative `tolerance`. Without the tolerance,
-    // large curved regions ran to the cap: on half a torus (5·10^5 points) the cut drifted by a
-    // few boundary points a round, centers moving 1e-3 and the energy a few 1e-6 of itself per
-    // round for 30 rounds, and such regions took more rounds the more points they held. The
-    // split only seeds the next flood, which reassigns every point, so those last digits buy
-    // nothing.
-    constexpr int max_rounds = 32;
-    constexpr double tolerance = 1e-5;
-    double previous_energy = std::numeric_limits<double>::infinity();
-    for(int round = 0; round < max_rounds; ++round) {
-      bool changed = false;
-      double energy = 0.;
-      // Two named sums, not an array indexed by the side: the compiler keeps them in registers
-      // (the split rounds of five floods at 10^6 points took 0.40 s instead of 0.48 s).
-      Region_sums first_sums, second_sums;
-      for(std::size_t k = 0; k < members.size(); ++k) {
-        const double d0 = squared_deviation(normals[k], centers[0]), d1 = squared_deviation(normals[k], centers[1]);
-        const bool second = d1 < d0;
-        changed |= char(second) != side[k];
-        side[k] = char(second);
-        energy += weights[k] * (second ? d1 : d0);
-        if(second)
-          second_sums.add(normals[k], weights[k]);
-        else
-          first_sums.add(normals[k], weights[k]);
-      }
-      if(round > 0 && !changed)
-        break;
-      if(round >= 2 && energy > (1. - tolerance) * previous_energy)
-        break;
-      previous_energy = energy;
-      if(const auto fitted = fitted_normal(first_sums))
-        centers[0] = *fitted;
-      if(const auto fitted = fitted_normal(second_sums))
-        centers[1] = *fitted;
-    }
+    internal::split_by_normal_two_means(m_split.normals, m_split.weights, m_options.unit_proxy_normals, m_split.side);
   }
 
-  // The thesis's split: weighted principal direction of the positions, cut at the weighted
-  // center. Writes the sides to m_split.side.
+  // The thesis's split: at the weighted center, across the most spread direction of the
+  // positions. Writes m_split.side.
   void split_by_principal_direction(const Region_members& members)
   {
-    Eigen::Vector3d center = Eigen::Vector3d::Zero();
-    double total = 0.;
-    for(std::uint32_t j : members) {
-      const double w = m_weights[j] > 0. ? m_weights[j] : 0.;
-      center += w * Eigen::Vector3d(m_points[j][0], m_points[j][1], m_points[j][2]);
-      total += w;
-    }
-    std::vector<char>& side = m_split.side;
-    side.assign(members.size(), 0);
-    if(!(total > 0.))
-      return;
-    center /= total;
-    Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
-    for(std::uint32_t j : members) {
-      const Eigen::Vector3d d = Eigen::Vector3d(m_points[j][0], m_points[j][1], m_points[j][2]) - center;
-      covariance += m_weights[j] * d * d.transpose();
-    }
-    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(covariance);
-    const Eigen::Vector3d direction = solver.eigenvectors().col(2); // the most spread direction
-    for(std::size_t k = 0; k < members.size(); ++k) {
-      const auto& p = m_points[members[k]];
-      side[k] = (Eigen::Vector3d(p[0], p[1], p[2]) - center).dot(direction) > 0. ? 1 : 0;
-    }
+    internal::split_by_principal_direction(
+      members.size(), [&](std::size_t k) { return m_points[members[k]]; },
+      [&](std::size_t k) { return m_weights[members[k]]; }, m_split.side);
   }
 
   // The per-point arrays are Uninitialized_vector for its allocator: arrays of 4 MiB and more
@@ -877,9 +711,7 @@ private:
   std::vector<std::pair<std::uint32_t, std::uint32_t>> m_adjacent;
   // The flood's per-point state. It is apart from the normals and kept small: the flood's front
   // holds the order of sqrt(n) points, taken in no spatial order, and what each step reads of
-  // its neighbors decides how much of the front stays in the cache (at 10^7 points on one
-  // thread, a first flood took 5.6 s with 16 bytes of (error, proxy) in place of best_proxy,
-  // 4.5 s with this; packing the normals in too gained nothing measurable).
+  // its neighbors decides how much of the front stays in the cache (design_notes.md).
   struct Flood_state
   {
     std::uint32_t label;      // proxy, or unassigned
@@ -901,165 +733,6 @@ private:
   std::size_t m_floods = 0;
   /// \endcond
 };
-
-/// \cond SKIP_IN_MANUAL
-namespace internal {
-// The ω_j of `weighting` for the points of `neighborhoods`; empty means all 1 (the uniform
-// weights, which the approximation fills in itself).
-inline std::vector<double> vsa_point_weights(const Neighborhoods& neighborhoods, Vsa_weighting weighting)
-{
-  if(weighting == Vsa_weighting::uniform)
-    return {};
-  const std::size_t n = neighborhoods.size();
-  std::vector<double> weights(n, 0.);
-  double total = 0.;
-  std::size_t with_neighbors = 0;
-  for(std::size_t i = 0; i < n; ++i) {
-    const auto nbrs = neighborhoods.neighbors(i);
-    if(nbrs.empty())
-      continue;
-    double sum = 0.;
-    for(std::size_t j = 0; j < nbrs.size(); ++j)
-      sum += nbrs.squared_distance(j);
-    weights[i] = sum / double(nbrs.size());
-    total += weights[i];
-    ++with_neighbors;
-  }
-  const double fallback = with_neighbors > 0 ? total / double(with_neighbors) : 1.;
-  for(std::size_t i = 0; i < n; ++i)
-    if(neighborhoods.neighbors(i).empty() || !(weights[i] > 0.))
-      weights[i] = fallback > 0. ? fallback : 1.;
-  return weights;
-}
-} // namespace internal
-/// \endcond
-
-/// \ingroup PkgPointSetProcessingExtVsa
-/// The result of `vsa_segment_point_set()`.
-struct Vsa_segmentation
-{
-  std::vector<std::uint32_t> labels; ///< proxy index per point, in the input's order
-  std::vector<Vsa_proxy> proxies;    ///< the proxies; `seed` indexes the input
-  std::vector<std::pair<std::uint32_t, std::uint32_t>> adjacency; ///< neighboring proxies (i < j)
-  double energy = 0.;                ///< (5.4)
-  std::size_t floods = 0;            ///< floods done (iterations)
-  Vsa_stop stop = Vsa_stop::converged; ///< why the loop ended
-  std::size_t components = 0;        ///< connected components of the neighborhood graph
-};
-
-/// \ingroup PkgPointSetProcessingExtVsa
-/// Segments a point set with normals into flat proxies: variational shape approximation on
-/// point sets with split and merge (thesis §5.2.2-§5.2.4), seeded at random.
-///
-/// The points are numbered along a spatial order (`internal::spatial_order()`, the same with
-/// either tag) while they are segmented, so the random seeds and the flood's ties follow that
-/// numbering; everything returned is in the input's numbering.
-///
-/// \tparam ConcurrencyTag `CGAL::Sequential_tag` or `CGAL::Parallel_tag` (the neighborhood
-///         queries; the flood itself is sequential)
-/// \param points the input, read only
-/// \param np `point_map`; `normal_map` (required; normals are normalized); `neighborhood` (the
-///        graph, default `Neighborhood::k_nearest(10)`, symmetrized); `vsa_kappa` (κ, 0.1;
-///        infinity disables split and merge); `vsa_kappa_measure` (`Vsa_kappa_measure::mean`);
-///        `vsa_split_rule` (`Vsa_split_rule::normal_two_means`); `vsa_weighting`
-///        (`Vsa_weighting::uniform`); `initial_proxies` (m, 1); `random_seed` (0);
-///        `number_of_iterations` (the most floods, 100); `proxy_map` (optional output, per item,
-///        an integer property map receiving the proxy index); `callback` (see
-///        `Point_set_shape_approximation::run()`).
-/// \returns the partition, proxies, adjacency, energy and stopping reason.
-/// \throws std::invalid_argument (nothing written) for an empty range, a missing normal map,
-///         zero or non-finite normals, non-finite coordinates, κ negative or NaN, m = 0, or
-///         `number_of_iterations` = 0.
-///
-/// Complexity: per flood O(E log E) for the E edges of the graph.
-template <typename ConcurrencyTag, typename PointRange,
-          typename NamedParameters = parameters::Default_named_parameters>
-Vsa_segmentation vsa_segment_point_set(const PointRange& points, const NamedParameters& np = parameters::default_values())
-{
-  using NP_helper = CGAL::Point_set_processing_3_np_helper<PointRange, NamedParameters>;
-  using Kernel = typename NP_helper::Geom_traits;
-  using Point_3 = typename Kernel::Point_3;
-  using Vector_3 = typename Kernel::Vector_3;
-  static_assert(NP_helper::has_normal_map(), "vsa_segment_point_set requires a normal_map");
-  internal::require_data(internal::has_normals(points, np), "normal_map", "present", "none");
-
-  Point_set_shape_approximation::Options options;
-  options.kappa = double(internal::parameter_or(np, internal_np::vsa_kappa, defaults::vsa_kappa));
-  internal::require(options.kappa >= 0., "vsa_kappa", ">= 0", options.kappa);
-  options.kappa_measure = internal::parameter_or(np, internal_np::vsa_kappa_measure, defaults::vsa_kappa_measure);
-  options.split_rule = internal::parameter_or(np, internal_np::vsa_split_rule, defaults::vsa_split_rule);
-  const Vsa_weighting weighting = internal::parameter_or(np, internal_np::vsa_weighting, defaults::vsa_weighting);
-  const std::size_t m = std::size_t(internal::parameter_or(np, internal_np::initial_proxies, defaults::vsa_initial_proxies));
-  internal::require(m >= 1, "initial_proxies", ">= 1", m);
-  const std::uint64_t seed = std::uint64_t(internal::parameter_or(np, CGAL::internal_np::random_seed, 0u));
-  const long max_floods =
-    long(internal::parameter_or(np, CGAL::internal_np::number_of_iterations, long(defaults::vsa_max_floods)));
-  internal::require(max_floods >= 1, "number_of_iterations", ">= 1", max_floods);
-  const Neighborhood definition =
-    internal::parameter_or(np, internal_np::neighborhood, Neighborhood::k_nearest(defaults::vsa_k));
-  const std::function<bool(double)> callback =
-    internal::parameter_or(np, CGAL::internal_np::callback, std::function<bool(double)>());
-
-  const auto point_map = NP_helper::get_const_point_map(points, np);
-  const auto normal_map = NP_helper::get_normal_map(points, np);
-  // Reserved, and in the package's allocator (huge pages): at 10^7 points, growing both by
-  // doubling touched 480 MB of fresh memory more, and in 4 KiB pages each first touch is a fault.
-  internal::Uninitialized_vector<Point_3> positions;
-  internal::Uninitialized_vector<Vector_3> normals;
-  positions.reserve(std::size_t(std::distance(points.begin(), points.end())));
-  normals.reserve(positions.capacity());
-  for(const auto& item : points) {
-    positions.push_back(get(point_map, item));
-    const std::array<double, 3> unit = internal::unit_normal(get(normal_map, item), normals.size());
-    normals.emplace_back(unit[0], unit[1], unit[2]);
-  }
-  internal::require_data(!positions.empty(), "points", "non-empty", "an empty range");
-  for(std::size_t i = 0; i < positions.size(); ++i)
-    internal::require_finite_point(positions[i], i);
-
-  // The approximation numbers the points along a spatial order, not the input's: a flood then
-  // walks memory the way it walks the surface. On a shuffled input the input's numbering made
-  // every graph step a cache miss, and the time from 10^6 to 10^7 points grew 16.6 times. The
-  // search keeps this numbering (Point_layout::as_given) instead of sorting the points again.
-  const std::vector<std::uint32_t> order = internal::spatial_order<ConcurrencyTag>(positions);
-  positions = internal::permuted<ConcurrencyTag>(positions, order);
-  normals = internal::permuted<ConcurrencyTag>(normals, order);
-
-  // The search, the lists and the inputs live only while the approximation is set up: it keeps
-  // what it needs (the graph, the normals), and the peak memory of the floods is its own.
-  Point_set_shape_approximation approximation = [&] {
-    const Kd_tree_search<Kernel> search(positions, defaults::bucket_size, ConcurrencyTag(),
-                                        Point_layout::as_given);
-    // Only the area weights read the distances; uniform weights need the graph alone.
-    const Neighborhoods neighborhoods = compute_neighborhoods<ConcurrencyTag>(
-      search, definition, {}, weighting == Vsa_weighting::area ? Neighbor_distances::kept : Neighbor_distances::dropped);
-    return Point_set_shape_approximation(positions, normals, neighborhoods,
-                                         internal::vsa_point_weights(neighborhoods, weighting), options);
-  }();
-  decltype(positions)().swap(positions);
-  decltype(normals)().swap(normals);
-
-  approximation.initialize_random_seeds(m, seed);
-  Vsa_segmentation result;
-  result.stop = approximation.run(std::size_t(max_floods), callback);
-  result.labels.resize(order.size());
-  for(std::size_t s = 0; s < order.size(); ++s)
-    result.labels[order[s]] = approximation.labels()[s];
-  result.proxies = approximation.proxies();
-  for(Vsa_proxy& proxy : result.proxies)
-    proxy.seed = order[proxy.seed];
-  result.adjacency = approximation.adjacency();
-  result.energy = approximation.energy();
-  result.floods = approximation.floods();
-  result.components = approximation.number_of_components();
-  if constexpr(!CGAL::parameters::is_default_parameter<NamedParameters, internal_np::proxy_map_t>::value) {
-    const auto proxy_map = CGAL::parameters::get_parameter(np, internal_np::proxy_map);
-    std::size_t i = 0;
-    for(const auto& item : points)
-      put(proxy_map, item, result.labels[i++]);
-  }
-  return result;
-}
 
 } // namespace Point_set_processing_ext
 } // namespace CGAL

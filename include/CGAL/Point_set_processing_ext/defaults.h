@@ -59,7 +59,7 @@ constexpr double collinear_ratio = 1e-12;
 
 // --- MLS projection (ch. 4) and feature measures (ch. 7) -----------------------------------------
 
-/// Total degree m of the local polynomial (4.4); 2 as the MLS issue asks (ch. 7 used 3).
+/// Total degree m of the local polynomial (4.4): 2, a quadric per point (ch. 7 used 3; see the MLS manual).
 constexpr unsigned int mls_degree = 2;
 /// Highest supported degree: 15 coefficients.
 constexpr unsigned int mls_max_degree = 4;

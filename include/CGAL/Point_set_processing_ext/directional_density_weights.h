@@ -97,7 +97,7 @@ Tangent_frame tangent_frame(std::size_t nb_neighbors, OffsetAt offset_at)
 {
   Tangent_frame frame;
   const Covariance_eigen eigen = weighted_covariance_eigen(nb_neighbors + 1, with_origin_first(offset_at),
-                                                           [](std::size_t) { return 1.; }, /* accurate_largest */ true);
+                                                           [](std::size_t) { return 1.; }, Eigen_solve::closed_form_accurate_largest);
   frame.barycenter = eigen.mean;
   if(!eigen.valid)
     return frame;
@@ -384,7 +384,7 @@ struct Directional_density_weights
 /// Complexity: one neighborhood query per point, then O(|N_i| log |N_i|).
 template <typename ConcurrencyTag, typename NeighborSearch,
           typename NamedParameters = parameters::Default_named_parameters,
-          std::enable_if_t<internal::is_neighbor_search<NeighborSearch>::value, int> = 0>
+          std::enable_if_t<is_neighbor_search_v<NeighborSearch>, int> = 0>
 Directional_density_weights compute_directional_density_weights(const NeighborSearch& search,
                                                                 const NamedParameters& np = parameters::default_values())
 {
@@ -422,10 +422,11 @@ Directional_density_weights compute_directional_density_weights(const NeighborSe
 /// Same as above on a point range (e.g. `CGAL::Point_set_3`), through a `Kd_tree_search` built
 /// here; `point_map` and `geom_traits` are read from `np` as well. Indices are positions in the
 /// range.
-/// \throws std::invalid_argument for an empty range or non-finite coordinates.
+/// \throws Invalid_input_data (a `std::invalid_argument`) for an empty range or non-finite
+///         coordinates; `std::invalid_argument` for a parameter out of range.
 template <typename ConcurrencyTag, typename PointRange,
           typename NamedParameters = parameters::Default_named_parameters,
-          std::enable_if_t<!internal::is_neighbor_search<PointRange>::value, int> = 0>
+          std::enable_if_t<!is_neighbor_search_v<PointRange>, int> = 0>
 Directional_density_weights compute_directional_density_weights(const PointRange& points,
                                                                 const NamedParameters& np = parameters::default_values())
 {

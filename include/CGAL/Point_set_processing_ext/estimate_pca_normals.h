@@ -58,7 +58,8 @@ std::array<double, 3> pca_normal(std::size_t count, PointAt point_at)
 /// Degenerate neighborhoods (all k points at one spot) get the zero vector. Normals come out
 /// with arbitrary signs: orient them, e.g. with `CGAL::mst_orient_normals()`.
 /// \returns false if cancelled (the normals are then unchanged).
-/// \throws std::invalid_argument if `k < 2`, the range is empty or a coordinate is not finite.
+/// \throws std::invalid_argument if `k < 2`; `Invalid_input_data` (a `std::invalid_argument`) if
+///         the range is empty, a coordinate is not finite or a `Point_set_3` has no normal map.
 ///
 /// Complexity: O(n log n) for the spatial sort and the tree, O(k log n) expected per point.
 template <typename ConcurrencyTag, typename PointRange,
@@ -80,7 +81,7 @@ bool estimate_pca_normals(PointRange& points, unsigned int k,
 /// \throws std::invalid_argument also if `search.size()` differs from the number of points.
 template <typename ConcurrencyTag, typename PointRange, typename NeighborSearch,
           typename NamedParameters = parameters::Default_named_parameters,
-          std::enable_if_t<internal::is_neighbor_search<NeighborSearch>::value, int> = 0>
+          std::enable_if_t<is_neighbor_search_v<NeighborSearch>, int> = 0>
 bool estimate_pca_normals(PointRange& points, const NeighborSearch& search, unsigned int k,
                           const NamedParameters& np = parameters::default_values())
 {

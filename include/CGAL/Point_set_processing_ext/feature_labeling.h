@@ -14,11 +14,23 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
 #include <numeric>
 #include <vector>
 
 namespace CGAL {
 namespace Point_set_processing_ext {
+
+/// \ingroup PkgPointSetProcessingExtFeatures
+/// The class of a point of a piecewise smooth surface: the ground truth of the synthetic point
+/// sets, and what the denoising's classification (§8.2.2) writes to its `feature_map` (as an
+/// int: 0, 1, 2).
+enum class Feature_label : std::uint8_t
+{
+  face = 0,  ///< inside a face (or on a smooth surface): a flat point
+  edge = 1,  ///< on an edge where two faces meet
+  corner = 2 ///< on a vertex where three or more faces meet
+};
 
 /// \ingroup PkgPointSetProcessingExtFeatures
 /// Labels the points whose measure is at least `threshold`. NaN values (points a measure could

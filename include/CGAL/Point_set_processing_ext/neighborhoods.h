@@ -43,6 +43,54 @@ struct Neighbor
 };
 
 /// \ingroup PkgPointSetProcessingExtNeighborhoods
+/// Whether `T` models the `NeighborSearch` concept: the contract between the neighborhood layer
+/// and its back ends (`Kd_tree_search`, exact; `Grid_search`, approximate). Every function of the
+/// package that takes a search takes any model. For a `const T& search` with n points:
+///
+/// | member | returns |
+/// |---|---|
+/// | `search.size()` | n, convertible to `std::size_t` |
+/// | `search.point(i)` | point i of the input, a CGAL `Point_3` |
+/// | `search.spatial_order()` | a `const std::vector<std::uint32_t>&`: the input indices in the back end's memory order, a permutation of [0, n) |
+/// | `search.point_in_spatial_order(s)` | `search.point(search.spatial_order()[s])` |
+/// | `search.k_nearest(i, k, out)` | fills `out` (a `std::vector<Neighbor>&`) with min(k, n - 1) other points, sorted by `closer()` |
+/// | `search.k_nearest_in_spatial_order(s, k, out)` | the same for the point at position s |
+/// | `search.within_radius(i, r, out)` | the other points within distance r (closed ball), sorted by `closer()` |
+/// | `search.within_radius_in_spatial_order(s, r, out)` | the same for the point at position s |
+///
+/// Each `Neighbor` carries its index, its position in `spatial_order()` and its squared
+/// distance. An exact back end returns exactly these sets; an approximate one may return other
+/// points (the grid: from the cells around the query's), documented with the back end. Queries
+/// are `const` and called from several threads at once with `CGAL::Parallel_tag`.
+template <typename T, typename = void>
+struct is_neighbor_search : std::false_type
+{};
+
+/// \cond SKIP_IN_MANUAL
+template <typename T>
+struct is_neighbor_search<
+  T, std::void_t<decltype(std::size_t(std::declval<const T&>().size())),
+                 decltype(std::declval<const T&>().point(std::size_t())),
+                 std::enable_if_t<std::is_same_v<decltype(std::declval<const T&>().spatial_order()),
+                                                 const std::vector<std::uint32_t>&>>,
+                 decltype(std::declval<const T&>().point_in_spatial_order(std::size_t())),
+                 decltype(std::declval<const T&>().k_nearest(std::size_t(), std::size_t(),
+                                                             std::declval<std::vector<Neighbor>&>())),
+                 decltype(std::declval<const T&>().k_nearest_in_spatial_order(std::size_t(), std::size_t(),
+                                                                              std::declval<std::vector<Neighbor>&>())),
+                 decltype(std::declval<const T&>().within_radius(std::size_t(), double(),
+                                                                 std::declval<std::vector<Neighbor>&>())),
+                 decltype(std::declval<const T&>().within_radius_in_spatial_order(
+                   std::size_t(), double(), std::declval<std::vector<Neighbor>&>()))>> : std::true_type
+{};
+/// \endcond
+
+/// \ingroup PkgPointSetProcessingExtNeighborhoods
+/// `is_neighbor_search<T>::value`.
+template <typename T>
+inline constexpr bool is_neighbor_search_v = is_neighbor_search<T>::value;
+
+/// \ingroup PkgPointSetProcessingExtNeighborhoods
 /// The deterministic order of every neighbor list of the package: by distance, ties by index.
 inline bool closer(const Neighbor& a, const Neighbor& b)
 {
@@ -278,6 +326,7 @@ template <typename NeighborSearch>
 void find_neighbors(const NeighborSearch& search, std::size_t i, const Neighborhood& definition,
                     std::vector<Neighbor>& out)
 {
+  static_assert(is_neighbor_search_v<NeighborSearch>, "NeighborSearch must model the NeighborSearch concept (see is_neighbor_search)");
   internal::find_neighbors_of(internal::Query_by_index<NeighborSearch>{search, i}, definition, out);
 }
 
@@ -296,6 +345,7 @@ template <typename ConcurrencyTag, typename NeighborSearch, typename Definition,
 bool for_each_neighborhood_in_spatial_order(const NeighborSearch& search, const Definition& definition,
                                             Body&& body, const std::function<bool(double)>& callback)
 {
+  static_assert(is_neighbor_search_v<NeighborSearch>, "NeighborSearch must model the NeighborSearch concept (see is_neighbor_search)");
   const auto& order = search.spatial_order();
   return for_each_chunk<ConcurrencyTag>(
     search.size(),
@@ -330,14 +380,6 @@ bool for_each_neighborhood(const NeighborSearch& search, const Neighborhood& def
 
 /// \cond SKIP_IN_MANUAL
 namespace internal {
-// Whether T is a neighbor search back end (has spatial_order()), to tell a search from a point
-// range in overloads that take either.
-template <typename T, typename = void>
-struct is_neighbor_search : std::false_type
-{};
-template <typename T>
-struct is_neighbor_search<T, std::void_t<decltype(std::declval<const T&>().spatial_order())>> : std::true_type
-{};
 
 template <typename Point_3>
 std::array<double, 3> offset_of(const Point_3& pi, const Point_3& pj)
@@ -462,6 +504,7 @@ Neighborhoods compute_neighborhoods(const NeighborSearch& search, const Neighbor
                                     const std::function<bool(double)>& callback = {},
                                     Neighbor_distances distances = Neighbor_distances::kept)
 {
+  static_assert(is_neighbor_search_v<NeighborSearch>, "NeighborSearch must model the NeighborSearch concept (see is_neighbor_search)");
   const std::size_t n = search.size();
   const bool keep_distances = distances == Neighbor_distances::kept;
   Neighborhoods result;
@@ -557,6 +600,7 @@ Neighborhoods compute_neighborhoods(const NeighborSearch& search, const Neighbor
 template <typename ConcurrencyTag, typename NeighborSearch>
 double compute_mean_spacing(const NeighborSearch& search, std::size_t k = 1)
 {
+  static_assert(is_neighbor_search_v<NeighborSearch>, "NeighborSearch must model the NeighborSearch concept (see is_neighbor_search)");
   internal::require(k >= 1, "k", ">= 1", k);
   const std::size_t n = search.size();
   if(n < 2)

@@ -99,15 +99,6 @@ void check_nvt_parameters(const NamedParameters& np = parameters::default_values
 }
 
 /// \ingroup PkgPointSetProcessingExtDenoising
-/// The class stage 2 gave a point (§8.2.2), as written to `feature_map`.
-enum class Denoising_feature : int
-{
-  flat = 0,
-  edge = 1,
-  corner = 2
-};
-
-/// \ingroup PkgPointSetProcessingExtDenoising
 /// What `nvt_denoise_point_set()` did, with the parameters it resolved.
 struct Nvt_denoising_summary
 {
@@ -159,11 +150,12 @@ struct Nvt_denoising_summary
 ///        `shape_aware` (false: the sigmoid votes of §1.5.1
 ///        in stage 1), `sigmoid_a` (a, default ρ as in §1.5.1; (1.13) starts at the cosine
 ///        2a - 1) and `sigmoid_b` (b, 1); `feature_map` (optional output, `int`:
-///        `Denoising_feature`); `callback` (called after each iteration with the fraction done;
+///        `Feature_label`); `callback` (called after each iteration with the fraction done;
 ///        returning false cancels and leaves the points untouched).
 /// \returns the resolved parameters and counts.
-/// \throws std::invalid_argument (input untouched) for fewer than 4 points, non-finite
-///         coordinates, zero input normals, or a parameter out of range: τ not in (0, 1),
+/// \throws Invalid_input_data (a `std::invalid_argument`; input untouched) for fewer than 4
+///         points, all at one place, non-finite coordinates or zero input normals;
+///         `std::invalid_argument` for a parameter out of range: τ not in (0, 1),
 ///         ρ not in [-1, 1], ε, ν or D not positive and finite, α not in (0, 1], I = 0, a
 ///         bandwidth negative or not finite,
 ///         `feature_threshold` not in (0, 1), and with `shape_aware` a not in [0, 1) or b < 1.
@@ -233,7 +225,7 @@ Nvt_denoising_summary nvt_denoise_point_set(PointRange& points, const NamedParam
   if(internal::has_parameter(np, CGAL::internal_np::neighbor_radius))
     internal::require(epsilon > 0. && std::isfinite(epsilon), "neighbor_radius", "positive and finite", epsilon);
   else {
-    search.emplace(input, defaults::bucket_size, ConcurrencyTag(), Point_layout::as_given);
+    search.emplace(input, defaults::bucket_size, Point_layout::as_given, ConcurrencyTag());
     epsilon = defaults::nvt_epsilon_in_spacing * compute_mean_spacing<ConcurrencyTag>(*search, defaults::nvt_spacing_k);
     internal::require_data(epsilon > 0., "points", "not all at one place", "all coincident");
   }
@@ -252,7 +244,7 @@ Nvt_denoising_summary nvt_denoise_point_set(PointRange& points, const NamedParam
   std::vector<internal::Feature_class> classes(n);
   for(long iteration = 0; iteration < o.iterations; ++iteration) {
     if(iteration > 0 || !search)
-      search.emplace(positions, defaults::bucket_size, ConcurrencyTag(), Point_layout::as_given);
+      search.emplace(positions, defaults::bucket_size, Point_layout::as_given, ConcurrencyTag());
     // Indices only: δ below is the one distance read, and it comes from the positions. The
     // distances were 8 bytes more per entry, in fresh memory at every iteration.
     const Neighborhoods neighborhoods = compute_neighborhoods<ConcurrencyTag>(
@@ -329,13 +321,13 @@ Nvt_denoising_summary nvt_denoise_point_set(PointRange& points, const NamedParam
         const auto normal_at = [&](std::size_t j) { return filtered[nbrs.index(j)]; };
         std::optional<Vec3> target;
         switch(classes[i].kind) {
-        case internal::Nvt_kind::corner:
+        case Feature_label::corner:
           target = internal::corner_target(nbrs.size(), offset_at, normal_at);
           break;
-        case internal::Nvt_kind::edge:
+        case Feature_label::edge:
           target = internal::edge_target(classes[i].edge_direction, nbrs.size(), offset_at, normal_at);
           break;
-        case internal::Nvt_kind::flat: {
+        case Feature_label::face: {
           // δ of (8.17): half the diameter of N_ε(p_i), taken as its farthest member's distance
           // (the last of the list, which is sorted by distance).
           const Vec3 farthest = nbrs.empty() ? Vec3{0., 0., 0.} : offset_at(nbrs.size() - 1);
@@ -373,13 +365,10 @@ Nvt_denoising_summary nvt_denoise_point_set(PointRange& points, const NamedParam
     if constexpr(NP_helper::has_normal_map())
       if(has_normals)
         put(NP_helper::get_normal_map(points, np), item, Vector_3(normals[i][0], normals[i][1], normals[i][2]));
-    const internal::Nvt_kind kind = classes[i].kind;
-    const Denoising_feature feature = kind == internal::Nvt_kind::corner ? Denoising_feature::corner
-                                      : kind == internal::Nvt_kind::edge ? Denoising_feature::edge
-                                                                         : Denoising_feature::flat;
-    summary.corners += feature == Denoising_feature::corner;
-    summary.edges += feature == Denoising_feature::edge;
-    summary.flats += feature == Denoising_feature::flat;
+    const Feature_label feature = classes[i].kind;
+    summary.corners += feature == Feature_label::corner;
+    summary.edges += feature == Feature_label::edge;
+    summary.flats += feature == Feature_label::face;
     if constexpr(!CGAL::parameters::is_default_parameter<NamedParameters, internal_np::feature_map_t>::value)
       put(CGAL::parameters::get_parameter(np, internal_np::feature_map), item, int(feature));
   }

@@ -38,8 +38,9 @@ namespace Point_set_processing_ext {
 /// and need not be unit.
 /// \tparam VectorRange, ReferenceVectorRange ranges of CGAL `Vector_3` (or anything with
 ///         `x()`, `y()`, `z()`), e.g. `Point_set_3::normals()`
-/// \throws std::invalid_argument if the ranges differ in size or are empty, or a vector is zero
-///         or not finite (naming `normals` or `reference_normals` and the index).
+/// \throws std::invalid_argument if the ranges differ in size; `Invalid_input_data` if they are
+///         empty or a vector is zero or not finite (naming `normals` or `reference_normals` and
+///         the index).
 template <typename VectorRange, typename ReferenceVectorRange>
 std::vector<double> angular_deviations(const VectorRange& normals, const ReferenceVectorRange& reference_normals)
 {
@@ -128,13 +129,6 @@ struct Distance_statistics
 /// \cond SKIP_IN_MANUAL
 namespace internal {
 
-/// The length of a bounding box's diagonal.
-inline double bbox_diagonal(const Bbox_3& box)
-{
-  const double dx = box.xmax() - box.xmin(), dy = box.ymax() - box.ymin(), dz = box.zmax() - box.zmin();
-  return std::sqrt(dx * dx + dy * dy + dz * dz);
-}
-
 inline Distance_statistics distance_statistics(const std::vector<double>& distances, const Bbox_3& reference_box)
 {
   Distance_statistics s;
@@ -190,7 +184,8 @@ struct Face_tree
 /// \param points the points to measure
 /// \param reference the ground-truth surface
 /// \param np `point_map`
-/// \throws std::invalid_argument for an empty point range or a mesh without faces.
+/// \throws Invalid_input_data (a `std::invalid_argument`) for an empty point range or a mesh
+///         without faces.
 template <typename PointRange, typename TriangleMesh, typename NamedParameters = parameters::Default_named_parameters>
 Distance_statistics distances_to_surface(const PointRange& points, const TriangleMesh& reference,
                                          const NamedParameters& np = parameters::default_values())
@@ -291,7 +286,7 @@ double vertex_distance_error(const PointRange& points, const TriangleRange& tria
 /// tie, and the reconstruction may break the ties differently from one call to the next within
 /// one process: the triangles can then differ between calls, though each is a valid result.
 /// \returns index triples into the point range (in its order), consistently oriented.
-/// \throws std::invalid_argument for fewer than 3 points.
+/// \throws Invalid_input_data (a `std::invalid_argument`) for fewer than 3 points.
 template <typename PointRange, typename NamedParameters = parameters::Default_named_parameters>
 std::vector<std::array<std::size_t, 3>> advancing_front_triangles(const PointRange& points,
                                                                    const NamedParameters& np = parameters::default_values())

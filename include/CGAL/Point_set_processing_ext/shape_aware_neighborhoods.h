@@ -12,7 +12,9 @@
 #include <CGAL/Point_set_processing_ext/Kd_tree_search.h>
 #include <CGAL/Point_set_processing_ext/internal/named_parameters.h>
 #include <CGAL/Point_set_processing_ext/internal/symmetric_eigenvalues.h>
+#include <CGAL/Point_set_processing_ext/internal/weighted_covariance.h>
 #include <CGAL/Point_set_processing_ext/internal/validation.h>
+#include <CGAL/Point_set_processing_ext/internal/vector3.h>
 
 #include <CGAL/boost/graph/named_params_helper.h>
 
@@ -160,58 +162,6 @@ inline Eigen_entropy eigen_entropy_measures(std::array<double, 3> eigenvalues)
   return internal::entropy_measures_of_sorted(eigenvalues[0], eigenvalues[1], eigenvalues[2]);
 }
 
-/// \cond SKIP_IN_MANUAL
-namespace internal {
-
-// Running sums of one neighborhood, coordinates relative to the query point (so that the
-// covariance does not lose digits to large coordinates).
-struct Covariance_sums
-{
-  double count = 0.;            // k
-  std::array<double, 3> sum{};  // Σ p_j
-  double weight = 0.;           // Σ w_j
-  std::array<double, 3> wsum{}; // Σ w_j p_j
-  Symmetric_3x3 wsq;            // Σ w_j p_j p_j^T
-
-  void add(const std::array<double, 3>& p, double w)
-  {
-    count += 1.;
-    weight += w;
-    for(int c = 0; c < 3; ++c) {
-      sum[c] += p[c];
-      wsum[c] += w * p[c];
-    }
-    wsq.xx += w * p[0] * p[0];
-    wsq.xy += w * p[0] * p[1];
-    wsq.xz += w * p[0] * p[2];
-    wsq.yy += w * p[1] * p[1];
-    wsq.yz += w * p[1] * p[2];
-    wsq.zz += w * p[2] * p[2];
-  }
-
-  // C^sig of (1.14): Σ w_j (p_j - m)(p_j - m)^T with m the plain barycenter 1/k Σ p_j, expanded
-  // as Σ w p p^T - s m^T - m s^T + W m m^T with s = Σ w p and W = Σ w.
-  Symmetric_3x3 covariance() const
-  {
-    const double inverse_count = 1. / count;
-    const std::array<double, 3> m{sum[0] * inverse_count, sum[1] * inverse_count, sum[2] * inverse_count};
-    auto entry = [&](double wpp, int r, int c) {
-      return wpp - wsum[r] * m[c] - m[r] * wsum[c] + weight * m[r] * m[c];
-    };
-    Symmetric_3x3 cov;
-    cov.xx = entry(wsq.xx, 0, 0);
-    cov.xy = entry(wsq.xy, 0, 1);
-    cov.xz = entry(wsq.xz, 0, 2);
-    cov.yy = entry(wsq.yy, 1, 1);
-    cov.yz = entry(wsq.yz, 1, 2);
-    cov.zz = entry(wsq.zz, 2, 2);
-    return cov;
-  }
-};
-
-} // namespace internal
-/// \endcond
-
 /// \ingroup PkgPointSetProcessingExtShapeAware
 /// The shape-aware covariance C_i^sig(a, b) of (1.14) of one neighborhood:
 /// Σ_j w_j (p_j - p̄)(p_j - p̄)^T, where p̄ is the plain (unweighted) barycenter of the neighbors,
@@ -356,19 +306,6 @@ Size_choice choose_neighborhood_size(std::size_t nb_neighbors, PointAt point_at,
   return choice;
 }
 
-template <typename Vector_3>
-std::array<double, 3> unit_normal(const Vector_3& v, std::size_t index)
-{
-  const double x = CGAL::to_double(v.x()), y = CGAL::to_double(v.y()), z = CGAL::to_double(v.z());
-  const double length = std::sqrt(x * x + y * y + z * z);
-  if(!(length > 0.) || !std::isfinite(length)) {
-    std::ostringstream message;
-    message << "`normal_map` must give non-zero finite normals, got (" << x << ", " << y << ", "
-            << z << ") at index " << index;
-    throw Invalid_input_data(message.str());
-  }
-  return {x / length, y / length, z / length};
-}
 
 } // namespace internal
 /// \endcond
@@ -472,8 +409,9 @@ select_shape_aware_neighborhood_sizes(const NeighborSearch& search,
 /// (1.14) is the plain barycenter of the k neighbors, as printed (zero-weight neighbors move it).
 /// Sets with fewer than k_min + 1 points fail at every point.
 ///
-/// \throws std::invalid_argument for a ∉ [0, 1), b < 1, k_min < 2, k_max < k_min, an empty
-///         range, non-finite coordinates or zero normals; `points` is never modified.
+/// \throws std::invalid_argument for a ∉ [0, 1), b < 1, k_min < 2, k_max < k_min;
+///         `Invalid_input_data` for an empty range, non-finite coordinates, a missing normal map
+///         or zero normals; `points` is never modified.
 ///
 /// Complexity: one k-d tree build, O(n log n), then one k_max-nearest query and O(k_max) work per
 /// point.

@@ -9,6 +9,7 @@
 /// thesis's experiments use, and Bridson's Poisson-disk sampling: the fixtures of tests, studies
 /// and comparisons.
 
+#include <CGAL/Point_set_processing_ext/feature_labeling.h>
 #include <CGAL/Point_set_processing_ext/internal/vector3.h>
 #include <CGAL/Point_set_processing_ext/Kd_tree_search.h>
 #include <CGAL/Point_set_processing_ext/internal/validation.h>
@@ -25,16 +26,6 @@
 
 namespace CGAL {
 namespace Point_set_processing_ext {
-
-/// \ingroup PkgPointSetProcessingExtSynthetic
-/// Ground-truth class of a sample of a piecewise flat (CAD) shape. Smooth shapes label all
-/// their points `face`.
-enum class Feature_label : std::uint8_t
-{
-  face = 0,  ///< inside a face (or on a smooth surface)
-  edge = 1,  ///< on an edge where two faces meet
-  corner = 2 ///< on a vertex where three or more faces meet
-};
 
 /// \ingroup PkgPointSetProcessingExtSynthetic
 /// A generated point set with its ground truth: one unit outward normal and one label per point.

@@ -10,6 +10,7 @@
 // The per-point kernels of the denoising; the loop over all points builds on them.
 
 #include <CGAL/Point_set_processing_ext/internal/vector3.h>
+#include <CGAL/Point_set_processing_ext/feature_labeling.h>
 #include <CGAL/Point_set_processing_ext/shape_aware_neighborhoods.h>
 
 #include <Eigen/Eigenvalues>
@@ -24,18 +25,13 @@ namespace CGAL {
 namespace Point_set_processing_ext {
 namespace internal {
 
-/// What the binary eigenvalue optimization made of a tensor: how many eigenvalues it set to 1.
-enum class Nvt_kind
-{
-  flat = 1,  ///< one dominant eigenvalue (λ2 < τ): a planar neighborhood
-  edge = 2,  ///< two (λ2 >= τ > λ3)
-  corner = 3 ///< all three (λ3 >= τ)
-};
-
 struct Nvt_update
 {
   Vec3 normal{};                ///< ñ_i of (8.7), unit
-  Nvt_kind kind = Nvt_kind::flat;
+  /// What the binary eigenvalue optimization made of the tensor: `face` for one dominant
+  /// eigenvalue (λ2 < τ: a planar neighborhood), `edge` for two (λ2 >= τ > λ3), `corner` for
+  /// all three (λ3 >= τ); the count of eigenvalues set to 1 is the label plus 1.
+  Feature_label kind = Feature_label::face;
   std::array<double, 3> eigenvalues{}; ///< λ1 >= λ2 >= λ3 of T_i (8.4); they sum to 1
   std::size_t nb_voters = 0;    ///< neighbors with a positive vote: |N_{ε,ρ}(p_i)| of (8.2)
 };
@@ -100,7 +96,7 @@ Nvt_update nvt_normal_update(const Vec3& normal, std::size_t count, NormalAt nor
   // cases; no direction dominates there, as at a corner, so it is treated as one (T~ = I).
   const auto& lambda = result.eigenvalues;
   const int nb_dominant = lambda[2] >= tau || lambda[0] < tau ? 3 : lambda[1] >= tau ? 2 : 1;
-  result.kind = Nvt_kind(nb_dominant);
+  result.kind = Feature_label(nb_dominant - 1);
   const Eigen::Vector3d n(normal[0], normal[1], normal[2]);
   Eigen::Vector3d updated = damping * n; // (8.7): D n_i + ...
   for(int l = 0; l < nb_dominant; ++l) {
@@ -193,7 +189,7 @@ double median_neighbor_normal_angle(std::size_t n, Count count, NormalOf normal_
 /// Stage 2 at one point (§8.2.2): the class of p_i and, for an edge, its direction.
 struct Feature_class
 {
-  Nvt_kind kind = Nvt_kind::flat;       ///< flat, edge or corner
+  Feature_label kind = Feature_label::face; ///< flat (face), edge or corner
   Vec3 edge_direction{};                ///< y_{i,1}: the eigenvector of μ1 (unit)
   std::array<double, 3> normalized_eigenvalues{}; ///< μ_l / ε², decreasing
 };
@@ -243,11 +239,11 @@ Feature_class classify_point(const Vec3& normal, std::size_t count, OffsetAt off
   result.edge_direction = {y1.x(), y1.y(), y1.z()};
   const auto& mu = result.normalized_eigenvalues;
   if(mu[0] >= tau_feature && mu[1] >= tau_feature && mu[2] < tau_feature)
-    result.kind = Nvt_kind::flat;
+    result.kind = Feature_label::face;
   else if(mu[0] >= tau_feature && mu[1] < tau_feature)
-    result.kind = Nvt_kind::edge;
+    result.kind = Feature_label::edge;
   else
-    result.kind = Nvt_kind::corner;
+    result.kind = Feature_label::corner;
   return result;
 }
 

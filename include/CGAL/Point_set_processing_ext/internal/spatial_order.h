@@ -54,7 +54,7 @@ inline std::uint64_t morton_key(const std::array<std::uint32_t, 3>& cell)
 /// `std::sort` inside each bucket; with `CGAL::Parallel_tag` keys and buckets are done on TBB
 /// threads. O(n log n) in the worst case (one bucket), O(n log(n / buckets)) on surface samples.
 /// CGAL's `Hilbert_sort_3` gives a similar order, but its middle policy runs on one thread and
-/// took four times as long as this on one (0.20 s against 0.05 s for 10^6 points).
+/// is several times slower than this on one (design_notes.md, "Memory order").
 template <typename ConcurrencyTag, typename Point_3, typename Allocator>
 std::vector<std::uint32_t> spatial_order(const std::vector<Point_3, Allocator>& points)
 {

@@ -25,8 +25,8 @@ namespace internal {
 // - resize() leaves new elements uninitialized: they are written right after, and zero-filling
 //   first, in one thread, costs a quarter of an all-points query pass;
 // - on Linux, large blocks are 2 MiB aligned and marked MADV_HUGEPAGE: first-touch page faults
-//   of 4 KiB pages cost as much again as the queries on virtual machines (measured: 1.2 s for
-//   192 MB), huge pages cut their number 512-fold. Elsewhere plain new/delete. From 4 MiB on:
+//   of 4 KiB pages cost as much again as the queries on virtual machines (the manual's
+//   10^7-point table), huge pages cut their number 512-fold. Elsewhere plain new/delete. From 4 MiB on:
 //   rounding up to whole huge pages then wastes less than a third.
 template <typename T>
 struct Uninitialized_allocator : std::allocator<T>

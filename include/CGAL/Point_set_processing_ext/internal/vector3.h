@@ -4,10 +4,15 @@
 #ifndef CGAL_POINT_SET_PROCESSING_EXT_INTERNAL_VECTOR3_H
 #define CGAL_POINT_SET_PROCESSING_EXT_INTERNAL_VECTOR3_H
 
+#include <CGAL/Point_set_processing_ext/Invalid_input_data.h>
+
+#include <CGAL/Bbox_3.h>
 #include <CGAL/number_utils.h>
 
 #include <array>
 #include <cmath>
+#include <cstddef>
+#include <sstream>
 
 namespace CGAL {
 namespace Point_set_processing_ext {
@@ -37,6 +42,29 @@ template <typename Point_or_vector>
 Vec3 to_vec3(const Point_or_vector& p)
 {
   return {CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())};
+}
+
+/// A normal of the input as a unit `Vec3`; `index` names it in the `Invalid_input_data` thrown
+/// for a zero or non-finite one.
+template <typename Vector_3>
+std::array<double, 3> unit_normal(const Vector_3& v, std::size_t index)
+{
+  const double x = CGAL::to_double(v.x()), y = CGAL::to_double(v.y()), z = CGAL::to_double(v.z());
+  const double length = std::sqrt(x * x + y * y + z * z);
+  if(!(length > 0.) || !std::isfinite(length)) {
+    std::ostringstream message;
+    message << "`normal_map` must give non-zero finite normals, got (" << x << ", " << y << ", "
+            << z << ") at index " << index;
+    throw Invalid_input_data(message.str());
+  }
+  return {x / length, y / length, z / length};
+}
+
+/// The length of a bounding box's diagonal.
+inline double bbox_diagonal(const Bbox_3& box)
+{
+  const double dx = box.xmax() - box.xmin(), dy = box.ymax() - box.ymin(), dz = box.zmax() - box.zmin();
+  return std::sqrt(dx * dx + dy * dy + dz * dz);
 }
 
 } // namespace internal

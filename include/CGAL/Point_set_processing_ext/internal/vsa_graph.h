@@ -1,0 +1,96 @@
+// Copyright (c) 2026 Point_set_processing_ext contributors.
+// SPDX-License-Identifier: LGPL-3.0-or-later
+
+#ifndef CGAL_POINT_SET_PROCESSING_EXT_INTERNAL_VSA_GRAPH_H
+#define CGAL_POINT_SET_PROCESSING_EXT_INTERNAL_VSA_GRAPH_H
+
+// The neighborhood graph of the point-set VSA (thesis §5.2.2): the symmetric closure of
+// neighbor lists, as offsets + targets, and its connected components.
+
+#include <CGAL/Point_set_processing_ext/neighborhoods.h>
+
+#include <algorithm>
+#include <cstddef>
+#include <cstdint>
+#include <limits>
+#include <vector>
+
+namespace CGAL {
+namespace Point_set_processing_ext {
+namespace internal {
+
+// Row i is i's own list, then every p that lists i but is not in i's list: the reverse edges
+// not already there. Sized exactly by a counting pass and written in place, with no sort and
+// no duplicate to remove (writing both directions of every edge and removing the duplicates
+// after wrote 2k entries a point, 800 MB at 10^7 points, for about 1.3k kept). Rows are not
+// sorted: the flood takes the same points in the same order whatever the order of a row,
+// since its heap's keys are unique. Rows are free of duplicates as long as each list holds
+// distinct points, as every back end's does. The membership test is run in both passes rather
+// than stored: a flag per entry would be a fresh array of kn bytes, and both passes of the
+// test together were 3% of a VSA run of 10^6 or 10^7 points in perf.
+template <typename OffsetArray, typename TargetArray>
+void build_symmetric_graph(const Neighborhoods& neighborhoods, OffsetArray& start, TargetArray& targets)
+{
+  const std::size_t n = neighborhoods.size();
+  const auto lists = [&neighborhoods](std::uint32_t p, std::uint32_t q) {
+    const auto nbrs = neighborhoods.neighbors(p);
+    return std::find(nbrs.begin(), nbrs.end(), q) != nbrs.end();
+  };
+  start.assign(n + 1, 0);
+  for(std::uint32_t i = 0; i < n; ++i)
+    for(const std::uint32_t q : neighborhoods.neighbors(i))
+      if(q != i) {
+        ++start[i + 1];
+        if(!lists(q, i))
+          ++start[q + 1];
+      }
+  for(std::size_t i = 0; i < n; ++i)
+    start[i + 1] += start[i];
+  targets.resize(start[n]); // every entry is written below
+  // start[i] is row i's write cursor, so that it ends at row i + 1's start; shifted back below.
+  for(std::uint32_t i = 0; i < n; ++i)
+    for(const std::uint32_t q : neighborhoods.neighbors(i))
+      if(q != i) {
+        targets[start[i]++] = q;
+        if(!lists(q, i))
+          targets[start[q]++] = i;
+      }
+  for(std::size_t i = n; i > 0; --i)
+    start[i] = start[i - 1];
+  start[0] = 0;
+}
+
+// The connected components of the graph (offsets + targets), numbered in the order of their
+// smallest point; returns their number.
+template <typename OffsetArray, typename TargetArray, typename ComponentArray>
+std::size_t connected_components(const OffsetArray& start, const TargetArray& targets, ComponentArray& component)
+{
+  constexpr std::uint32_t unassigned = std::numeric_limits<std::uint32_t>::max();
+  const std::size_t n = start.size() - 1;
+  component.assign(n, unassigned);
+  std::size_t nb_components = 0;
+  std::vector<std::uint32_t> stack;
+  for(std::uint32_t first = 0; first < n; ++first) {
+    if(component[first] != unassigned)
+      continue;
+    const std::uint32_t c = std::uint32_t(nb_components++);
+    component[first] = c;
+    stack.push_back(first);
+    while(!stack.empty()) {
+      const std::uint32_t p = stack.back();
+      stack.pop_back();
+      for(std::size_t e = start[p]; e < start[p + 1]; ++e)
+        if(component[targets[e]] == unassigned) {
+          component[targets[e]] = c;
+          stack.push_back(targets[e]);
+        }
+    }
+  }
+  return nb_components;
+}
+
+} // namespace internal
+} // namespace Point_set_processing_ext
+} // namespace CGAL
+
+#endif // CGAL_POINT_SET_PROCESSING_EXT_INTERNAL_VSA_GRAPH_H
