@@ -66,6 +66,9 @@ function(psx_fail_on_sanitizer_reports)
   endif()
 endfunction()
 
+# The interpreter of the tests' and studies' Python checks (Debian's, with python3-matplotlib).
+set(PSX_PYTHON /usr/bin/python3 CACHE FILEPATH "Python with matplotlib (python3-matplotlib)")
+
 # Where scripts/setup unpacked CGAL's sample data (data/meshes, data/points_3).
 set(PSX_DATA_DIR "${CMAKE_BINARY_DIR}/data" CACHE PATH "CGAL sample data folder")
 

@@ -43,54 +43,106 @@ else()
 endif()
 
 if(PSX_BUILD_TESTS)
-  # Smoke runs on small inputs: the programs work; the figures come from full runs (README).
-  add_test(NAME benchmark_scaling_smoke COMMAND scaling_benchmark --points 4000 --factor 2 --repeat 2 --json)
-  set_tests_properties(benchmark_scaling_smoke PROPERTIES PASS_REGULAR_EXPRESSION "\"function\": \"nvt_one_iteration\"")
-  add_test(NAME benchmark_neighborhood_smoke COMMAND neighborhood_benchmark --points 20000 --json)
-  set_tests_properties(benchmark_neighborhood_smoke PROPERTIES
-    PASS_REGULAR_EXPRESSION "\"knn16_vs_cgal_random\": [0-9.]+.*\"two_thread_speedup\": [0-9.]+")
+  # Smoke runs on small inputs, each checked by check_output.py on the figures it prints (a
+  # PASS_REGULAR_EXPRESSION would ignore the exit code and accept any number). The speed floors
+  # of the issues are ratios at 10^6 points on an idle machine, measured by the full runs
+  # (README); at 2-4·10^4 points, with CTest running two tests at once, timing ratios swing by
+  # a factor of two, so a smoke run bounds them loosely (a regression of several times fails)
+  # and checks the figures that do not depend on timing against their expected values.
+  set(check ${PSX_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_output.py)
+  # From N to 2N points every function's time should double; the floor of the scaling study,
+  # 12 from 10^6 to 10^7 points, is 1.2 times linear: 2.4 here, and 2.6 for the noise of runs
+  # of a few hundredths of a second. Memory: a few hundred bytes per point.
+  set(scaling_checks "")
+  foreach(f 0 1 2 3 4)
+    list(APPEND scaling_checks --json results.${f}.time_ratio < 2.6 --json results.${f}.bytes_per_point.1 < 1000)
+  endforeach()
+  add_test(NAME benchmark_scaling_smoke
+           COMMAND ${check} ${scaling_checks} --text "\"function\": \"nvt_one_iteration\""
+                   -- $<TARGET_FILE:scaling_benchmark> --points 4000 --factor 2 --repeat 2 --json)
+  # Floors at 10^6 (neighborhood_benchmark.md): 16-NN <= 0.6x raw CGAL, PCA <= 0.5x CGAL, size
+  # selection <= 2x one 20-NN pass; here 1.5x, 1.5x and 4x (measured 0.9, 0.8, 2.3 under load).
+  add_test(NAME benchmark_neighborhood_smoke
+           COMMAND ${check} --json knn16_vs_cgal_random < 1.5 --json pca_vs_cgal < 1.5
+                   --json size_selection_vs_knn20 < 4 --json two_thread_speedup > 0.4
+                   -- $<TARGET_FILE:neighborhood_benchmark> --points 20000 --json)
+  # Table B.2 (fandisk, the mesh's vertex normals): every average of E_dim and E_lambda within
+  # 0.002 of the thesis's (the largest gap is 0.0015, at a = 0.9, b = 1).
   add_test(NAME study_shape_aware_tables_fandisk
-           COMMAND shape_aware_tables --data ${PSX_DATA_DIR} --models fandisk --out ${CMAKE_CURRENT_BINARY_DIR}/study)
-  set_tests_properties(study_shape_aware_tables_fandisk PROPERTIES PASS_REGULAR_EXPRESSION "Table B.2")
-  add_test(NAME benchmark_density_smoke COMMAND density_benchmark --points 20000 --json)
-  set_tests_properties(benchmark_density_smoke PROPERTIES PASS_REGULAR_EXPRESSION "\"vs_jet_1_thread\": [0-9.]+")
-  add_test(NAME study_density_weights_smoke COMMAND density_weight_studies --runs 3)
-  set_tests_properties(study_density_weights_smoke PROPERTIES PASS_REGULAR_EXPRESSION "Table 6.3")
-  add_test(NAME benchmark_mls_smoke COMMAND mls_benchmark --points 20000 --json)
-  set_tests_properties(benchmark_mls_smoke PROPERTIES PASS_REGULAR_EXPRESSION "\"vs_jet_1_thread\": [0-9.]+")
+           COMMAND ${check} --text "Table B.2" --pairs "\\*\\*([0-9.]+)\\*\\* / [0-9.]+ \\[([0-9.]+)," 0.002 40
+                   -- $<TARGET_FILE:shape_aware_tables> --data ${PSX_DATA_DIR} --models fandisk
+                   --out ${CMAKE_CURRENT_BINARY_DIR}/study)
+  # The density weights take less time than CGAL's jet normals (0.39x measured); the floor of
+  # the density issue is 1x.
+  add_test(NAME benchmark_density_smoke
+           COMMAND ${check} --json vs_jet_1_thread < 1 -- $<TARGET_FILE:density_benchmark> --points 20000 --json)
+  # Table 6.3 on 3 thinned cylinders: the default reciprocal RBF weights give smaller normal
+  # errors than uniform PCA (the thesis: RBF beats PCA in 85.5 % of 1,000 experiments).
+  add_test(NAME study_density_weights_smoke
+           COMMAND ${check} --text "Table 6.3"
+                   --compare "RBF reciprocal \\(default\\) \\| ([0-9.]+)" < "PCA \\(uniform\\) \\| ([0-9.]+)"
+                   -- $<TARGET_FILE:density_weight_studies> --runs 3)
+  add_test(NAME benchmark_mls_smoke
+           COMMAND ${check} --json vs_jet_1_thread < 1 -- $<TARGET_FILE:mls_benchmark> --points 20000 --json)
+  # §7.3's automatic radius on the clean cube (0.29..) and μ^2rad ranking its edges first.
   add_test(NAME study_mls_features
-           COMMAND mls_studies --study features --data ${PSX_DATA_DIR} --out ${CMAKE_CURRENT_BINARY_DIR}/study_mls)
-  set_tests_properties(study_mls_features PROPERTIES PASS_REGULAR_EXPRESSION "cube_clean \\| 0\\.29[0-9]+ \\| 0\\.09[0-9]+ \\| mu_2rad \\| 1 ")
-  add_test(NAME benchmark_nvt_smoke COMMAND nvt_benchmark --points 20000 --json)
-  set_tests_properties(benchmark_nvt_smoke PROPERTIES PASS_REGULAR_EXPRESSION "\"vs_bilateral_1_thread\": [0-9.]+")
+           COMMAND ${check} --text "cube_clean \\| 0\\.29[0-9]+ \\| 0\\.09[0-9]+ \\| mu_2rad \\| 1 "
+                   -- $<TARGET_FILE:mls_studies> --study features --data ${PSX_DATA_DIR}
+                   --out ${CMAKE_CURRENT_BINARY_DIR}/study_mls)
+  add_test(NAME benchmark_nvt_smoke
+           COMMAND ${check} --json vs_bilateral_1_thread < 1.5 -- $<TARGET_FILE:nvt_benchmark> --points 20000 --json)
   # Table 5.1 on few samples: our reconstruction of the octahedron is the octahedron.
-  add_test(NAME study_vsa_table_5_1 COMMAND vsa_studies --study table5.1 --data ${PSX_DATA_DIR} --samples 2000)
-  set_tests_properties(study_vsa_table_5_1 PROPERTIES
-    PASS_REGULAR_EXPRESSION "\\| octahedron \\| ours \\(point-set VSA\\) \\| 8 \\| 8 \\| [0-9.e+-]+ \\| [0-9.]+e-1[0-9] \\|")
+  add_test(NAME study_vsa_table_5_1
+           COMMAND ${check}
+                   --text "\\| octahedron \\| ours \\(point-set VSA\\) \\| 8 \\| 8 \\| [0-9.e+-]+ \\| [0-9.]+e-1[0-9] \\|"
+                   --text "\\| dodecahedron \\| ours \\(point-set VSA\\) \\| 12 \\| 36 \\|[^\n]*closed, manifold, 12 proxies"
+                   -- $<TARGET_FILE:vsa_studies> --study table5.1 --data ${PSX_DATA_DIR} --samples 2000)
+  # 20 proxies on the subdivided model, in less time than CGAL's mesh VSA (0.34x measured).
   add_test(NAME benchmark_vsa_smoke
-           COMMAND vsa_benchmark --data ${PSX_DATA_DIR} --subdivisions 0 --proxies 20 --iterations 3 --json)
-  set_tests_properties(benchmark_vsa_smoke PROPERTIES PASS_REGULAR_EXPRESSION "\"vs_cgal_mesh_vsa_1_thread\": [0-9.]+")
+           COMMAND ${check} --json proxies == 20 --json vs_cgal_mesh_vsa_1_thread < 1
+                   -- $<TARGET_FILE:vsa_benchmark> --data ${PSX_DATA_DIR} --subdivisions 0 --proxies 20 --iterations 3 --json)
   # Faces along the region boundary rebuild the U prism; the thesis's angular order does not.
-  add_test(NAME study_vsa_nonconvex COMMAND vsa_studies --study nonconvex --samples 2000)
-  set_tests_properties(study_vsa_nonconvex PROPERTIES
-    PASS_REGULAR_EXPRESSION "\\| U prism \\| ours \\(boundary chain\\) \\| 10 \\| 28 \\|[^\n]*\\| closed, manifold, 10 proxies \\|")
+  add_test(NAME study_vsa_nonconvex
+           COMMAND ${check}
+                   --text "\\| U prism \\| ours \\(boundary chain\\) \\| 10 \\| 28 \\|[^\n]*\\| closed, manifold, 10 proxies \\|"
+                   -- $<TARGET_FILE:vsa_studies> --study nonconvex --samples 2000)
+  # Table 8.1 on the cube: ours more than halves the noisy input's MAD and D_v (12.5 degrees and
+  # 10.4e-3, seeded), and beats CGAL's bilateral smoothing on both (measured 4.47 against 5.32
+  # degrees, 1.83e-3 against 4.33e-3). The thesis prints 2.85 and 1.65e-3 for ours.
+  set(ours "cube \\| ours \\(0\\.3, 0\\.95, 150\\) \\| ")
+  set(noisy "cube \\| noisy input \\| ")
+  set(bilateral "cube \\| CGAL bilateral \\(k 16, 3 passes\\) \\| ")
   add_test(NAME study_nvt_table_8_1_cube
-           COMMAND nvt_studies --study table8.1 --model cube --data ${PSX_DATA_DIR} --out ${CMAKE_CURRENT_BINARY_DIR}/study_nvt)
-  set_tests_properties(study_nvt_table_8_1_cube PROPERTIES
-    PASS_REGULAR_EXPRESSION "cube \\| ours \\(0\\.3, 0\\.95, 150\\) \\| [0-9.]+ \\|.*against a sweep")
-  add_test(NAME benchmark_grid_smoke COMMAND grid_benchmark --points 20000 --json)
-  set_tests_properties(benchmark_grid_smoke PROPERTIES
-    PASS_REGULAR_EXPRESSION "\"build_speedup_vs_kdtree\": [0-9.]+, \"query_speedup_vs_knn\": [0-9.]+, \"recall_at_8_ring1\": 0\\.[0-9]+")
+           COMMAND ${check} --text "against a sweep"
+                   --compare "${ours}([0-9.]+)" < "${bilateral}([0-9.]+)"
+                   --compare "${ours}[0-9.]+ \\| [0-9.]+ \\| [0-9.]+ \\| ([0-9.]+)" < "${bilateral}[0-9.]+ \\| [0-9.]+ \\| [0-9.]+ \\| ([0-9.]+)"
+                   --compare "${ours}([0-9.]+)" < "${noisy}([0-9.]+)"
+                   --value "${ours}([0-9.]+)" < 6.25
+                   --value "${ours}[0-9.]+ \\| [0-9.]+ \\| [0-9.]+ \\| ([0-9.]+)" < 5.2
+                   -- $<TARGET_FILE:nvt_studies> --study table8.1 --model cube --data ${PSX_DATA_DIR}
+                   --out ${CMAKE_CURRENT_BINARY_DIR}/study_nvt)
+  # The grid on 20,000 random points: the one-ring holds 0.45 of the 8 nearest on the uniform
+  # input and 0.24 on the torus (seeded inputs: the same every run); re-stabilization after
+  # the small motion takes a few rounds, and is faster than a k-d tree rebuild.
+  add_test(NAME benchmark_grid_smoke
+           COMMAND ${check} --json recall_at_8_ring1 > 0.4 --json recall_at_8_ring1 < 0.5
+                   --json inputs.1.ring1_recall_at_8 > 0.2 --json inputs.1.ring1_recall_at_8 < 0.3
+                   --json inputs.0.restabilize_rounds < 20 --json restabilize_speedup_vs_rebuild > 1
+                   -- $<TARGET_FILE:grid_benchmark> --points 20000 --json)
   # Figure 3.17 on 2 sets: the percentages fall with m, and the thesis's ordering is printed.
-  add_test(NAME study_grid_figure_3_17 COMMAND grid_studies --study fig3.17 --sets 2 --placements 3)
-  set_tests_properties(study_grid_figure_3_17 PROPERTIES
-    PASS_REGULAR_EXPRESSION "\\| \\(d\\) largest energy gain \\| [89][0-9]\\.[0-9]+ \\| [4-7][0-9]\\.[0-9]+ \\|.*\\(d\\) best holds")
+  add_test(NAME study_grid_figure_3_17
+           COMMAND ${check}
+                   --text "\\| \\(d\\) largest energy gain \\| [89][0-9]\\.[0-9]+ \\| [4-7][0-9]\\.[0-9]+ \\|.*\\(d\\) best holds"
+                   -- $<TARGET_FILE:grid_studies> --study fig3.17 --sets 2 --placements 3)
   # On the fandisk's vertices the one-ring finds about 0.3 of the 8 nearest, the two-ring half.
-  add_test(NAME study_grid_quality_3d COMMAND grid_studies --study quality3d --data ${PSX_DATA_DIR})
-  set_tests_properties(study_grid_quality_3d PROPERTIES
-    PASS_REGULAR_EXPRESSION "\\| fandisk \\| 6475 \\| 0\\.[23][0-9]* \\| 0\\.[45][0-9]* \\|")
+  add_test(NAME study_grid_quality_3d
+           COMMAND ${check} --text "\\| fandisk \\| 6475 \\| 0\\.[23][0-9]* \\| 0\\.[45][0-9]* \\|"
+                   -- $<TARGET_FILE:grid_studies> --study quality3d --data ${PSX_DATA_DIR})
+  # Ch. 2: CGAL's Kd_tree examines about (k^(1/d) + b^(1/d))^d records per query, the bound;
+  # on 10^4 points 20 of 192 configurations exceed it (63 of 384 in the full study).
   add_test(NAME study_kd_tree_query_cost_smoke
-           COMMAND kd_tree_query_cost --max-points 10000 --out ${CMAKE_CURRENT_BINARY_DIR}/study)
+           COMMAND ${check} --value "([0-9]+) of 192 configurations examine more records than the bound" < 48
+                   -- $<TARGET_FILE:kd_tree_query_cost> --max-points 10000 --out ${CMAKE_CURRENT_BINARY_DIR}/study)
 endif()
 
 psx_fail_on_sanitizer_reports()

@@ -6,8 +6,13 @@ accept any number).
 usage: check_output.py [CHECK ...] -- PROGRAM [ARGUMENTS ...]
 
 checks:
-  --json KEY OP NUMBER     the JSON object the program prints last: KEY (a.b for nesting) OP NUMBER
+  --json KEY OP NUMBER     the JSON object the program prints last: KEY OP NUMBER (a.b for a
+                           member of a member, a.2 for an element of a list)
   --value REGEX OP NUMBER  the first group of the first match of REGEX in the output, as a number
+  --compare REGEX OP REGEX the first groups of the two regular expressions' first matches
+  --pairs REGEX TOLERANCE COUNT
+                           every match of REGEX has its two groups within TOLERANCE of each other
+                           (ours next to the thesis's), and there are at least COUNT matches
   --text REGEX             REGEX occurs in the output
 OP is one of < <= > >= ==.
 """
@@ -18,6 +23,11 @@ import subprocess
 import sys
 
 OPERATORS = {"<": operator.lt, "<=": operator.le, ">": operator.gt, ">=": operator.ge, "==": operator.eq}
+
+
+def first_number(pattern, output):
+    match = re.search(pattern, output, re.S)
+    return None if match is None else float(match.group(1))
 
 
 def main(argv):
@@ -42,14 +52,33 @@ def main(argv):
             ok = re.search(pattern, output, re.S) is not None
             print("%s: /%s/ %s" % ("ok" if ok else "FAILED", pattern, "found" if ok else "not found"))
             at += 2
+        elif kind == "--compare":
+            left, op, right = checks[at + 1], checks[at + 2], checks[at + 3]
+            at += 4
+            a, b = first_number(left, output), first_number(right, output)
+            ok = a is not None and b is not None and OPERATORS[op](a, b)
+            print("%s: /%s/ = %s %s /%s/ = %s" % ("ok" if ok else "FAILED", left, a, op, right, b))
+        elif kind == "--pairs":
+            pattern, tolerance, count = checks[at + 1], float(checks[at + 2]), int(checks[at + 3])
+            at += 4
+            pairs = [(float(m.group(1)), float(m.group(2))) for m in re.finditer(pattern, output)]
+            worst = max((abs(a - b) for a, b in pairs), default=float("inf"))
+            ok = len(pairs) >= count and worst <= tolerance
+            print("%s: %d pairs of /%s/ (at least %d), largest gap %g (at most %g)"
+                  % ("ok" if ok else "FAILED", len(pairs), pattern, count, worst, tolerance))
         elif kind in ("--json", "--value"):
             key, op, bound = checks[at + 1], checks[at + 2], float(checks[at + 3])
             at += 4
             if kind == "--json":
-                line = [l for l in output.splitlines() if l.strip().startswith("{")][-1]
-                value = json.loads(line)
-                for part in key.split("."):
-                    value = value[part]
+                lines = [l for l in output.splitlines() if l.strip().startswith("{")]
+                try:
+                    value = json.loads(lines[-1])
+                    for part in key.split("."):
+                        value = value[int(part)] if isinstance(value, list) else value[part]
+                except (IndexError, KeyError, ValueError) as error:
+                    print("FAILED: no %s in the JSON output (%r)" % (key, error))
+                    failures += 1
+                    continue
             else:
                 match = re.search(key, output, re.S)
                 if match is None:

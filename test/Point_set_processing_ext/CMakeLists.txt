@@ -31,7 +31,6 @@ add_test(NAME install_and_consume
 
 # The figure renderer (scripts/psx_figures.py): a small labelled point set from ASCII
 # and binary PLY, and a mesh, rendered and checked pixel by pixel for the label colors.
-set(PSX_PYTHON /usr/bin/python3 CACHE FILEPATH "Python with matplotlib (python3-matplotlib)")
 add_test(NAME figures_render_small
          COMMAND ${PSX_PYTHON} ${PROJECT_SOURCE_DIR}/test/figures/check_figure.py ${PROJECT_SOURCE_DIR}/scripts
                  ${CMAKE_CURRENT_BINARY_DIR}/figures)
