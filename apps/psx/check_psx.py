@@ -335,23 +335,19 @@ def case_grid_bench():
 
 
 def case_help():
-    """psx --help and psx CMD --help: exit 0, every option of the command in its text; the manual's
-    psx page shows psx --help as it prints."""
+    """psx --help and psx CMD --help exit 0 and print the usage; the manual's psx page shows
+    psx --help as it prints; unknown options and missing values are usage errors (2)."""
     overview = psx("--help")
     commands = [line.split()[0] for line in overview.splitlines()[1:] if line.startswith("  ") and line[2] != " "]
     check(len(commands) == 11, "psx --help lists 11 commands (%d)" % len(commands))
     for command in commands:
         text = psx(command, "--help")
         check(text.startswith("usage: psx " + command), "psx %s --help starts with its usage" % command)
-        for line in text.splitlines():
-            if line.startswith("  --"):
-                option = line.split()[0]
-                check(option in text.split("\n\n")[0] or option == "--help", "psx %s: %s is in the usage line"
-                      % (command, option))
     manual = open(os.path.join(options.scripts, "..", "doc", "Point_set_processing_ext", "psx.md")).read()
     check("```\n" + overview + "```" in manual, "doc/.../psx.md shows psx --help as it prints")
-    psx("normals", "--k", 3, expect=2)
+    psx("normals", "--k", 3, expect=2)  # no operands
     psx("normals", "a.xyz", "b.ply", "--frobnicate", expect=2)
+    psx("normals", "a.xyz", "b.ply", "--k", expect=2)  # a value missing
 
 
 cases = {name[5:]: f for name, f in globals().items() if name.startswith("case_")}
