@@ -31,8 +31,6 @@ Normal_estimation default_normal_estimation()
 
 std::size_t estimate_normals(Point_set& points, const Normal_estimation& how)
 {
-  if(how.backend == "grid" && how.method != "pca")
-    throw Failure(usage_error, "--backend grid works with --method pca only");
   if(!points.has_normal_map())
     points.add_normal_map();
   const auto normals = psx::parameters::normal_map(points.normal_map());
@@ -103,7 +101,6 @@ void check_shape_aware_size_options(const Arguments& args)
 
 Sizes_summary add_shape_aware_sizes(Point_set& points, const Arguments& args)
 {
-  check_shape_aware_size_options(args);
   const double a = args.number("sigmoid-a"), b = args.number("sigmoid-b");
   progress("choosing shape-aware neighborhood sizes (a = " + default_text(a) + ", b = " + default_text(b) + ")");
   Sizes_summary summary;

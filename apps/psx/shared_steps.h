@@ -27,7 +27,8 @@ struct Normal_estimation
 Normal_estimation default_normal_estimation();
 
 /// Estimates the normals into the point set's normal map (added if absent), keeping the points'
-/// order. Returns the number of normals MST could not orient.
+/// order. Returns the number of normals MST could not orient. `psx normals`, the one command
+/// that lets the user choose, refuses the grid with jet before reading its input.
 std::size_t estimate_normals(Point_set& points, const Normal_estimation& how);
 
 /// Makes sure the points have normals: the input's if it has them, else the default estimation,
@@ -41,7 +42,8 @@ std::vector<Vector> mesh_vertex_normals(const std::string& path, std::size_t exp
 /// The options of the shape-aware size selection (§1.5), shared by `neighborhoods` and `pipeline`.
 std::vector<Option> shape_aware_size_options();
 
-/// Runs the size selection with the options of `shape_aware_size_options()` and stores k_dim,
+/// Runs the size selection with the options of `shape_aware_size_options()`, checked by the
+/// caller with `check_shape_aware_size_options()` before it read the input, and stores k_dim,
 /// k_lambda, e_dim, e_lambda as properties; returns the sizes and a JSON summary.
 struct Sizes_summary
 {
