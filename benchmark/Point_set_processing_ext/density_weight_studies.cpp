@@ -215,7 +215,7 @@ void cylinder_study(std::size_t runs, std::uint64_t seed)
           normals.push_back({n.x(), n.y(), n.z()});
       } else {
         const auto weights = psx::compute_directional_density_weights<CGAL::Parallel_tag>(
-          search, psx::parameters::density_weight(columns[c].kind).rbf_orientation(columns[c].orientation));
+          search, psx::parameters::density_weight(columns[c].kind).density_rbf_orientation(columns[c].orientation));
         normals = psx::estimate_weighted_pca_normals<CGAL::Parallel_tag>(search, weights);
       }
       double sum = 0.;

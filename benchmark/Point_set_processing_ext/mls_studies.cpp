@@ -225,7 +225,7 @@ void features_study(const std::vector<Model>& models, const std::filesystem::pat
     for(const auto& [r1, r2] : radii) {
       const psx::Mls_feature_measures m =
         r1 > 0. ? psx::compute_mls_feature_measures<CGAL::Parallel_tag>(
-                    model.points, psx::parameters::neighbor_radius(r1).second_radius(r2))
+                    model.points, psx::parameters::neighbor_radius(r1).mls_second_radius(r2))
                 : psx::compute_mls_feature_measures<CGAL::Parallel_tag>(model.points);
       const psx::Kd_tree_search<Kernel> search(model.points);
       const auto weights = psx::compute_directional_density_weights<CGAL::Parallel_tag>(

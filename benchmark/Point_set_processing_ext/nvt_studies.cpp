@@ -331,7 +331,7 @@ Result mls(const Model& m)
   Point_set set = with_normals(m.noisy, m.noisy_normals);
   auto projected = set.add_property_map<Vector>("projected", Vector(0., 0., 0.)).first;
   psx::mls_project_point_set<CGAL::Parallel_tag>(
-    set, psx::parameters::normal_map(set.normal_map()).projected_normal_map(projected).degree_fitting(2));
+    set, psx::parameters::normal_map(set.normal_map()).mls_projected_normal_map(projected).degree_fitting(2));
   Result r;
   r.points.assign(set.points().begin(), set.points().end());
   for(auto it = set.begin(); it != set.end(); ++it)

@@ -28,7 +28,7 @@ int main()
 
   // One random seed; split and merge with κ = 0.1 find the faces.
   const psx::Vsa_segmentation result = psx::vsa_segment_point_set<CGAL::Sequential_tag>(
-    points, psx::parameters::normal_map(points.normal_map()).vsa_kappa(0.1).random_seed(42).proxy_map(proxy));
+    points, psx::parameters::normal_map(points.normal_map()).vsa_kappa(0.1).random_seed(42).vsa_proxy_map(proxy));
   std::cout << result.proxies.size() << " proxies after " << result.floods << " floods ("
             << psx::to_string(result.stop) << "), energy "
             << result.energy << ", " << result.adjacency.size() << " neighboring pairs\n";

@@ -23,7 +23,7 @@ int main()
 
   // The defaults of §8.3.1 (ε = 2 ℓ_a, ν = 2ε, α = 0.1, D = 3) with τ = 0.3, ρ = 0.95, 20 iterations.
   const psx::Nvt_denoising_summary summary = psx::nvt_denoise_point_set<CGAL::Parallel_tag>(
-    points, psx::parameters::feature_map(feature).callback([](double done) {
+    points, psx::parameters::nvt_feature_map(feature).callback([](double done) {
       std::cerr << "\r" << int(100. * done) << " %";
       return true;
     }));

@@ -183,7 +183,7 @@ TEMPLATE_TEST_CASE("cancelling nvt_denoise_point_set leaves points, normals and 
   const Canceller cancel{0.3};
   const psx::Nvt_denoising_summary summary = psx::nvt_denoise_point_set<TestType>(
     points, psx::parameters::normal_map(points.normal_map())
-              .feature_map(feature)
+              .nvt_feature_map(feature)
               .number_of_iterations(5)
               .callback(cancel.callback()));
   INFO(tag_name<TestType>());
@@ -203,7 +203,7 @@ TEMPLATE_TEST_CASE("cancelling vsa_segment_point_set keeps a consistent partitio
   // A callback that says no at its first call: the flood loop stops after its first flood.
   const Canceller cancel{0.};
   const psx::Vsa_segmentation segmentation = psx::vsa_segment_point_set<TestType>(
-    points, psx::parameters::normal_map(points.normal_map()).proxy_map(proxy).callback(cancel.callback()));
+    points, psx::parameters::normal_map(points.normal_map()).vsa_proxy_map(proxy).callback(cancel.callback()));
   INFO(tag_name<TestType>());
   CHECK(*cancel.refused);
   CHECK(segmentation.stop == psx::Vsa_stop::cancelled);

@@ -36,7 +36,7 @@ Offsets regular_polygon(std::size_t k, double radius = 1., double phase = 0.3)
 std::vector<double> weights(const Offsets& offsets, psx::Density_weight kind,
                             psx::Rbf_orientation orientation = psx::Rbf_orientation::reciprocal)
 {
-  return psx::directional_density_weights(offsets, psx::parameters::density_weight(kind).rbf_orientation(orientation));
+  return psx::directional_density_weights(offsets, psx::parameters::density_weight(kind).density_rbf_orientation(orientation));
 }
 
 double angle_between(const std::array<double, 3>& a, const Kernel::Vector_3& b)
@@ -61,7 +61,7 @@ TEST_CASE("every weight is 1 on regular k-gons, k = 3..20, to 1e-14", "[density]
           REQUIRE(std::abs(x - 1.) < 1e-14);
         const std::vector<double> pu = psx::directional_density_weights(
           regular_polygon(k, radius),
-          psx::parameters::density_weight(kind).weight_normalization(psx::Weight_normalization::partition_of_unity));
+          psx::parameters::density_weight(kind).density_weight_normalization(psx::Weight_normalization::partition_of_unity));
         double sum = 0.;
         for(double x : pu)
           sum += x;

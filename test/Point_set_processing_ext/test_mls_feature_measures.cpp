@@ -127,14 +127,14 @@ TEST_CASE("MLS feature measures: parameters and cancellation", "[features]")
 {
   const auto cube = psx::generate_cube(8);
   namespace np = psx::parameters;
-  CHECK_THROWS_WITH(psx::compute_mls_feature_measures<CGAL::Sequential_tag>(cube.points, np::neighbor_radius(0.3).second_radius(0.5)),
-                    Contains("`second_radius`"));
-  CHECK_THROWS_WITH(psx::compute_mls_feature_measures<CGAL::Sequential_tag>(cube.points, np::per_point_radius(true)),
-                    Contains("`per_point_radius`"));
+  CHECK_THROWS_WITH(psx::compute_mls_feature_measures<CGAL::Sequential_tag>(cube.points, np::neighbor_radius(0.3).mls_second_radius(0.5)),
+                    Contains("`mls_second_radius`"));
+  CHECK_THROWS_WITH(psx::compute_mls_feature_measures<CGAL::Sequential_tag>(cube.points, np::mls_per_point_radius(true)),
+                    Contains("`mls_per_point_radius`"));
   CHECK_THROWS_WITH(psx::compute_mls_feature_measures<CGAL::Sequential_tag>(cube.points, np::degree_fitting(-1)),
                     Contains("`degree_fitting`"));
   const auto explicit_radii =
-    psx::compute_mls_feature_measures<CGAL::Sequential_tag>(cube.points, np::neighbor_radius(0.4).second_radius(0.2));
+    psx::compute_mls_feature_measures<CGAL::Sequential_tag>(cube.points, np::neighbor_radius(0.4).mls_second_radius(0.2));
   CHECK(explicit_radii.radius == 0.4);
   CHECK(explicit_radii.second_radius == 0.2);
   // Coincident samples: the automatic radius is 0, nothing is projected, every measure is NaN.

@@ -236,7 +236,7 @@ TEST_CASE("Automatic radius: every point gets M neighbors with theta >= 0.1, and
   CHECK(r < 0.35);
   // Per-point radii: each sample gets its own (at most the global one), and a query point the
   // radius of its nearest sample.
-  const psx::Mls_surface<Kernel> global(cube.points), per_point(cube.points, psx::parameters::per_point_radius(true));
+  const psx::Mls_surface<Kernel> global(cube.points), per_point(cube.points, psx::parameters::mls_per_point_radius(true));
   CHECK(global.radius() == r);
   for(std::size_t i = 0; i < cube.size(); i += 101)
     CHECK(per_point.radius(i) == radii[i]);
@@ -255,7 +255,7 @@ TEST_CASE("Per-point radii smooth a noisy sphere too", "[mls]")
   double before = 0.;
   for(const Point& p : sphere.points)
     before += std::pow(radius_of(p) - 1., 2);
-  const auto summary = psx::mls_project_point_set<CGAL::Parallel_tag>(points, psx::parameters::per_point_radius(true));
+  const auto summary = psx::mls_project_point_set<CGAL::Parallel_tag>(points, psx::parameters::mls_per_point_radius(true));
   double after = 0.;
   for(const Point& p : points.points())
     after += std::pow(radius_of(p) - 1., 2);
@@ -286,7 +286,7 @@ TEST_CASE("MLS writes the polynomial normals, oriented like the input normals", 
   Point_set points = to_point_set(sphere.points, sphere.normals);
   auto projected_normals = points.add_property_map<Vector>("mls_normal", Vector(0, 0, 0)).first;
   psx::mls_project_point_set<CGAL::Sequential_tag>(
-    points, psx::parameters::normal_map(points.normal_map()).projected_normal_map(projected_normals));
+    points, psx::parameters::normal_map(points.normal_map()).mls_projected_normal_map(projected_normals));
   double worst = 0., total = 0.;
   for(auto index : points) {
     const Vector exact = (points.point(index) - CGAL::ORIGIN) / radius_of(points.point(index));
@@ -386,8 +386,8 @@ TEST_CASE("MLS rejects bad parameters and leaves the points untouched", "[mls]")
   CHECK_THROWS_WITH(psx::mls_project_point_set<CGAL::Sequential_tag>(set, np::sigmoid_a(1.).shape_aware(true)),
                     Contains("`sigmoid_a`"));
   CHECK_THROWS_WITH(
-    psx::mls_project_point_set<CGAL::Sequential_tag>(set, np::neighbor_radius(0.2).per_point_radius(true)),
-    Contains("`per_point_radius`"));
+    psx::mls_project_point_set<CGAL::Sequential_tag>(set, np::neighbor_radius(0.2).mls_per_point_radius(true)),
+    Contains("`mls_per_point_radius`"));
   CHECK(untouched());
   // Cancelling through the callback leaves the points untouched too.
   const auto summary = psx::mls_project_point_set<CGAL::Parallel_tag>(set, np::callback([](double) { return false; }));

@@ -50,7 +50,7 @@ TEST_CASE("NVT denoising of a noisy cube: closer to the surface, better normals 
   Point_set set = with_normals(noisy, pca);
   auto feature = set.add_property_map<int>("feature", -1).first;
   const psx::Nvt_denoising_summary summary = psx::nvt_denoise_point_set<CGAL::Parallel_tag>(
-    set, psx::parameters::normal_map(set.normal_map()).feature_map(feature));
+    set, psx::parameters::normal_map(set.normal_map()).nvt_feature_map(feature));
   REQUIRE(summary.completed);
   CHECK(set.size() == noisy.size());
   // Away from the edges (2 l from every edge) the exact normal is the face's.

@@ -186,7 +186,7 @@ TEST_CASE("VSA finds one proxy per face of each regular polyhedron from any seed
     for(std::size_t m : {1u, 5u, 50u})
       for(unsigned seed = 0; seed < 10; ++seed) {
         const psx::Vsa_segmentation result = psx::vsa_segment_point_set<CGAL::Sequential_tag>(
-          set, psx::parameters::normal_map(set.normal_map()).initial_proxies(m).random_seed(seed));
+          set, psx::parameters::normal_map(set.normal_map()).vsa_initial_proxies(m).random_seed(seed));
         INFO("faces " << faces << ", m " << m << ", seed " << seed << ": " << result.proxies.size()
                       << " proxies after " << result.floods << " floods, energy " << result.energy);
         CHECK(result.proxies.size() == faces);
@@ -325,23 +325,23 @@ TEST_CASE("VSA split and merge: κ sets the number of proxies; the thesis's spli
   auto proxy = set.add_property_map<std::size_t>("proxy", 0).first;
   // Without split and merge the number of proxies is the number of seeds.
   const auto fixed = psx::vsa_segment_point_set<CGAL::Sequential_tag>(
-    set, psx::parameters::normal_map(set.normal_map()).initial_proxies(3).vsa_kappa(
+    set, psx::parameters::normal_map(set.normal_map()).vsa_initial_proxies(3).vsa_kappa(
            std::numeric_limits<double>::infinity()));
   CHECK(fixed.proxies.size() == 3);
   // A κ above the union measure of two faces merges everything that touches: fewer than 6.
   const auto coarse = psx::vsa_segment_point_set<CGAL::Sequential_tag>(
-    set, psx::parameters::normal_map(set.normal_map()).initial_proxies(50).vsa_kappa(0.7).proxy_map(proxy));
+    set, psx::parameters::normal_map(set.normal_map()).vsa_initial_proxies(50).vsa_kappa(0.7).vsa_proxy_map(proxy));
   CHECK(coarse.proxies.size() < 6);
   for(std::size_t i = 0; i < cube.size(); ++i)
     CHECK(proxy[Point_set::Index(static_cast<Point_set::Index::size_type>(i))] == coarse.labels[i]);
   // The sum measure on the same data: κ scales with the region's size.
   const auto summed = psx::vsa_segment_point_set<CGAL::Sequential_tag>(
-    set, psx::parameters::normal_map(set.normal_map()).initial_proxies(1).vsa_kappa(5.).vsa_kappa_measure(
+    set, psx::parameters::normal_map(set.normal_map()).vsa_initial_proxies(1).vsa_kappa(5.).vsa_kappa_measure(
            psx::Vsa_kappa_measure::sum));
   CHECK(summed.proxies.size() >= 6);
   // The thesis's split by the principal direction of the positions also separates the faces.
   const auto thesis_rule = psx::vsa_segment_point_set<CGAL::Sequential_tag>(
-    set, psx::parameters::normal_map(set.normal_map()).initial_proxies(1).vsa_split_rule(
+    set, psx::parameters::normal_map(set.normal_map()).vsa_initial_proxies(1).vsa_split_rule(
            psx::Vsa_split_rule::principal_direction));
   INFO("principal-direction split: " << thesis_rule.proxies.size() << " proxies, " << thesis_rule.floods << " floods");
   CHECK(thesis_rule.proxies.size() >= 6);
@@ -423,8 +423,8 @@ TEST_CASE("VSA rejects bad input", "[vsa]")
                     Contains("`vsa_kappa`"));
   CHECK_THROWS_WITH(psx::vsa_segment_point_set<CGAL::Sequential_tag>(set, psx::parameters::normal_map(nm).vsa_kappa(NAN)),
                     Contains("`vsa_kappa`"));
-  CHECK_THROWS_WITH(psx::vsa_segment_point_set<CGAL::Sequential_tag>(set, psx::parameters::normal_map(nm).initial_proxies(0)),
-                    Contains("`initial_proxies`"));
+  CHECK_THROWS_WITH(psx::vsa_segment_point_set<CGAL::Sequential_tag>(set, psx::parameters::normal_map(nm).vsa_initial_proxies(0)),
+                    Contains("`vsa_initial_proxies`"));
   CHECK_THROWS_WITH(
     psx::vsa_segment_point_set<CGAL::Sequential_tag>(set, psx::parameters::normal_map(nm).number_of_iterations(0)),
     Contains("`number_of_iterations`"));
@@ -451,10 +451,10 @@ TEST_CASE("VSA rejects bad input", "[vsa]")
   fewer.remove(*fewer.begin());
   fewer.collect_garbage();
   CHECK_THROWS_WITH(psx::vsa_reconstruct_surface(fewer, segmentation), Contains("`segmentation`"));
-  CHECK_THROWS_WITH(psx::vsa_reconstruct_surface(faces_only, segmentation, psx::parameters::max_vertex_offset(0.)),
-                    Contains("`max_vertex_offset`"));
-  CHECK_THROWS_WITH(psx::vsa_reconstruct_surface(faces_only, segmentation, psx::parameters::vertex_merge_distance(-1.)),
-                    Contains("`vertex_merge_distance`"));
+  CHECK_THROWS_WITH(psx::vsa_reconstruct_surface(faces_only, segmentation, psx::parameters::vsa_max_vertex_offset(0.)),
+                    Contains("`vsa_max_vertex_offset`"));
+  CHECK_THROWS_WITH(psx::vsa_reconstruct_surface(faces_only, segmentation, psx::parameters::vsa_vertex_merge_distance(-1.)),
+                    Contains("`vsa_vertex_merge_distance`"));
   std::vector<double> negative(cube.size(), 1.);
   negative[3] = -1.;
   CHECK_THROWS_WITH(psx::Point_set_shape_approximation(cube.points, cube.normals, graph, negative), Contains("`weights`"));

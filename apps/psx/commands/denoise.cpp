@@ -31,7 +31,7 @@ int run_denoise(const Arguments& args)
   // overwritten.
   auto feature = points.add_property_map<int>("feature", 0).first;
   const auto np = psx::parameters::normal_map(points.normal_map())
-                    .feature_map(feature)
+                    .nvt_feature_map(feature)
                     .number_of_iterations(iterations)
                     .shape_aware(shape_aware)
                     .sigmoid_b(b)

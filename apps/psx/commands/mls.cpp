@@ -28,7 +28,7 @@ int run_mls(const Arguments& args)
                     .shape_aware(shape_aware)
                     .sigmoid_a(a)
                     .sigmoid_b(b)
-                    .projected_normal_map(mls_normals)
+                    .mls_projected_normal_map(mls_normals)
                     .callback(progress_bar("MLS projection"));
   progress(std::string(shape_aware ? "shape-aware " : "") + "MLS projection, degree " + std::to_string(mls.degree) + ", " +
            (mls.automatic ? "automatic radius (M = " + std::to_string(mls.min_neighbors) + ")"

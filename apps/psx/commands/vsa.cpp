@@ -35,10 +35,10 @@ int run_vsa(const Arguments& args)
   const psx::Vsa_segmentation segmentation = psx::vsa_segment_point_set<CGAL::Parallel_tag>(
     points, psx::parameters::normal_map(points.normal_map())
               .vsa_kappa(kappa)
-              .initial_proxies(m)
+              .vsa_initial_proxies(m)
               .random_seed(seed)
               .number_of_iterations(iterations)
-              .proxy_map(proxy)
+              .vsa_proxy_map(proxy)
               .callback(progress_bar("flooding")));
   progress("reconstruction from " + std::to_string(segmentation.proxies.size()) + " proxies");
   const psx::Vsa_reconstruction reconstruction = psx::vsa_reconstruct_surface(points, segmentation);

@@ -151,7 +151,7 @@ void denoise_stage(Pipeline_run& run)
                  [&] {
                    auto feature = run.points.add_property_map<int>("feature", 0).first;
                    const auto np = psx::parameters::normal_map(run.points.normal_map())
-                                     .feature_map(feature)
+                                     .nvt_feature_map(feature)
                                      .number_of_iterations(s.iterations)
                                      .callback(progress_bar("denoising"));
                    const psx::Nvt_denoising_summary d =
@@ -209,7 +209,7 @@ void vsa_stage(Pipeline_run& run)
     auto proxy = run.points.add_property_map<int>("proxy", 0).first;
     run.segmentation = psx::vsa_segment_point_set<CGAL::Parallel_tag>(
       run.points, psx::parameters::normal_map(run.points.normal_map())
-                    .proxy_map(proxy)
+                    .vsa_proxy_map(proxy)
                     .vsa_kappa(run.settings.kappa)
                     .callback(progress_bar("flooding")));
     const psx::Vsa_segmentation& s = *run.segmentation;

@@ -24,7 +24,6 @@
 
 #include <algorithm>
 #include <array>
-#include <atomic>
 #include <cmath>
 #include <cstdint>
 #include <functional>
@@ -210,7 +209,7 @@ public:
   /// §5.2.1. Throws `std::invalid_argument` if `m == 0`.
   void initialize_random_seeds(std::size_t m, std::uint64_t seed)
   {
-    internal::require(m >= 1, "initial_proxies", ">= 1", m);
+    internal::require(m >= 1, "vsa_initial_proxies", ">= 1", m);
     std::mt19937_64 random(seed);
     const std::size_t n = size();
     std::vector<std::uint32_t> pool(n);
@@ -360,14 +359,14 @@ public:
     if(!std::isfinite(m_options.kappa))
       return false;
     const std::size_t m = m_proxies.size();
-    group_members_by_region();
+    m_regions.group(m_labels, m);
 
     // Split: the second half gets a new label.
     std::vector<char> split(m, 0);
     std::uint32_t next_label = std::uint32_t(m);
     std::vector<std::uint32_t> parent; // of the labels from m on
     for(std::size_t i = 0; i < m; ++i) {
-      const Region_members region = region_members(i);
+      const Region_members region = m_regions.members(i);
       if(region.size() < 2 || !(measure(m_proxies[i].energy, m_proxies[i].weight) > m_options.kappa))
         continue;
       if(m_options.split_rule == Vsa_split_rule::normal_two_means)
@@ -389,7 +388,7 @@ public:
     // Merge: candidates among the flood's neighbors, both unsplit.
     std::vector<Region_sums> sums(m);
     for(std::size_t i = 0; i < m; ++i)
-      for(std::uint32_t j : region_members(i))
+      for(std::uint32_t j : m_regions.members(i))
         sums[i].add(m_normals[j], m_weights[j]);
     std::vector<std::tuple<double, std::uint32_t, std::uint32_t>> candidates;
     for(const auto& [a, b] : m_adjacent) {
@@ -402,7 +401,7 @@ public:
         continue;
       double energy = 0.;
       for(std::uint32_t r : {a, b})
-        for(std::uint32_t j : region_members(r))
+        for(std::uint32_t j : m_regions.members(r))
           energy += m_weights[j] * squared_deviation(j, *normal);
       const double union_measure = measure(energy, both.weight);
       if(union_measure < m_options.kappa)
@@ -470,7 +469,7 @@ public:
       if(remaining > 0 && --remaining == 0)
         return Vsa_stop::cycle;
       if(!settled && remaining == 0) {
-        const auto [entry, is_new] = first_flood_of.emplace(partition_hash(), m_floods);
+        const auto [entry, is_new] = first_flood_of.emplace(internal::partition_hash(m_proxies.size(), m_labels), m_floods);
         if(!is_new) { // the floods from entry->second on repeat: go to the period's best one
           const auto first = energy_after.begin() + std::ptrdiff_t(entry->second - 1);
           const std::size_t best = std::size_t(std::min_element(first, energy_after.end() - 1) - first);
@@ -533,6 +532,7 @@ public:
 private:
   static constexpr std::uint32_t unassigned = std::numeric_limits<std::uint32_t>::max();
   using Region_sums = internal::Vsa_region_sums;
+  using Region_members = internal::Regions_by_label::Members;
 
   std::optional<std::array<double, 3>> fitted_normal(const Region_sums& sums) const
   {
@@ -546,20 +546,6 @@ private:
   double squared_deviation(std::size_t j, const std::array<double, 3>& normal) const
   {
     return squared_deviation(m_normals[j], normal);
-  }
-
-  // SplitMix64 over the labels and the number of proxies.
-  std::uint64_t partition_hash() const
-  {
-    const auto mix = [](std::uint64_t z) {
-      z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-      z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-      return z ^ (z >> 31);
-    };
-    std::uint64_t h = mix(m_proxies.size());
-    for(std::uint32_t label : m_labels)
-      h = mix(h + 0x9E3779B97F4A7C15ull + label);
-    return h;
   }
 
   using Flood_entry = std::tuple<double, std::uint32_t, std::uint32_t>; // error, point, proxy
@@ -578,30 +564,16 @@ private:
     const std::uint32_t top = std::get<1>(heap.front());
     for(std::size_t e = m_graph_offsets[top]; e < m_graph_offsets[top + 1]; ++e) {
       const std::uint32_t q = m_graph[e];
-      prefetch(&m_flood[q]);
-      prefetch(&m_normals[q]);
+      internal::prefetch(&m_flood[q]);
+      internal::prefetch(&m_normals[q]);
     }
     for(std::size_t h = 1; h < 3 && h < heap.size(); ++h) {
       const std::uint32_t x = std::get<1>(heap[h]);
-      prefetch(&m_flood[x]);
-      prefetch(m_graph.data() + m_graph_offsets[x]); // one past the end for a last empty row
+      internal::prefetch(&m_flood[x]);
+      internal::prefetch(m_graph.data() + m_graph_offsets[x]); // one past the end for a last empty row
     }
     for(std::size_t h = 3; h < 7 && h < heap.size(); ++h)
-      prefetch(&m_graph_offsets[std::get<1>(heap[h])]);
-  }
-
-  // A hint to load the cache line of `address`. GCC 12 at -O2 deletes loops whose only work is
-  // prefetching (it counts a prefetch free of side effects, and C++ lets it assume that such a
-  // loop ends): without the signal fence, which emits no instruction, none of the loops above
-  // was compiled.
-  static void prefetch(const void* address)
-  {
-#if defined(__GNUC__) || defined(__clang__)
-    __builtin_prefetch(address);
-    std::atomic_signal_fence(std::memory_order_seq_cst);
-#else
-    (void)address;
-#endif
+      internal::prefetch(&m_graph_offsets[std::get<1>(heap[h])]);
   }
 
   void require_proxies() const
@@ -639,38 +611,6 @@ private:
     }
     std::fill(m_labels.begin(), m_labels.end(), unassigned);
     m_adjacent.clear();
-  }
-
-  // The points of one region, in increasing index order: a slice of m_split.members.
-  struct Region_members
-  {
-    const std::uint32_t* first;
-    std::size_t count;
-    std::size_t size() const { return count; }
-    const std::uint32_t* begin() const { return first; }
-    const std::uint32_t* end() const { return first + count; }
-    std::uint32_t operator[](std::size_t k) const { return first[k]; }
-  };
-
-  // Groups the points by label (a counting sort, stable: increasing index within a region).
-  void group_members_by_region()
-  {
-    std::vector<std::size_t>& begin = m_split.region_begin;
-    begin.assign(m_proxies.size() + 1, 0);
-    for(std::uint32_t label : m_labels)
-      ++begin[label + 1];
-    for(std::size_t i = 1; i < begin.size(); ++i)
-      begin[i] += begin[i - 1];
-    m_split.members.resize(size());
-    std::vector<std::size_t> next(begin.begin(), begin.end() - 1);
-    for(std::uint32_t j = 0; j < size(); ++j)
-      m_split.members[next[m_labels[j]]++] = j;
-  }
-
-  Region_members region_members(std::size_t i) const
-  {
-    const std::size_t first = m_split.region_begin[i];
-    return Region_members{m_split.members.data() + first, m_split.region_begin[i + 1] - first};
   }
 
   // The normal two-means split (internal/vsa_metric.h) of a region, on its normals and weights
@@ -721,10 +661,9 @@ private:
   // The buffers of split_and_merge(), kept from round to round: at 10^7 points, fresh ones
   // cost more in page faults (the first touch of new memory, about 3 s/GiB on the machine of
   // the manual's measures) than the split's arithmetic.
+  internal::Regions_by_label m_regions;
   struct Split_buffers
   {
-    std::vector<std::uint32_t> members;    // point indices grouped by region (see region_members())
-    std::vector<std::size_t> region_begin; // one per proxy, and the end
     std::vector<std::array<double, 3>> normals; // of the region being split
     std::vector<double> weights;                // of the region being split
     std::vector<char> side;                     // the split's result: 1 for the second part

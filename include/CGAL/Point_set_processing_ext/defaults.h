@@ -73,7 +73,7 @@ constexpr double mls_tolerance = 1e-10;
 /// Step one gives up after this many iterations (the last iterate is used, and reported).
 constexpr std::size_t mls_max_iterations = 100;
 /// r2 = r1 / 3 of §7.3, the second radius of μ^2rad.
-constexpr double second_radius_ratio = 1. / 3.;
+constexpr double mls_second_radius_ratio = 1. / 3.;
 
 // --- NVT denoising (ch. 8) ---------------------------------------------------------------------------
 
@@ -101,7 +101,7 @@ constexpr std::size_t nvt_spacing_k = 6;
 constexpr double nvt_nu_in_epsilon = 2.;
 /// The feature threshold of §8.2.2 on the covariance eigenvalues divided by ε²: it classifies
 /// every point of a clean grid cube by its label (tested).
-constexpr double feature_threshold = 0.05;
+constexpr double nvt_feature_threshold = 0.05;
 /// The normal bandwidth of W_ij (8.17), a factor of 1/δ²: the printed 16.
 constexpr double nvt_normal_bandwidth = 16.;
 /// The distance bandwidth of W_ij (8.17), a factor of 1/δ²: the printed 4.

@@ -80,10 +80,10 @@ struct Tangent_frame
 namespace defaults {
 /// The weights of ch. 6 when `density_weight` is not given: σ^RBF (6.15).
 constexpr Density_weight density_weight = Density_weight::rbf;
-/// How the weights are normalized when `weight_normalization` is not given.
-constexpr Weight_normalization weight_normalization = Weight_normalization::mean_one;
-/// The orientation of σ^RBF when `rbf_orientation` is not given.
-constexpr Rbf_orientation rbf_orientation = Rbf_orientation::reciprocal;
+/// How the weights are normalized when `density_weight_normalization` is not given.
+constexpr Weight_normalization density_weight_normalization = Weight_normalization::mean_one;
+/// The orientation of σ^RBF when `density_rbf_orientation` is not given.
+constexpr Rbf_orientation density_rbf_orientation = Rbf_orientation::reciprocal;
 } // namespace defaults
 
 /// \cond SKIP_IN_MANUAL
@@ -261,8 +261,8 @@ void rbf_weights(const std::vector<double>& angles, IndexAt index_at, Weight_nor
 struct Density_options
 {
   Density_weight kind = defaults::density_weight;
-  Weight_normalization normalization = defaults::weight_normalization;
-  Rbf_orientation orientation = defaults::rbf_orientation;
+  Weight_normalization normalization = defaults::density_weight_normalization;
+  Rbf_orientation orientation = defaults::density_rbf_orientation;
 };
 
 // Per-thread scratch of the per-point kernel.
@@ -303,8 +303,8 @@ Density_options density_options(const NamedParameters& np)
 {
   Density_options options;
   options.kind = parameter_or(np, internal_np::density_weight, defaults::density_weight);
-  options.normalization = parameter_or(np, internal_np::weight_normalization, defaults::weight_normalization);
-  options.orientation = parameter_or(np, internal_np::rbf_orientation, defaults::rbf_orientation);
+  options.normalization = parameter_or(np, internal_np::density_weight_normalization, defaults::density_weight_normalization);
+  options.orientation = parameter_or(np, internal_np::density_rbf_orientation, defaults::density_rbf_orientation);
   return options;
 }
 
@@ -324,8 +324,8 @@ inline Tangent_frame tangent_frame(const std::vector<std::array<double, 3>>& off
 /// neighborhoods or operators.
 ///
 /// \param offsets p_j - p_i for the neighbors p_j of p_i (p_i itself excluded)
-/// \param np `density_weight` (default `Density_weight::rbf`), `weight_normalization`
-///        (default `mean_one`), `rbf_orientation` (default `reciprocal`)
+/// \param np `density_weight` (default `Density_weight::rbf`), `density_weight_normalization`
+///        (default `mean_one`), `density_rbf_orientation` (default `reciprocal`)
 /// \returns one weight per offset, in the same order. Ties in angle are broken by position in
 ///          `offsets` (the thesis breaks them by index: pass offsets sorted by index for that).
 ///          A degenerate frame (see `Tangent_frame`) gives uniform weights.
@@ -370,9 +370,9 @@ struct Directional_density_weights
 ///     \cgalParamDefault{`Neighborhood::relaxed_k_nearest(12)`, the relaxed neighborhood (6.1)} \cgalParamNEnd
 ///   \cgalParamNBegin{density_weight} \cgalParamDescription{which σ}
 ///     \cgalParamDefault{`Density_weight::rbf`} \cgalParamNEnd
-///   \cgalParamNBegin{weight_normalization} \cgalParamDescription{Σ_j σ_ij = |N_i| or 1}
+///   \cgalParamNBegin{density_weight_normalization} \cgalParamDescription{Σ_j σ_ij = |N_i| or 1}
 ///     \cgalParamDefault{`Weight_normalization::mean_one`} \cgalParamNEnd
-///   \cgalParamNBegin{rbf_orientation} \cgalParamDescription{σ^RBF toward sparse or dense directions}
+///   \cgalParamNBegin{density_rbf_orientation} \cgalParamDescription{σ^RBF toward sparse or dense directions}
 ///     \cgalParamDefault{`Rbf_orientation::reciprocal`} \cgalParamNEnd
 ///   \cgalParamNBegin{callback} \cgalParamDescription{progress in [0, 1]; false cancels and an
 ///     empty result is returned} \cgalParamNEnd

@@ -23,7 +23,7 @@ namespace Point_set_processing_ext {
 
 /// \ingroup PkgPointSetProcessingExtFeatures
 /// The class of a point of a piecewise smooth surface: the ground truth of the synthetic point
-/// sets, and what the denoising's classification (§8.2.2) writes to its `feature_map` (as an
+/// sets, and what the denoising's classification (§8.2.2) writes to its `nvt_feature_map` (as an
 /// int: 0, 1, 2).
 enum class Feature_label : std::uint8_t
 {

@@ -69,11 +69,11 @@ inline std::vector<double> normalize_measure(const std::vector<double>& measure)
 /// \tparam ConcurrencyTag `CGAL::Sequential_tag` or `CGAL::Parallel_tag`
 /// \param points the input, not modified
 /// \param np `point_map`, `neighbor_radius` (r1; default: the automatic radius of §7.3 with
-///        `mls_min_neighbors`, 30), `second_radius` (r2; default r1/3 as in §7.3),
+///        `mls_min_neighbors`, 30), `mls_second_radius` (r2; default r1/3 as in §7.3),
 ///        `degree_fitting` (m, default 2; §7.3 used 3), `mls_tolerance`, `number_of_iterations`
 ///        (as `Mls_surface`), `callback` (progress over both passes; false cancels).
-/// \throws std::invalid_argument for bad parameters (as `Mls_surface`; `second_radius` must be
-///         in (0, r1]); `per_point_radius` and `shape_aware` are not used by ch. 7 and rejected.
+/// \throws std::invalid_argument for bad parameters (as `Mls_surface`; `mls_second_radius` must be
+///         in (0, r1]); `mls_per_point_radius` and `shape_aware` are not used by ch. 7 and rejected.
 ///
 /// Degenerate input: samples all at one place (automatic radius 0) cannot be projected; every
 /// measure is NaN and `not_projected` counts them all.
@@ -88,7 +88,7 @@ Mls_feature_measures compute_mls_feature_measures(const PointRange& points,
   using Kernel = typename NP_helper::Geom_traits;
   using Point_3 = typename Kernel::Point_3;
   const internal::Mls_options options = internal::mls_options(np);
-  internal::require(!options.per_point_radius, "per_point_radius", "false for the feature measures", "true");
+  internal::require(!options.per_point_radius, "mls_per_point_radius", "false for the feature measures", "true");
   internal::require(!options.shape_aware, "shape_aware", "false for the feature measures", "true");
   const std::function<bool(double)> callback =
     internal::parameter_or(np, CGAL::internal_np::callback, std::function<bool(double)>());
@@ -100,11 +100,11 @@ Mls_feature_measures compute_mls_feature_measures(const PointRange& points,
 
   const Mls_surface<Kernel> surface(points, np, ConcurrencyTag());
   const double r1 = surface.radius();
-  const double r2 = double(internal::parameter_or(np, internal_np::second_radius, defaults::second_radius_ratio * r1));
+  const double r2 = double(internal::parameter_or(np, internal_np::mls_second_radius, defaults::mls_second_radius_ratio * r1));
   // Samples all at one place give the automatic radius 0: none can be projected, and every
   // measure is NaN (not_projected = n), as Mls_surface reports for such samples.
-  const bool coincident = r1 == 0. && !internal::has_parameter(np, internal_np::second_radius);
-  internal::require(coincident || (r2 > 0. && r2 <= r1), "second_radius", "in (0, neighbor_radius]", r2);
+  const bool coincident = r1 == 0. && !internal::has_parameter(np, internal_np::mls_second_radius);
+  internal::require(coincident || (r2 > 0. && r2 <= r1), "mls_second_radius", "in (0, neighbor_radius]", r2);
 
   Mls_feature_measures result;
   result.radius = r1;

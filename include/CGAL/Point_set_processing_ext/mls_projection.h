@@ -202,8 +202,8 @@ Mls_options mls_options(const NamedParameters& np)
   }
   o.min_neighbors = std::size_t(parameter_or(np, internal_np::mls_min_neighbors, defaults::mls_min_neighbors));
   require(o.min_neighbors >= 1, "mls_min_neighbors", ">= 1", o.min_neighbors);
-  o.per_point_radius = bool(parameter_or(np, internal_np::per_point_radius, false));
-  require(!(o.per_point_radius && o.radius), "per_point_radius", "false when neighbor_radius is given", "true");
+  o.per_point_radius = bool(parameter_or(np, internal_np::mls_per_point_radius, false));
+  require(!(o.per_point_radius && o.radius), "mls_per_point_radius", "false when neighbor_radius is given", "true");
   o.shape_aware = bool(parameter_or(np, internal_np::shape_aware, false));
   o.sigmoid_a = double(parameter_or(np, internal_np::sigmoid_a, defaults::sigmoid_a));
   o.sigmoid_b = double(parameter_or(np, internal_np::sigmoid_b, defaults::sigmoid_b));
@@ -229,7 +229,7 @@ Mls_options mls_options(const NamedParameters& np)
 /// The samples are copied into a `Kd_tree_search` (the package's neighborhood layer). The radius
 /// r of θ (4.3) is `neighbor_radius` when given, else chosen by the rule of §7.3 (the smallest
 /// r giving every sample `mls_min_neighbors` neighbors with θ >= 0.1), globally or, with
-/// `per_point_radius(true)`, per sample (an arbitrary query point then takes the radius of its
+/// `mls_per_point_radius(true)`, per sample (an arbitrary query point then takes the radius of its
 /// nearest sample).
 ///
 /// With `shape_aware(true)` (§1.5.2) θ is multiplied by the sigmoid weight w^sig(a, b) (1.13)
@@ -252,7 +252,7 @@ public:
   /// Builds the surface of the points of `points` (e.g. a `CGAL::Point_set_3`).
   /// \param points the samples (copied; the range is not kept)
   /// \param np `point_map`, `normal_map` (needed with `shape_aware`), `neighbor_radius` (r; default
-  ///        automatic), `mls_min_neighbors` (M = 30), `per_point_radius` (false),
+  ///        automatic), `mls_min_neighbors` (M = 30), `mls_per_point_radius` (false),
   ///        `degree_fitting` (m = 2, 0..4), `shape_aware` (false), `sigmoid_a` (0.75),
   ///        `sigmoid_b` (1), `mls_tolerance` (1e-10: step one stops when q moves less than this
   ///        times r), `number_of_iterations` (100, the limit of step one).
@@ -291,7 +291,7 @@ public:
   const Search& search() const { return m_search; } ///< the samples' neighbor search
   std::size_t size() const { return m_search.size(); } ///< number of samples
 
-  /// r of sample i (the global radius unless `per_point_radius`).
+  /// r of sample i (the global radius unless `mls_per_point_radius`).
   double radius(std::size_t i = 0) const { return m_radii.size() == 1 ? m_radii[0] : m_radii[i]; }
 
   /// Projects an arbitrary point onto the surface (plain MLS; with `shape_aware` use the overload
@@ -414,7 +414,7 @@ private:
 /// What `mls_project_point_set()` did.
 struct Mls_summary
 {
-  double radius = 0.;                 ///< r (the largest one with `per_point_radius`)
+  double radius = 0.;                 ///< r (the largest one with `mls_per_point_radius`)
   std::size_t not_converged = 0;      ///< points whose step one hit the iteration limit
   std::size_t too_few_neighbors = 0;  ///< points left in place (see `Mls_status`)
   std::size_t degree_lowered = 0;     ///< points whose polynomial has a lower degree than asked
@@ -429,7 +429,7 @@ struct Mls_summary
 /// \tparam ConcurrencyTag `CGAL::Sequential_tag` or `CGAL::Parallel_tag`
 /// \param points the input; its points are replaced by their projections
 /// \param np the parameters of `Mls_surface` plus `callback` (progress in [0, 1]; returning false
-///        cancels and leaves the points untouched) and `projected_normal_map` (optional output:
+///        cancels and leaves the points untouched) and `mls_projected_normal_map` (optional output:
 ///        the unit normal of each local polynomial at the projected point, oriented like the
 ///        input normal when `normal_map` is given, else of arbitrary sign).
 /// \returns the radius used and the counts of `Mls_summary`.
@@ -493,11 +493,11 @@ Mls_summary mls_project_point_set(PointRange& points, const NamedParameters& np 
     summary.degree_lowered += pr.status != Mls_status::too_few_neighbors && pr.degree < surface.options().settings.degree;
     total += std::sqrt(CGAL::to_double(CGAL::squared_distance(get(point_map, item), pr.point)));
     put(point_map, item, pr.point);
-    if constexpr(!CGAL::parameters::is_default_parameter<NamedParameters, internal_np::projected_normal_map_t>::value) {
+    if constexpr(!CGAL::parameters::is_default_parameter<NamedParameters, internal_np::mls_projected_normal_map_t>::value) {
       Vector_3 n = pr.normal;
       if(!hints.empty() && internal::dot3(internal::to_vec3(n), hints[i]) < 0.)
         n = -n;
-      put(CGAL::parameters::get_parameter(np, internal_np::projected_normal_map), item, n);
+      put(CGAL::parameters::get_parameter(np, internal_np::mls_projected_normal_map), item, n);
     }
     ++i;
   }

@@ -51,7 +51,7 @@ Nvt_options nvt_options(const NamedParameters& np)
   Nvt_options o;
   o.tau = double(parameter_or(np, internal_np::nvt_tau, defaults::nvt_tau));
   o.rho = double(parameter_or(np, internal_np::nvt_rho, defaults::nvt_rho));
-  o.feature_threshold = double(parameter_or(np, internal_np::feature_threshold, defaults::feature_threshold));
+  o.feature_threshold = double(parameter_or(np, internal_np::nvt_feature_threshold, defaults::nvt_feature_threshold));
   o.alpha = double(parameter_or(np, internal_np::nvt_alpha, defaults::nvt_alpha));
   o.damping = double(parameter_or(np, internal_np::nvt_damping, defaults::nvt_damping));
   o.iterations = long(parameter_or(np, CGAL::internal_np::number_of_iterations, long(defaults::nvt_iterations)));
@@ -76,7 +76,7 @@ Nvt_options nvt_options(const NamedParameters& np)
     check_sigmoid_parameters(o.sigmoid_a, o.sigmoid_b);
   require(o.tau > 0. && o.tau < 1., "nvt_tau", "in (0, 1)", o.tau);
   require(o.rho >= -1. && o.rho <= 1., "nvt_rho", "in [-1, 1]", o.rho);
-  require(o.feature_threshold > 0. && o.feature_threshold < 1., "feature_threshold", "in (0, 1)", o.feature_threshold);
+  require(o.feature_threshold > 0. && o.feature_threshold < 1., "nvt_feature_threshold", "in (0, 1)", o.feature_threshold);
   require(o.alpha > 0. && o.alpha <= 1., "nvt_alpha", "in (0, 1]", o.alpha);
   require(o.damping > 0. && std::isfinite(o.damping), "nvt_damping", "positive and finite", o.damping);
   require(o.iterations >= 1, "number_of_iterations", ">= 1", o.iterations);
@@ -126,7 +126,7 @@ struct Nvt_denoising_summary
 ///    optimization with τ, the update ñ = D n + T~ n (8.6)/(8.7), normalized;
 /// 2. classification into corners, edges and flat points from the covariance (8.8) of the
 ///    neighbors with similar filtered normals (one ρ for (8.3) and (8.9); eigenvalues divided by
-///    ε² against `feature_threshold`, see the manual);
+///    ε² against `nvt_feature_threshold`, see the manual);
 /// 3. position updates by restricted quadrics: corners (8.11), edges (8.13), flat points along
 ///    their normal (8.16) with α and the weights (8.17); a move is taken only if the point stays
 ///    within ν of its input position (8.12)/(8.14)/(8.16).
@@ -141,7 +141,7 @@ struct Nvt_denoising_summary
 ///        `internal::automatic_tau()`, and excludes `nvt_tau`); `nvt_automatic_rho` (false; true
 ///        sets ρ to the cosine of 1.6 median angles between neighbors' input normals, see
 ///        `internal::automatic_rho()`, and excludes `nvt_rho`); `nvt_rho` (ρ, 0.95, a cosine
-///        in [-1, 1]); `feature_threshold` (0.05); `neighbor_radius` (ε, default 2 ℓ_a with ℓ_a
+///        in [-1, 1]); `nvt_feature_threshold` (0.05); `neighbor_radius` (ε, default 2 ℓ_a with ℓ_a
 ///        the mean distance to the 6 nearest neighbors); `nvt_nu` (ν, default 2ε); `nvt_alpha`
 ///        (α, 0.1); `nvt_damping` (D, 3); `nvt_normal_bandwidth` and `nvt_distance_bandwidth`
 ///        (the factors 16 and 4 of (8.17), W_ij = exp(-16 |ñ_i - ñ_j|²/δ²) exp(-4 |p_j - p_i|²/δ²);
@@ -149,7 +149,7 @@ struct Nvt_denoising_summary
 ///        is not scale invariant: scaling the input by s acts as dividing it by s²);
 ///        `shape_aware` (false: the sigmoid votes of §1.5.1
 ///        in stage 1), `sigmoid_a` (a, default ρ as in §1.5.1; (1.13) starts at the cosine
-///        2a - 1) and `sigmoid_b` (b, 1); `feature_map` (optional output, `int`:
+///        2a - 1) and `sigmoid_b` (b, 1); `nvt_feature_map` (optional output, `int`:
 ///        `Feature_label`); `callback` (called after each iteration with the fraction done;
 ///        returning false cancels and leaves the points untouched).
 /// \returns the resolved parameters and counts.
@@ -158,7 +158,7 @@ struct Nvt_denoising_summary
 ///         `std::invalid_argument` for a parameter out of range: τ not in (0, 1),
 ///         ρ not in [-1, 1], ε, ν or D not positive and finite, α not in (0, 1], I = 0, a
 ///         bandwidth negative or not finite,
-///         `feature_threshold` not in (0, 1), and with `shape_aware` a not in [0, 1) or b < 1.
+///         `nvt_feature_threshold` not in (0, 1), and with `shape_aware` a not in [0, 1) or b < 1.
 ///
 /// The point count never changes.
 template <typename ConcurrencyTag, typename PointRange,
@@ -369,8 +369,8 @@ Nvt_denoising_summary nvt_denoise_point_set(PointRange& points, const NamedParam
     summary.corners += feature == Feature_label::corner;
     summary.edges += feature == Feature_label::edge;
     summary.flats += feature == Feature_label::face;
-    if constexpr(!CGAL::parameters::is_default_parameter<NamedParameters, internal_np::feature_map_t>::value)
-      put(CGAL::parameters::get_parameter(np, internal_np::feature_map), item, int(feature));
+    if constexpr(!CGAL::parameters::is_default_parameter<NamedParameters, internal_np::nvt_feature_map_t>::value)
+      put(CGAL::parameters::get_parameter(np, internal_np::nvt_feature_map), item, int(feature));
   }
   summary.moved_mean = moved / double(n);
   return summary;

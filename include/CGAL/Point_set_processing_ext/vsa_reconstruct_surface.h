@@ -79,7 +79,7 @@ struct Vsa_reconstruction
   /// Proxies without a face: fewer than three vertices (fewer than three neighboring proxies,
   /// e.g. a proxy enclosed by another, Fig. 5.9b), or a boundary that visits a vertex twice.
   std::vector<std::uint32_t> dropped_proxies;
-  /// Triples whose planes do not meet in one point, or meet farther than `max_vertex_offset`
+  /// Triples whose planes do not meet in one point, or meet farther than `vsa_max_vertex_offset`
   /// from the points that witnessed them (near-parallel planes, Fig. 5.9a): their vertex is the
   /// witnesses' centroid instead.
   std::vector<std::uint32_t> far_vertex_triples;
@@ -299,10 +299,10 @@ std::optional<std::vector<std::array<std::size_t, 3>>> triangulate_polygon(const
 ///    barycenter (the rule of Fig. 5.3, so that the surface does not fold over itself).
 /// 3. Each triple gives a vertex: the meeting point of its three proxy planes (the plane of a
 ///    proxy passes through its region's centroid with normal N_i), constructed exactly. If the
-///    planes do not meet in a point, or meet farther than `max_vertex_offset` times the
+///    planes do not meet in a point, or meet farther than `vsa_max_vertex_offset` times the
 ///    bounding-box diagonal from the centroid of the points that witnessed the triple, the
 ///    vertex is that centroid (reported in `far_vertex_triples`).
-/// 4. Vertices closer than `vertex_merge_distance` are merged (the first one stays): where more
+/// 4. Vertices closer than `vsa_vertex_merge_distance` are merged (the first one stays): where more
 ///    than three planes meet at a corner, the vertices of the triples of its cut lie a little
 ///    apart, and the tiny edges between them would fold.
 /// 5. Each proxy's face (`vsa_face_ordering`): by default the vertices of its triples chained
@@ -322,12 +322,12 @@ std::optional<std::vector<std::array<std::size_t, 3>>> triangulate_polygon(const
 /// \param segmentation the result of `vsa_segment_point_set()` on them
 /// \param np `point_map`; `neighborhood` (whose proxies a point witnesses, default
 ///        `Neighborhood::k_nearest(20)`, twice the segmentation's graph: with 10, a corner of a
-///        sampled cube was seen by no point); `max_vertex_offset` (0.1, a fraction of the
-///        bounding-box diagonal); `vertex_merge_distance` (a length, default half the mean
+///        sampled cube was seen by no point); `vsa_max_vertex_offset` (0.1, a fraction of the
+///        bounding-box diagonal); `vsa_vertex_merge_distance` (a length, default half the mean
 ///        distance of a point to its nearest neighbor: finer than the sampling resolves);
 ///        `vsa_face_ordering` (`Vsa_face_ordering::boundary_chain`)
 /// \throws std::invalid_argument if the sizes differ, a label is out of range,
-///         `max_vertex_offset` is not positive, or `vertex_merge_distance` is negative.
+///         `vsa_max_vertex_offset` is not positive, or `vsa_vertex_merge_distance` is negative.
 template <typename PointRange, typename NamedParameters = parameters::Default_named_parameters>
 Vsa_reconstruction vsa_reconstruct_surface(const PointRange& points, const Vsa_segmentation& segmentation,
                                            const NamedParameters& np = parameters::default_values())
@@ -338,12 +338,12 @@ Vsa_reconstruction vsa_reconstruct_surface(const PointRange& points, const Vsa_s
   using EK = internal::Exact_kernel;
 
   const double max_offset =
-    double(internal::parameter_or(np, internal_np::max_vertex_offset, defaults::vsa_max_vertex_offset));
-  internal::require(max_offset > 0., "max_vertex_offset", "> 0", max_offset);
+    double(internal::parameter_or(np, internal_np::vsa_max_vertex_offset, defaults::vsa_max_vertex_offset));
+  internal::require(max_offset > 0., "vsa_max_vertex_offset", "> 0", max_offset);
   // Checked here, before any work; the default needs the spacing, computed below.
-  const bool merge_distance_given = internal::has_parameter(np, internal_np::vertex_merge_distance);
-  const double given_merge_distance = double(internal::parameter_or(np, internal_np::vertex_merge_distance, 0.));
-  internal::require(given_merge_distance >= 0. && std::isfinite(given_merge_distance), "vertex_merge_distance",
+  const bool merge_distance_given = internal::has_parameter(np, internal_np::vsa_vertex_merge_distance);
+  const double given_merge_distance = double(internal::parameter_or(np, internal_np::vsa_vertex_merge_distance, 0.));
+  internal::require(given_merge_distance >= 0. && std::isfinite(given_merge_distance), "vsa_vertex_merge_distance",
                     ">= 0 and finite", given_merge_distance);
   const Neighborhood definition =
     internal::parameter_or(np, internal_np::neighborhood, Neighborhood::k_nearest(defaults::vsa_witness_k));

@@ -80,8 +80,8 @@ Vsa_params vsa_params(const NamedParameters& np)
   p.options.kappa_measure = parameter_or(np, internal_np::vsa_kappa_measure, defaults::vsa_kappa_measure);
   p.options.split_rule = parameter_or(np, internal_np::vsa_split_rule, defaults::vsa_split_rule);
   p.weighting = parameter_or(np, internal_np::vsa_weighting, defaults::vsa_weighting);
-  p.initial_proxies = std::size_t(parameter_or(np, internal_np::initial_proxies, defaults::vsa_initial_proxies));
-  require(p.initial_proxies >= 1, "initial_proxies", ">= 1", p.initial_proxies);
+  p.initial_proxies = std::size_t(parameter_or(np, internal_np::vsa_initial_proxies, defaults::vsa_initial_proxies));
+  require(p.initial_proxies >= 1, "vsa_initial_proxies", ">= 1", p.initial_proxies);
   p.seed = std::uint64_t(parameter_or(np, CGAL::internal_np::random_seed, 0u));
   const long max_floods = long(parameter_or(np, CGAL::internal_np::number_of_iterations, long(defaults::vsa_max_floods)));
   require(max_floods >= 1, "number_of_iterations", ">= 1", max_floods);
@@ -121,8 +121,8 @@ struct Vsa_segmentation
 ///        graph, default `Neighborhood::k_nearest(10)`, symmetrized); `vsa_kappa` (κ, 0.1;
 ///        infinity disables split and merge); `vsa_kappa_measure` (`Vsa_kappa_measure::mean`);
 ///        `vsa_split_rule` (`Vsa_split_rule::normal_two_means`); `vsa_weighting`
-///        (`Vsa_weighting::uniform`); `initial_proxies` (m, 1); `random_seed` (0);
-///        `number_of_iterations` (the most floods, 100); `proxy_map` (optional output, per item,
+///        (`Vsa_weighting::uniform`); `vsa_initial_proxies` (m, 1); `random_seed` (0);
+///        `number_of_iterations` (the most floods, 100); `vsa_proxy_map` (optional output, per item,
 ///        an integer property map receiving the proxy index); `callback` (see
 ///        `Point_set_shape_approximation::run()`).
 /// \returns the partition, proxies, adjacency, energy and stopping reason.
@@ -195,8 +195,8 @@ Vsa_segmentation vsa_segment_point_set(const PointRange& points, const NamedPara
   result.energy = approximation.energy();
   result.floods = approximation.floods();
   result.components = approximation.number_of_components();
-  if constexpr(!CGAL::parameters::is_default_parameter<NamedParameters, internal_np::proxy_map_t>::value) {
-    const auto proxy_map = CGAL::parameters::get_parameter(np, internal_np::proxy_map);
+  if constexpr(!CGAL::parameters::is_default_parameter<NamedParameters, internal_np::vsa_proxy_map_t>::value) {
+    const auto proxy_map = CGAL::parameters::get_parameter(np, internal_np::vsa_proxy_map);
     std::size_t i = 0;
     for(const auto& item : points)
       put(proxy_map, item, result.labels[i++]);

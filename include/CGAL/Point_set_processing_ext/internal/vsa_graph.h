@@ -5,11 +5,13 @@
 #define CGAL_POINT_SET_PROCESSING_EXT_INTERNAL_VSA_GRAPH_H
 
 // The neighborhood graph of the point-set VSA (thesis §5.2.2): the symmetric closure of
-// neighbor lists, as offsets + targets, and its connected components.
+// neighbor lists, as offsets + targets, and its connected components; and the partition's
+// bookkeeping: the points grouped by region and a hash of the labels.
 
 #include <CGAL/Point_set_processing_ext/neighborhoods.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cstddef>
 #include <cstdint>
 #include <limits>
@@ -87,6 +89,75 @@ std::size_t connected_components(const OffsetArray& start, const TargetArray& ta
     }
   }
   return nb_components;
+}
+
+// The points grouped by region label, each region's in increasing index order: a stable
+// counting sort. The arrays are kept from one grouping to the next (see split_and_merge()).
+class Regions_by_label
+{
+public:
+  // The points of one region: a slice of the grouped array.
+  struct Members
+  {
+    const std::uint32_t* first;
+    std::size_t count;
+    std::size_t size() const { return count; }
+    const std::uint32_t* begin() const { return first; }
+    const std::uint32_t* end() const { return first + count; }
+    std::uint32_t operator[](std::size_t k) const { return first[k]; }
+  };
+
+  // `labels` holds one label in [0, nb_regions) per point.
+  void group(const std::vector<std::uint32_t>& labels, std::size_t nb_regions)
+  {
+    m_begin.assign(nb_regions + 1, 0);
+    for(std::uint32_t label : labels)
+      ++m_begin[label + 1];
+    for(std::size_t i = 1; i < m_begin.size(); ++i)
+      m_begin[i] += m_begin[i - 1];
+    m_members.resize(labels.size());
+    std::vector<std::size_t> next(m_begin.begin(), m_begin.end() - 1);
+    for(std::uint32_t j = 0; j < labels.size(); ++j)
+      m_members[next[labels[j]]++] = j;
+  }
+
+  Members members(std::size_t region) const
+  {
+    const std::size_t first = m_begin[region];
+    return Members{m_members.data() + first, m_begin[region + 1] - first};
+  }
+
+private:
+  std::vector<std::uint32_t> m_members; // point indices grouped by region
+  std::vector<std::size_t> m_begin;     // one per region, and the end
+};
+
+// SplitMix64 over the number of regions and the labels: the flood's test of a repeated partition.
+inline std::uint64_t partition_hash(std::size_t nb_regions, const std::vector<std::uint32_t>& labels)
+{
+  const auto mix = [](std::uint64_t z) {
+    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+    return z ^ (z >> 31);
+  };
+  std::uint64_t h = mix(nb_regions);
+  for(std::uint32_t label : labels)
+    h = mix(h + 0x9E3779B97F4A7C15ull + label);
+  return h;
+}
+
+// A hint to load the cache line of `address`. GCC 12 at -O2 deletes loops whose only work is
+// prefetching (it counts a prefetch free of side effects, and C++ lets it assume that such a
+// loop ends): without the signal fence, which emits no instruction, none of the flood's
+// prefetch loops was compiled.
+inline void prefetch(const void* address)
+{
+#if defined(__GNUC__) || defined(__clang__)
+  __builtin_prefetch(address);
+  std::atomic_signal_fence(std::memory_order_seq_cst);
+#else
+  (void)address;
+#endif
 }
 
 } // namespace internal

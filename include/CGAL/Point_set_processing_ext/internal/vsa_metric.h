@@ -74,17 +74,14 @@ inline void split_by_normal_two_means(const std::vector<std::array<double, 3>>& 
                                       const std::vector<double>& weights, bool unit, std::vector<char>& side)
 {
   const std::size_t count = normals.size();
-  Vsa_region_sums all;
-  for(std::size_t k = 0; k < count; ++k)
-    all.add(normals[k], weights[k]);
   side.assign(count, 0);
-  if(!(all.weight > 0.))
-    return;
   const Covariance_eigen spread = weighted_covariance_eigen(
     count, [&](std::size_t k) { return normals[k]; }, [&](std::size_t k) { return weights[k]; }, Eigen_solve::iterative);
+  if(!(spread.total_weight > 0.))
+    return;
   const Eigen::Vector3d mean(spread.mean[0], spread.mean[1], spread.mean[2]);
   const Eigen::Vector3d axis(spread.eigenvectors[2][0], spread.eigenvectors[2][1], spread.eigenvectors[2][2]);
-  const Eigen::Vector3d offset = std::sqrt((std::max)(0., spread.eigenvalues[2] / all.weight)) * axis;
+  const Eigen::Vector3d offset = std::sqrt((std::max)(0., spread.eigenvalues[2] / spread.total_weight)) * axis;
   std::array<std::array<double, 3>, 2> centers;
   for(int c = 0; c < 2; ++c) {
     const Eigen::Vector3d v = c == 0 ? Eigen::Vector3d(mean + offset) : Eigen::Vector3d(mean - offset);
