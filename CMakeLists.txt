@@ -32,6 +32,16 @@ find_package(CGAL 5.5 REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(TBB REQUIRED)
 
+# The mixed-integer solvers of the PolyFit reconstruction (mixed_integer_program_traits.h):
+# GLPK through CGAL's support target, COIN-OR CBC through pkg-config. scripts/setup installs both;
+# without them the package builds, and the reconstruction reports that no solver is compiled in.
+find_package(GLPK QUIET)
+include(CGAL_GLPK_support)
+find_package(PkgConfig QUIET)
+if(PkgConfig_FOUND)
+  pkg_check_modules(CBC QUIET IMPORTED_TARGET cbc)
+endif()
+
 # --- the header-only library -------------------------------------------------------------------
 add_library(Point_set_processing_ext INTERFACE)
 add_library(CGAL::Point_set_processing_ext ALIAS Point_set_processing_ext)
@@ -42,6 +52,20 @@ target_compile_features(Point_set_processing_ext INTERFACE cxx_std_17)
 target_link_libraries(Point_set_processing_ext INTERFACE CGAL::CGAL Eigen3::Eigen TBB::tbb)
 # CGAL enables its Eigen and TBB code paths (Eigen diagonalization, Parallel_tag) on these macros.
 target_compile_definitions(Point_set_processing_ext INTERFACE CGAL_EIGEN3_ENABLED CGAL_LINKED_WITH_TBB)
+
+# The library with the solvers it found: link this target to get `CGAL_USE_GLPK` and
+# `CGAL_POINT_SET_PROCESSING_EXT_USE_CBC` with their libraries (a build-tree target).
+add_library(Point_set_processing_ext_MIP INTERFACE)
+add_library(CGAL::Point_set_processing_ext_MIP ALIAS Point_set_processing_ext_MIP)
+target_link_libraries(Point_set_processing_ext_MIP INTERFACE Point_set_processing_ext)
+if(TARGET CGAL::GLPK_support)
+  target_link_libraries(Point_set_processing_ext_MIP INTERFACE CGAL::GLPK_support)
+endif()
+if(CBC_FOUND)
+  target_link_libraries(Point_set_processing_ext_MIP INTERFACE PkgConfig::CBC)
+  target_compile_definitions(Point_set_processing_ext_MIP INTERFACE CGAL_POINT_SET_PROCESSING_EXT_USE_CBC)
+endif()
+message(STATUS "MIP solvers for PolyFit: GLPK ${GLPK_FOUND}, CBC ${CBC_FOUND}")
 
 if(PSX_SANITIZERS)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
@@ -75,7 +99,7 @@ set(PSX_DATA_DIR "${CMAKE_BINARY_DIR}/data" CACHE PATH "CGAL sample data folder"
 # Precompiled CGAL/Eigen headers, built once by a host target and reused by every program of the
 # project (CGAL headers dominate the build time).
 add_library(psx_pch INTERFACE)
-target_link_libraries(psx_pch INTERFACE CGAL::Point_set_processing_ext)
+target_link_libraries(psx_pch INTERFACE CGAL::Point_set_processing_ext_MIP)
 target_compile_definitions(psx_pch INTERFACE PSX_DATA_DIR="${PSX_DATA_DIR}")
 add_executable(psx_pch_host cmake/pch_host.cpp)
 target_link_libraries(psx_pch_host PRIVATE psx_pch)

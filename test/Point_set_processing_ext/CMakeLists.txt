@@ -18,7 +18,8 @@ psx_add_executable(psx_tests
   test_quality_metrics.cpp
   test_point_set_shape_approximation.cpp
   test_neighborhood_grid.cpp
-  test_cancellation.cpp)
+  test_cancellation.cpp
+  test_mixed_integer_program_traits.cpp)
 target_link_libraries(psx_tests PRIVATE Catch2::Catch2)
 catch_discover_tests(psx_tests)
 
