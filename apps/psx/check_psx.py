@@ -302,12 +302,27 @@ def case_vsa():
     proxy = properties["proxy"]
     same_face = all(len(set(proxy[i * 400:(i + 1) * 400])) == 1 for i in range(6))
     check(same_face and len(set(proxy)) == 6, "each face's points carry one proxy label, six in all")
+    check(summary["reconstruction"] == "thesis" and summary["failure"] == "",
+          "automatic keeps the thesis's surface (%s)" % summary["reconstruction"])
+
+    # PolyFit on the same six proxies: the six squares of the cube, solved to the optimum.
+    fitted = psx_json("vsa", work("cube20.xyz"), work("cube20_polyfit.off"), "--reconstruction", "polyfit")
+    check(fitted["reconstruction"] == "polyfit" and fitted["mip_status"] == "optimal",
+          "polyfit, solved to the optimum (%s, %s)" % (fitted["reconstruction"], fitted["mip_status"]))
+    check(fitted["closed"] and fitted["manifold"] and not fitted["self_intersecting"] and fitted["failure"] == "",
+          "closed, manifold, no self-intersection (%s)" % fitted["failure"])
+    vertices, faces = psx_figures.read_off(work("cube20_polyfit.off"))
+    check(len(faces) == 6 and len(vertices) == 8, "PolyFit's model has 6 faces and 8 vertices (%d, %d)"
+          % (len(faces), len(vertices)))
+    corner_error = np.max(np.abs(np.abs(vertices) - 0.5))
+    check(corner_error < 1e-6, "its vertices are the cube's corners (within %.1e)" % corner_error)
 
 
 def case_vsa_bounded_list():
     """A segmentation with many small proxies: the JSON lists at most 20 dropped ids, and counts all."""
     # κ = 0.01 on the fandisk's PCA normals: 348 proxies, 123 of them dropped by the reconstruction.
-    summary = psx_json("vsa", fandisk, work("fandisk_vsa.off"), "--kappa", 0.01, expect=None)
+    summary = psx_json("vsa", fandisk, work("fandisk_vsa.off"), "--kappa", 0.01, "--reconstruction", "thesis",
+                       expect=None)
     check(len(summary["dropped_proxies"]) == min(20, summary["dropped_proxies_count"]),
           "%d ids printed of %d dropped" % (len(summary["dropped_proxies"]), summary["dropped_proxies_count"]))
     check(summary["dropped_proxies_count"] > 20, "the case drops more than 20 proxies (%d)"

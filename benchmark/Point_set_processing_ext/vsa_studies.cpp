@@ -164,7 +164,9 @@ Our_result segment_and_reconstruct(const Point_set& points, double kappa,
   const auto start = std::chrono::steady_clock::now();
   r.segmentation = psx::vsa_segment_point_set<CGAL::Sequential_tag>(
     points, psx::parameters::normal_map(points.normal_map()).vsa_kappa(kappa));
-  r.reconstruction = psx::vsa_reconstruct_surface(points, r.segmentation, psx::parameters::vsa_face_ordering(ordering));
+  r.reconstruction = psx::vsa_reconstruct_surface(
+    points, r.segmentation,
+    psx::parameters::vsa_face_ordering(ordering).vsa_reconstruction(psx::Vsa_reconstruction_method::thesis));
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return r;
 }
@@ -427,7 +429,8 @@ void pipeline_steps(const std::string& data, const std::string& out, double kapp
   segmentation.labels = approximation.labels();
   segmentation.proxies = approximation.proxies();
   segmentation.adjacency = approximation.adjacency();
-  const psx::Vsa_reconstruction reconstruction = psx::vsa_reconstruct_surface(model.points, segmentation);
+  const psx::Vsa_reconstruction reconstruction = psx::vsa_reconstruct_surface(
+    model.points, segmentation, psx::parameters::vsa_reconstruction(psx::Vsa_reconstruction_method::thesis));
   write_mesh(prefix + "4_segmentation.off", reconstruction.polygon_mesh);
   std::cout << "## Pipeline on the fandisk: 5 random seeds, kappa " << kappa << ", "
             << approximation.proxies().size() << " proxies after " << approximation.floods() << " more floods ("

@@ -1,7 +1,7 @@
 // Segments a sampled dodecahedron into flat proxies (thesis §5.2) with the free function and κ,
 // rebuilds the polyhedron from them (§5.3), runs the segmentation step by step with the class,
 // as for CGAL's mesh VSA, and rebuilds a U prism, whose caps are not star-shaped, with both
-// face orderings.
+// face orderings, and with PolyFit where the thesis's surface folds.
 #include <CGAL/Point_set_processing_ext/Point_set_shape_approximation.h>
 #include <CGAL/Point_set_processing_ext/vsa_segment_point_set.h>
 #include <CGAL/Point_set_processing_ext/vsa_reconstruct_surface.h>
@@ -68,11 +68,25 @@ int main()
   bool u_ok = true;
   for(const auto ordering : {psx::Vsa_face_ordering::boundary_chain, psx::Vsa_face_ordering::angle_around_center}) {
     const psx::Vsa_reconstruction r =
-      psx::vsa_reconstruct_surface(u, u_segments, psx::parameters::vsa_face_ordering(ordering));
+      psx::vsa_reconstruct_surface(u, u_segments, psx::parameters::vsa_face_ordering(ordering).vsa_reconstruction(
+                                                     psx::Vsa_reconstruction_method::thesis));
     const bool good = r.closed && !r.self_intersecting;
     std::cout << "U prism, " << (ordering == psx::Vsa_face_ordering::boundary_chain ? "boundary chain" : "angle order")
               << ": " << r.polygon_mesh.number_of_faces() << " faces, " << (good ? "closed and simple" : "broken") << "\n";
     u_ok = u_ok && good == (ordering == psx::Vsa_face_ordering::boundary_chain);
   }
-  return result.proxies.size() == 12 && mesh.closed && mesh.polygon_mesh.number_of_vertices() == 20 && u_ok ? 0 : 1;
+  // automatic (the default) keeps Algorithm 4's surface when it is closed, manifold and free of
+  // self-intersections, else builds PolyFit's: with the angle order the U's folded caps make it
+  // fall back to PolyFit, which needs a mixed-integer solver compiled in.
+  const psx::Vsa_reconstruction fallback = psx::vsa_reconstruct_surface(
+    u, u_segments, psx::parameters::vsa_face_ordering(psx::Vsa_face_ordering::angle_around_center));
+  std::cout << "U prism, angle order, automatic: " << psx::to_string(fallback.method) << ", "
+            << fallback.polygon_mesh.number_of_faces() << " faces, "
+            << (fallback.usable() ? "closed and simple" : fallback.failure) << "\n";
+  const bool has_solver = psx::is_available(psx::Mip_solver::cbc) || psx::is_available(psx::Mip_solver::glpk);
+  const bool fallback_ok = !has_solver || (fallback.usable() && fallback.method == psx::Vsa_reconstruction_method::polyfit);
+  return result.proxies.size() == 12 && mesh.closed && mesh.polygon_mesh.number_of_vertices() == 20 && u_ok &&
+             fallback_ok
+           ? 0
+           : 1;
 }

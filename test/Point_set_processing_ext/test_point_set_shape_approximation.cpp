@@ -277,13 +277,38 @@ TEST_CASE("VSA reconstructs a U prism, whose caps are not star-shaped, only when
       worst = std::max(worst, distance_to_nearest(v, corners));
     CHECK(worst <= 0.005 * diagonal);
 
+    CHECK(chained.method == psx::Vsa_reconstruction_method::thesis);
+    CHECK(chained.usable());
+
     // The thesis's order: the caps' eight corners sorted by angle around the centroid in the
     // notch are not the U's boundary, and the surface crosses itself or does not close.
+    const auto angular_order = psx::parameters::vsa_face_ordering(psx::Vsa_face_ordering::angle_around_center);
     const psx::Vsa_reconstruction angular = psx::vsa_reconstruct_surface(
-      set, result, psx::parameters::vsa_face_ordering(psx::Vsa_face_ordering::angle_around_center));
+      set, result, angular_order.vsa_reconstruction(psx::Vsa_reconstruction_method::thesis));
     INFO("angular: mesh " << angular.is_polygon_mesh << ", closed " << angular.closed << ", self-intersecting "
                           << angular.self_intersecting << ", dropped " << angular.dropped_proxies.size());
     CHECK((!angular.is_polygon_mesh || !angular.closed || angular.self_intersecting));
+    CHECK_FALSE(angular.usable());
+    CHECK_THAT(angular.failure, Catch::Matchers::StartsWith("thesis: "));
+
+#if defined(CGAL_POINT_SET_PROCESSING_EXT_USE_CBC) || defined(CGAL_USE_GLPK)
+    // automatic (the default): that broken surface is replaced by PolyFit's, a closed U prism
+    // whose 16 corners are the true ones (its faces: the candidate faces PolyFit kept).
+    const psx::Vsa_reconstruction fallback = psx::vsa_reconstruct_surface(set, result, angular_order);
+    INFO("automatic: " << fallback.failure << ", MIP " << psx::to_string(fallback.mip.status));
+    CHECK(fallback.method == psx::Vsa_reconstruction_method::polyfit);
+    REQUIRE(fallback.usable());
+    CHECK(fallback.mip.status == psx::Mip_status::optimal);
+    CHECK(fallback.closed);
+    CHECK(fallback.valid);
+    CHECK_FALSE(fallback.self_intersecting);
+    CHECK(fallback.triples.empty());
+    std::vector<Point> fitted(fallback.polygon_mesh.points().begin(), fallback.polygon_mesh.points().end());
+    double fitted_worst = 0.;
+    for(const Point& c : corners)
+      fitted_worst = std::max(fitted_worst, distance_to_nearest(c, fitted));
+    CHECK(fitted_worst <= 0.005 * diagonal);
+#endif
   }
 }
 

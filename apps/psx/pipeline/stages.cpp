@@ -223,11 +223,11 @@ void reconstruction_stage(Pipeline_run& run)
 {
   const std::filesystem::path off = run.settings.out_dir / "stage6_reconstruction.off";
   bool written = false;
-  run.report.run("reconstruction", "polygonal surface from the proxies (§5.3)", [&] {
+  run.report.run("reconstruction", "polygonal surface from the proxies (§5.3, else PolyFit)", [&] {
     const psx::Vsa_reconstruction r = psx::vsa_reconstruct_surface(run.points, *run.segmentation);
     written = r.is_polygon_mesh &&
               CGAL::IO::write_polygon_mesh(off.string(), r.polygon_mesh, CGAL::parameters::stream_precision(17));
-    std::string metrics = std::to_string(r.polygon_mesh.number_of_faces()) + " faces, " +
+    std::string metrics = std::string(psx::to_string(r.method)) + ", " + std::to_string(r.polygon_mesh.number_of_faces()) + " faces, " +
                           (r.closed ? "closed" : "not closed") + ", " +
                           (r.self_intersecting ? "self-intersecting" : "no self-intersection") + ", " +
                           std::to_string(r.dropped_proxies.size()) + " proxies dropped";

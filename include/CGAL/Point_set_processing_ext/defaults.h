@@ -125,6 +125,13 @@ constexpr double vsa_max_vertex_offset = 0.1;
 /// The witness neighborhoods of the reconstruction: twice the segmentation graph's 10. With 10,
 /// no point of a randomly sampled cube (6,000 points) saw all three faces at one of its corners.
 constexpr std::size_t vsa_witness_k = 20;
+/// Seconds the mixed-integer solve of the PolyFit reconstruction may take (the search stops
+/// there and keeps its best feasible solution, if any).
+constexpr double vsa_mip_time_limit = 60.;
+/// The most planes PolyFit is run on. Its candidate faces come from cutting every plane by
+/// every other, and their number, and the program's, grows about as the cube of the planes:
+/// on 348 planes (a VSA of the fandisk with κ = 0.01) one run took 12 minutes.
+constexpr std::size_t vsa_polyfit_max_planes = 64;
 
 } // namespace defaults
 

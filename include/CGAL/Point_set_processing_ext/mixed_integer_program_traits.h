@@ -37,6 +37,39 @@ namespace CGAL {
 namespace Point_set_processing_ext {
 
 /// \ingroup PkgPointSetProcessingExtVsa
+/// The mixed-integer solvers of the package.
+enum class Mip_solver {
+  /// COIN-OR CBC (`CBC_traits`). The default: on the program of PolyFit for the 19 planes of
+  /// CGAL's scanned building, 0.7 s against GLPK's 21 to 46 s, to the same optimum (design_notes.md).
+  cbc,
+  glpk ///< GLPK (`GLPK_time_limited_traits`)
+};
+
+/// \ingroup PkgPointSetProcessingExtVsa
+/// Whether `solver` is compiled in (`CGAL_POINT_SET_PROCESSING_EXT_USE_CBC`, `CGAL_USE_GLPK`).
+constexpr bool is_available(Mip_solver solver)
+{
+#if defined(CGAL_POINT_SET_PROCESSING_EXT_USE_CBC)
+  if(solver == Mip_solver::cbc)
+    return true;
+#endif
+#if defined(CGAL_USE_GLPK)
+  if(solver == Mip_solver::glpk)
+    return true;
+#endif
+  return (void)solver, false;
+}
+
+/// \ingroup PkgPointSetProcessingExtVsa
+/// The name of a solver: "CBC" or "GLPK".
+inline const char* to_string(Mip_solver solver) { return solver == Mip_solver::cbc ? "CBC" : "GLPK"; }
+
+namespace defaults {
+/// The solver of PolyFit's program when `vsa_mip_solver` is not given.
+constexpr Mip_solver vsa_mip_solver = Mip_solver::cbc;
+} // namespace defaults
+
+/// \ingroup PkgPointSetProcessingExtVsa
 /// How a solve ended.
 enum class Mip_status {
   optimal,                ///< proven optimal

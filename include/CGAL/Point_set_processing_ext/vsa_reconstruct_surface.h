@@ -7,7 +7,7 @@
 /// \file vsa_reconstruct_surface.h
 /// The simplified polygonal reconstruction from the proxies of a VSA segmentation (thesis §5.3,
 /// Algorithm 4), with exact constructions for the plane intersections and exact predicates for
-/// every ordering decision.
+/// every ordering decision; or CGAL's PolyFit on the proxies, where that surface is not usable.
 
 #include <CGAL/Point_set_processing_ext/defaults.h>
 #include <CGAL/Point_set_processing_ext/Kd_tree_search.h>
@@ -15,22 +15,26 @@
 #include <CGAL/Point_set_processing_ext/vsa_segment_point_set.h>
 #include <CGAL/Point_set_processing_ext/internal/named_parameters.h>
 #include <CGAL/Point_set_processing_ext/internal/validation.h>
+#include <CGAL/Point_set_processing_ext/internal/vsa_polygons.h>
 #include <CGAL/Point_set_processing_ext/internal/vector3.h>
+#include <CGAL/Point_set_processing_ext/mixed_integer_program_traits.h>
 #include <CGAL/Point_set_processing_ext/neighborhoods.h>
 
 #include <CGAL/Exact_predicates_exact_constructions_kernel.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polygon_mesh_processing/orient_polygon_soup.h>
+#include <CGAL/Polygon_mesh_processing/polygon_mesh_to_polygon_soup.h>
 #include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
+#include <CGAL/Polygon_mesh_processing/repair_polygon_soup.h>
 #include <CGAL/Polygon_mesh_processing/self_intersections.h>
-#include <CGAL/Polygon_2.h>
-#include <CGAL/centroid.h>
+#include <CGAL/Polygonal_surface_reconstruction.h>
 #include <CGAL/Surface_mesh.h>
+#include <CGAL/centroid.h>
 #include <CGAL/boost/graph/Euler_operations.h>
 #include <CGAL/boost/graph/helpers.h>
 #include <CGAL/boost/graph/iterator.h>
 #include <CGAL/boost/graph/named_params_helper.h>
-#include <CGAL/intersections.h>
+#include <CGAL/property_map.h>
 
 #include <algorithm>
 #include <array>
@@ -39,6 +43,8 @@
 #include <numeric>
 #include <optional>
 #include <set>
+#include <string>
+#include <tuple>
 #include <vector>
 
 namespace CGAL {
@@ -59,9 +65,40 @@ enum class Vsa_face_ordering
   angle_around_center
 };
 
+/// \ingroup PkgPointSetProcessingExtVsa
+/// Which surface `vsa_reconstruct_surface()` builds.
+enum class Vsa_reconstruction_method
+{
+  /// The thesis's surface (§5.3, Algorithm 4) when it is closed, manifold and free of
+  /// self-intersections, else PolyFit's. The default: Algorithm 4 keeps the proxies' own
+  /// corners where it succeeds, and on scans, where it seldom does, PolyFit still gives a
+  /// watertight model.
+  automatic,
+  /// Algorithm 4 only, whatever its result (the flags say what it is).
+  thesis,
+  /// CGAL's `Polygonal_surface_reconstruction` (PolyFit) on the proxies' planes: the planes are
+  /// fitted to each region's points, cut into candidate faces, and a mixed-integer program
+  /// chooses the faces of a closed, manifold surface.
+  polyfit
+};
+
+/// \ingroup PkgPointSetProcessingExtVsa
+/// The name of a method, as `psx vsa --json` prints it: "automatic", "thesis" or "polyfit".
+inline const char* to_string(Vsa_reconstruction_method method)
+{
+  switch(method) {
+  case Vsa_reconstruction_method::thesis: return "thesis";
+  case Vsa_reconstruction_method::polyfit: return "polyfit";
+  case Vsa_reconstruction_method::automatic: break;
+  }
+  return "automatic";
+}
+
 namespace defaults {
 /// How the faces' corners are ordered when `vsa_face_ordering` is not given.
 constexpr Vsa_face_ordering vsa_face_ordering = Vsa_face_ordering::boundary_chain;
+/// The surface built when `vsa_reconstruction` is not given.
+constexpr Vsa_reconstruction_method vsa_reconstruction = Vsa_reconstruction_method::automatic;
 } // namespace defaults
 
 /// \ingroup PkgPointSetProcessingExtVsa
@@ -70,10 +107,20 @@ struct Vsa_reconstruction
 {
   using Mesh = CGAL::Surface_mesh<CGAL::Exact_predicates_inexact_constructions_kernel::Point_3>; ///< output type
 
-  Mesh polygon_mesh;  ///< one polygon per kept proxy (empty if the faces do not form a mesh)
+  /// The surface: one polygon per kept proxy (Algorithm 4) or PolyFit's faces; empty if the
+  /// faces do not form a mesh, or if `automatic` found no usable surface.
+  Mesh polygon_mesh;
   /// `polygon_mesh` with its faces triangulated: ear clipping with exact predicates, or, for a
   /// face that folds over itself, a fan around a vertex added at its corners' centroid
   Mesh triangle_mesh;
+  /// The method that built `polygon_mesh` (`thesis` or `polyfit`; with `automatic`, the last
+  /// one tried).
+  Vsa_reconstruction_method method = Vsa_reconstruction_method::thesis;
+  /// Empty when `polygon_mesh` is closed, manifold (a valid polygon mesh) and free of
+  /// self-intersections; else why not, for each method tried ("thesis: open; polyfit: ...").
+  std::string failure;
+  Mip_report mip; ///< PolyFit's solve (`status` stays `failed` when PolyFit was not run)
+  // Algorithm 4's intermediate results (empty when only PolyFit ran):
   std::vector<std::array<std::uint32_t, 3>> triples; ///< the triples of K, one per vertex
   std::vector<std::array<double, 3>> vertices;       ///< one per triple, in the same order (before merging)
   /// Proxies without a face: fewer than three vertices (fewer than three neighboring proxies,
@@ -87,278 +134,111 @@ struct Vsa_reconstruction
   bool valid = false;           ///< `CGAL::is_valid_polygon_mesh(polygon_mesh)`
   bool closed = false;          ///< at least one face and no border edge
   bool self_intersecting = false; ///< `does_self_intersect(triangle_mesh)`
+
+  /// Whether `polygon_mesh` is closed, manifold and free of self-intersections.
+  bool usable() const { return failure.empty(); }
 };
 
 /// \cond SKIP_IN_MANUAL
 namespace internal {
-using Exact_kernel = CGAL::Exact_predicates_exact_constructions_kernel;
-
-// Sorts `items` counterclockwise around the axis `normal` through `center`, by the exact angle
-// of their positions projected onto the plane orthogonal to `normal`: half-plane first (against
-// a reference direction in the plane), then the sign of the orientation. Ties keep input order.
-template <typename Item, typename PositionOf>
-void sort_around(std::vector<Item>& items, const Exact_kernel::Point_3& center, const Exact_kernel::Vector_3& normal,
-                 PositionOf position_of)
+// The named parameters of vsa_reconstruct_surface(), read and checked once, before any work.
+struct Vsa_surface_params
 {
-  using V = Exact_kernel::Vector_3;
-  const auto in_plane = [&](const V& v) { return v - (v * normal) / normal.squared_length() * normal; };
-  // A reference direction in the plane: the first item not on the axis.
-  V reference(0, 0, 0);
-  for(const Item& item : items) {
-    reference = in_plane(position_of(item) - center);
-    if(reference != V(0, 0, 0))
-      break;
+  Vsa_reconstruction_method method = defaults::vsa_reconstruction;
+  double max_offset = defaults::vsa_max_vertex_offset;
+  std::optional<double> merge_distance; // default: from the spacing, computed with the surface
+  Neighborhood witnesses = Neighborhood::k_nearest(defaults::vsa_witness_k);
+  Vsa_face_ordering ordering = defaults::vsa_face_ordering;
+  Mip_solver solver = defaults::vsa_mip_solver;
+  double time_limit = defaults::vsa_mip_time_limit;
+  std::size_t max_planes = defaults::vsa_polyfit_max_planes;
+};
+
+template <typename NamedParameters>
+Vsa_surface_params vsa_surface_params(const NamedParameters& np)
+{
+  Vsa_surface_params p;
+  p.method = parameter_or(np, internal_np::vsa_reconstruction, p.method);
+  p.max_offset = double(parameter_or(np, internal_np::vsa_max_vertex_offset, p.max_offset));
+  require(p.max_offset > 0., "vsa_max_vertex_offset", "> 0", p.max_offset);
+  if(has_parameter(np, internal_np::vsa_vertex_merge_distance)) {
+    p.merge_distance = double(parameter_or(np, internal_np::vsa_vertex_merge_distance, 0.));
+    require(*p.merge_distance >= 0. && std::isfinite(*p.merge_distance), "vsa_vertex_merge_distance",
+            ">= 0 and finite", *p.merge_distance);
   }
-  const V side = CGAL::cross_product(normal, reference); // 90° counterclockwise of `reference`
-  const auto half = [&](const V& v) { // 0: angle in [0, 180°), 1: in [180°, 360°)
-    const auto s = CGAL::sign(v * side);
-    return (s == CGAL::POSITIVE || (s == CGAL::ZERO && CGAL::sign(v * reference) != CGAL::NEGATIVE)) ? 0 : 1;
-  };
-  std::stable_sort(items.begin(), items.end(), [&](const Item& a, const Item& b) {
-    const V va = in_plane(position_of(a) - center), vb = in_plane(position_of(b) - center);
-    const int ha = half(va), hb = half(vb);
-    if(ha != hb)
-      return ha < hb;
-    return CGAL::sign(CGAL::cross_product(va, vb) * normal) == CGAL::POSITIVE; // a before b
-  });
+  p.witnesses = parameter_or(np, internal_np::neighborhood, p.witnesses);
+  p.ordering = parameter_or(np, internal_np::vsa_face_ordering, p.ordering);
+  p.solver = parameter_or(np, internal_np::vsa_mip_solver, p.solver);
+  p.time_limit = double(parameter_or(np, internal_np::vsa_mip_time_limit, p.time_limit));
+  require(p.time_limit > 0., "vsa_mip_time_limit", "> 0 seconds (infinity: none)", p.time_limit);
+  p.max_planes = std::size_t(parameter_or(np, internal_np::vsa_polyfit_max_planes, p.max_planes));
+  return p;
 }
 
-// Triangulates the cyclic polygon `cycle` of proxies: the diagonal whose two planes meet in the
-// line closest to `center` first (the rule of Fig. 5.3 for four proxies), then each side again.
-inline void split_cycle(const std::vector<std::uint32_t>& cycle, const std::vector<Exact_kernel::Plane_3>& planes,
-                        const Exact_kernel::Point_3& center, std::vector<std::array<std::uint32_t, 3>>& triples)
+// Validity, closedness, the triangulation and self-intersection of `result.polygon_mesh`, and
+// `result.failure`: what keeps it from being a closed, manifold, intersection-free surface.
+inline void check_surface(Vsa_reconstruction& result, const std::string& method)
 {
-  const std::size_t k = cycle.size();
-  if(k < 3)
-    return;
-  if(k == 3) {
-    triples.push_back({cycle[0], cycle[1], cycle[2]});
-    return;
-  }
-  std::size_t best_a = 0, best_b = 2;
-  bool found = false;
-  Exact_kernel::FT best_distance = 0;
-  for(std::size_t a = 0; a < k; ++a)
-    for(std::size_t b = a + 2; b < k; ++b) {
-      if(a == 0 && b == k - 1)
-        continue; // an edge of the cycle, not a diagonal
-      const auto meet = CGAL::intersection(planes[cycle[a]], planes[cycle[b]]);
-      if(!meet)
-        continue; // parallel planes: their line is at infinity
-      const Exact_kernel::Line_3* line = boost::get<Exact_kernel::Line_3>(&*meet);
-      if(line == nullptr)
-        continue; // the same plane
-      const Exact_kernel::FT d = CGAL::squared_distance(*line, center);
-      if(!found || d < best_distance) {
-        best_distance = d;
-        best_a = a;
-        best_b = b;
-        found = true;
+  namespace PMP = CGAL::Polygon_mesh_processing;
+  result.valid = CGAL::is_valid_polygon_mesh(result.polygon_mesh);
+  result.closed = result.polygon_mesh.number_of_faces() > 0 && CGAL::is_closed(result.polygon_mesh);
+  // Triangulated in the mesh by face splits, which may join two vertices that an edge of
+  // another face joins already (a polygon soup could not hold that edge twice).
+  using Mesh = Vsa_reconstruction::Mesh;
+  Mesh& triangles = result.triangle_mesh;
+  triangles = result.polygon_mesh;
+  const std::vector<Mesh::Face_index> faces(triangles.faces().begin(), triangles.faces().end());
+  for(Mesh::Face_index f : faces) {
+    std::vector<Mesh::Vertex_index> cycle;
+    std::vector<Mesh::Point> corners;
+    for(Mesh::Halfedge_index h : CGAL::halfedges_around_face(triangles.halfedge(f), triangles)) {
+      cycle.push_back(triangles.target(h));
+      corners.push_back(triangles.point(triangles.target(h)));
+    }
+    const auto ears = internal::triangulate_polygon(corners);
+    if(!ears) { // folded: a fan around its centroid
+      const Mesh::Halfedge_index spoke = CGAL::Euler::add_center_vertex(triangles.halfedge(f), triangles);
+      triangles.point(triangles.target(spoke)) = CGAL::centroid(corners.begin(), corners.end());
+      continue;
+    }
+    Mesh::Face_index rest = f;
+    for(std::size_t e = 0; e + 1 < ears->size(); ++e) { // the last ear is what remains
+      Mesh::Halfedge_index into_a, into_c;
+      for(Mesh::Halfedge_index h : CGAL::halfedges_around_face(triangles.halfedge(rest), triangles)) {
+        if(triangles.target(h) == cycle[(*ears)[e][0]])
+          into_a = h;
+        if(triangles.target(h) == cycle[(*ears)[e][2]])
+          into_c = h;
       }
+      rest = triangles.face(CGAL::Euler::split_face(into_a, into_c, triangles)); // a -> c; the ear splits off
     }
-  std::vector<std::uint32_t> first(cycle.begin() + std::ptrdiff_t(best_a), cycle.begin() + std::ptrdiff_t(best_b) + 1);
-  std::vector<std::uint32_t> second(cycle.begin() + std::ptrdiff_t(best_b), cycle.end());
-  second.insert(second.end(), cycle.begin(), cycle.begin() + std::ptrdiff_t(best_a) + 1);
-  split_cycle(first, planes, center, triples);
-  split_cycle(second, planes, center, triples);
-}
-
-// The boundary of proxy i's face as a chain of its triples: consecutive triples share a second
-// proxy (the neighbor across that edge). Empty if the triples do not form one such cycle, each
-// other proxy in exactly two of them (then the caller orders by angle).
-inline std::vector<std::uint32_t> face_cycle(std::uint32_t i, const std::vector<std::uint32_t>& triples_of_i,
-                                             const std::vector<std::array<std::uint32_t, 3>>& triples)
-{
-  const std::size_t k = triples_of_i.size();
-  if(k < 3)
-    return {};
-  std::map<std::uint32_t, std::vector<std::size_t>> by_neighbor; // other proxy -> positions in triples_of_i
-  const auto others = [&](std::size_t position) {
-    std::array<std::uint32_t, 2> o{};
-    std::size_t w = 0;
-    for(std::uint32_t q : triples[triples_of_i[position]])
-      if(q != i && w < 2)
-        o[w++] = q;
-    return o;
-  };
-  for(std::size_t t = 0; t < k; ++t)
-    for(std::uint32_t q : others(t))
-      by_neighbor[q].push_back(t);
-  for(const auto& entry : by_neighbor)
-    if(entry.second.size() != 2)
-      return {};
-  std::vector<std::uint32_t> cycle{triples_of_i[0]};
-  std::vector<char> used(k, 0);
-  used[0] = 1;
-  std::size_t current = 0;
-  std::uint32_t across = others(0)[1]; // leave through the second neighbor
-  for(std::size_t step = 1; step < k; ++step) {
-    const auto& pair = by_neighbor[across];
-    const std::size_t next = pair[0] == current ? pair[1] : pair[0];
-    if(used[next])
-      return {};
-    used[next] = 1;
-    cycle.push_back(triples_of_i[next]);
-    const auto o = others(next);
-    across = o[0] == across ? o[1] : o[0];
-    current = next;
   }
-  // Closed: the last triple leads back to the first.
-  const auto& closing = by_neighbor[across];
-  if(!((closing[0] == current && closing[1] == 0) || (closing[1] == current && closing[0] == 0)))
-    return {};
-  return cycle;
+  result.self_intersecting = PMP::does_self_intersect(result.triangle_mesh);
+  std::string problem;
+  if(!result.is_polygon_mesh)
+    problem = "the faces do not form a polygon mesh";
+  else if(result.polygon_mesh.number_of_faces() == 0)
+    problem = "no face";
+  else if(!result.valid)
+    problem = "not a valid polygon mesh";
+  else if(!result.closed)
+    problem = "open";
+  else if(result.self_intersecting)
+    problem = "self-intersecting";
+  result.failure = problem.empty() ? std::string() : method + ": " + problem;
 }
 
-// Whether the polygon `face` (vertex ids) turns counterclockwise around `normal`: the sign of
-// its area vector about `center` along `normal`, exact.
-inline bool is_counterclockwise(const std::vector<std::uint32_t>& face, const Exact_kernel::Point_3& center,
-                                const Exact_kernel::Vector_3& normal, const std::vector<Exact_kernel::Point_3>& vertices)
+// Algorithm 4 on `positions` (see vsa_reconstruct_surface()).
+template <typename Kernel>
+Vsa_reconstruction vsa_thesis_surface(const std::vector<typename Kernel::Point_3>& positions,
+                                      const Vsa_segmentation& segmentation, const Vsa_surface_params& params)
 {
-  Exact_kernel::Vector_3 area(0, 0, 0);
-  for(std::size_t k = 0; k < face.size(); ++k)
-    area = area + CGAL::cross_product(vertices[face[k]] - center, vertices[face[(k + 1) % face.size()]] - center);
-  return CGAL::sign(area * normal) != CGAL::NEGATIVE;
-}
-
-// Triangles of a polygon face (vertex positions in order, any orientation) by ear clipping on
-// its projection onto the coordinate plane most orthogonal to its Newell normal, with exact
-// predicates: a simple face gets a proper triangulation in its own orientation, as ears (a, b,
-// c), each cutting b off what is left, in cutting order (the last is what remains). A face
-// whose projection is not simple (a folded reconstruction) gets none (std::nullopt): the caller
-// fans it around an added center vertex, whose new edges all end there, so its
-// self-intersection shows. CGAL's triangulate_faces() crashed on such a face (its constrained
-// triangulation with inexact constructions meets intersecting constraints).
-template <typename Point_3>
-std::optional<std::vector<std::array<std::size_t, 3>>> triangulate_polygon(const std::vector<Point_3>& corners)
-{
-  using K = CGAL::Exact_predicates_inexact_constructions_kernel;
-  const std::size_t k = corners.size();
-  std::vector<std::array<std::size_t, 3>> triangles;
-  std::array<double, 3> newell{0., 0., 0.};
-  for(std::size_t i = 0; i < k; ++i) {
-    const Point_3 &a = corners[i], &b = corners[(i + 1) % k];
-    newell[0] += (a.y() - b.y()) * (a.z() + b.z());
-    newell[1] += (a.z() - b.z()) * (a.x() + b.x());
-    newell[2] += (a.x() - b.x()) * (a.y() + b.y());
-  }
-  int drop = 0;
-  for(int c = 1; c < 3; ++c)
-    if(std::abs(newell[c]) > std::abs(newell[drop]))
-      drop = c;
-  std::vector<K::Point_2> projected;
-  for(const Point_3& p : corners)
-    projected.emplace_back(p[(drop + 1) % 3], p[(drop + 2) % 3]);
-  const CGAL::Polygon_2<K> polygon(projected.begin(), projected.end());
-  if(k < 3 || !polygon.is_simple())
-    return std::nullopt;
-  const CGAL::Orientation turn = polygon.orientation(); // of the face's own order
-  std::vector<std::size_t> left(k);
-  std::iota(left.begin(), left.end(), std::size_t(0));
-  while(left.size() > 3) {
-    const std::size_t m = left.size();
-    bool clipped = false;
-    for(std::size_t i = 0; i < m && !clipped; ++i) {
-      const std::size_t a = left[(i + m - 1) % m], b = left[i], c = left[(i + 1) % m];
-      if(CGAL::orientation(projected[a], projected[b], projected[c]) != turn)
-        continue; // a reflex or flat corner: no ear
-      bool empty = true;
-      for(std::size_t j : left)
-        if(j != a && j != b && j != c &&
-           CGAL::orientation(projected[a], projected[b], projected[j]) != -turn &&
-           CGAL::orientation(projected[b], projected[c], projected[j]) != -turn &&
-           CGAL::orientation(projected[c], projected[a], projected[j]) != -turn) {
-          empty = false; // another corner inside or on the candidate ear
-          break;
-        }
-      if(!empty)
-        continue;
-      triangles.push_back({a, b, c});
-      left.erase(left.begin() + std::ptrdiff_t(i));
-      clipped = true;
-    }
-    if(!clipped) // only flat corners left (collinear vertices): fan the rest
-      break;
-  }
-  for(std::size_t i = 1; i + 1 < left.size(); ++i)
-    triangles.push_back({left[0], left[i], left[i + 1]});
-  return triangles;
-}
-
-} // namespace internal
-/// \endcond
-
-/// \ingroup PkgPointSetProcessingExtVsa
-/// Builds the simplified polygonal surface of a VSA segmentation (thesis §5.3, Algorithm 4).
-///
-/// 1. K: for every point, the set of proxies its neighborhood (itself included) touches, when
-///    there are at least three; sets contained in another set of K are removed.
-/// 2. A set of more than three proxies is ordered around its mean normal (the proxies' region
-///    centroids projected onto the plane through their barycenter) and cut into triples,
-///    diagonal by diagonal, taking first the diagonal whose two planes meet closest to the
-///    barycenter (the rule of Fig. 5.3, so that the surface does not fold over itself).
-/// 3. Each triple gives a vertex: the meeting point of its three proxy planes (the plane of a
-///    proxy passes through its region's centroid with normal N_i), constructed exactly. If the
-///    planes do not meet in a point, or meet farther than `vsa_max_vertex_offset` times the
-///    bounding-box diagonal from the centroid of the points that witnessed the triple, the
-///    vertex is that centroid (reported in `far_vertex_triples`).
-/// 4. Vertices closer than `vsa_vertex_merge_distance` are merged (the first one stays): where more
-///    than three planes meet at a corner, the vertices of the triples of its cut lie a little
-///    apart, and the tiny edges between them would fold.
-/// 5. Each proxy's face (`vsa_face_ordering`): by default the vertices of its triples chained
-///    through the neighbor proxies they share (consecutive vertices of a face share a second
-///    proxy), which walks the region's boundary and needs no star-shaped face, then turned
-///    counterclockwise around N_i by the exact sign of the polygon's area. Where the triples do
-///    not chain (a neighbor in other than two of them), and with
-///    `Vsa_face_ordering::angle_around_center`, they are ordered by exact angle around the
-///    region's centroid, as the thesis does, which assumes a face star-shaped about it.
-///    Proxies with fewer than three vertices, or whose boundary visits a vertex twice, get no
-///    face.
-///
-/// The faces are then oriented and assembled into `polygon_mesh` when they form a polygon
-/// mesh; the result reports validity, closedness and self-intersection.
-///
-/// \param points the points that were segmented, in the same order
-/// \param segmentation the result of `vsa_segment_point_set()` on them
-/// \param np `point_map`; `neighborhood` (whose proxies a point witnesses, default
-///        `Neighborhood::k_nearest(20)`, twice the segmentation's graph: with 10, a corner of a
-///        sampled cube was seen by no point); `vsa_max_vertex_offset` (0.1, a fraction of the
-///        bounding-box diagonal); `vsa_vertex_merge_distance` (a length, default half the mean
-///        distance of a point to its nearest neighbor: finer than the sampling resolves);
-///        `vsa_face_ordering` (`Vsa_face_ordering::boundary_chain`)
-/// \throws std::invalid_argument if the sizes differ, a label is out of range,
-///         `vsa_max_vertex_offset` is not positive, or `vsa_vertex_merge_distance` is negative.
-template <typename PointRange, typename NamedParameters = parameters::Default_named_parameters>
-Vsa_reconstruction vsa_reconstruct_surface(const PointRange& points, const Vsa_segmentation& segmentation,
-                                           const NamedParameters& np = parameters::default_values())
-{
-  using NP_helper = CGAL::Point_set_processing_3_np_helper<PointRange, NamedParameters>;
-  using Kernel = typename NP_helper::Geom_traits;
-  using Point_3 = typename Kernel::Point_3;
-  using EK = internal::Exact_kernel;
-
-  const double max_offset =
-    double(internal::parameter_or(np, internal_np::vsa_max_vertex_offset, defaults::vsa_max_vertex_offset));
-  internal::require(max_offset > 0., "vsa_max_vertex_offset", "> 0", max_offset);
-  // Checked here, before any work; the default needs the spacing, computed below.
-  const bool merge_distance_given = internal::has_parameter(np, internal_np::vsa_vertex_merge_distance);
-  const double given_merge_distance = double(internal::parameter_or(np, internal_np::vsa_vertex_merge_distance, 0.));
-  internal::require(given_merge_distance >= 0. && std::isfinite(given_merge_distance), "vsa_vertex_merge_distance",
-                    ">= 0 and finite", given_merge_distance);
-  const Neighborhood definition =
-    internal::parameter_or(np, internal_np::neighborhood, Neighborhood::k_nearest(defaults::vsa_witness_k));
-  const Vsa_face_ordering ordering =
-    internal::parameter_or(np, internal_np::vsa_face_ordering, defaults::vsa_face_ordering);
-  const auto point_map = NP_helper::get_const_point_map(points, np);
-  std::vector<Point_3> positions;
-  for(const auto& item : points)
-    positions.push_back(get(point_map, item));
+  using EK = Exact_kernel;
   const std::size_t n = positions.size();
   const std::size_t m = segmentation.proxies.size();
-  internal::require(segmentation.labels.size() == n, "segmentation", "of the same points", segmentation.labels.size());
-  for(std::uint32_t label : segmentation.labels)
-    internal::require(label < m, "segmentation", "labels below the number of proxies", label);
-
+  const double max_offset = params.max_offset;
+  const Neighborhood& definition = params.witnesses;
+  const Vsa_face_ordering ordering = params.ordering;
   Vsa_reconstruction result;
   // Region centroids and the proxy planes, exact.
   std::vector<std::array<double, 3>> centroid(m, {0., 0., 0.});
@@ -470,7 +350,7 @@ Vsa_reconstruction vsa_reconstruct_surface(const PointRange& points, const Vsa_s
   // proxy normals (10^-3 of the diagonal on the icosahedron of the tests), and the edges
   // between such vertices, shorter than the sampling resolves, fold over each other.
   const double merge_distance =
-    merge_distance_given ? given_merge_distance : 0.5 * compute_mean_spacing<CGAL::Sequential_tag>(search, 1);
+    params.merge_distance ? *params.merge_distance : 0.5 * compute_mean_spacing<CGAL::Sequential_tag>(search, 1);
   std::vector<std::uint32_t> merged_id(result.vertices.size());
   std::vector<std::uint32_t> representatives;
   for(std::uint32_t v = 0; v < result.vertices.size(); ++v) {
@@ -521,44 +401,191 @@ Vsa_reconstruction vsa_reconstruct_surface(const PointRange& points, const Vsa_s
   namespace PMP = CGAL::Polygon_mesh_processing;
   PMP::orient_polygon_soup(soup_points, polygons); // may duplicate points at non-manifold spots
   result.is_polygon_mesh = PMP::is_polygon_soup_a_polygon_mesh(polygons);
-  if(result.is_polygon_mesh) {
+  if(result.is_polygon_mesh)
     PMP::polygon_soup_to_polygon_mesh(soup_points, polygons, result.polygon_mesh);
-    result.valid = CGAL::is_valid_polygon_mesh(result.polygon_mesh);
-    result.closed = result.polygon_mesh.number_of_faces() > 0 && CGAL::is_closed(result.polygon_mesh);
-    // Triangulated in the mesh by face splits, which may join two vertices that an edge of
-    // another face joins already (a polygon soup could not hold that edge twice).
-    using Mesh = Vsa_reconstruction::Mesh;
-    Mesh& triangles = result.triangle_mesh;
-    triangles = result.polygon_mesh;
-    const std::vector<Mesh::Face_index> faces(triangles.faces().begin(), triangles.faces().end());
-    for(Mesh::Face_index f : faces) {
-      std::vector<Mesh::Vertex_index> cycle;
-      std::vector<Mesh::Point> corners;
-      for(Mesh::Halfedge_index h : CGAL::halfedges_around_face(triangles.halfedge(f), triangles)) {
-        cycle.push_back(triangles.target(h));
-        corners.push_back(triangles.point(triangles.target(h)));
-      }
-      const auto ears = internal::triangulate_polygon(corners);
-      if(!ears) { // folded: a fan around its centroid
-        const Mesh::Halfedge_index spoke = CGAL::Euler::add_center_vertex(triangles.halfedge(f), triangles);
-        triangles.point(triangles.target(spoke)) = CGAL::centroid(corners.begin(), corners.end());
-        continue;
-      }
-      Mesh::Face_index rest = f;
-      for(std::size_t e = 0; e + 1 < ears->size(); ++e) { // the last ear is what remains
-        Mesh::Halfedge_index into_a, into_c;
-        for(Mesh::Halfedge_index h : CGAL::halfedges_around_face(triangles.halfedge(rest), triangles)) {
-          if(triangles.target(h) == cycle[(*ears)[e][0]])
-            into_a = h;
-          if(triangles.target(h) == cycle[(*ears)[e][2]])
-            into_c = h;
-        }
-        rest = triangles.face(CGAL::Euler::split_face(into_a, into_c, triangles)); // a -> c; the ear splits off
-      }
-    }
-    result.self_intersecting = PMP::does_self_intersect(result.triangle_mesh);
-  }
+  result.method = Vsa_reconstruction_method::thesis;
+  check_surface(result, "thesis");
   return result;
+}
+// PolyFit on the regions: a region of at least three points gives a plane (PolyFit fits it to
+// the region's points itself); smaller regions take no part. `normals` are per point.
+template <typename Kernel>
+Vsa_reconstruction vsa_polyfit_surface(const std::vector<typename Kernel::Point_3>& positions,
+                                       const std::vector<std::array<double, 3>>& normals,
+                                       const Vsa_segmentation& segmentation, const Vsa_surface_params& params)
+{
+  using Epick = CGAL::Exact_predicates_inexact_constructions_kernel;
+  using Point_with_plane = std::tuple<Epick::Point_3, Epick::Vector_3, int>;
+  Vsa_reconstruction result;
+  result.method = Vsa_reconstruction_method::polyfit;
+  // The solver asked for, or the other one if only that is compiled in.
+  const Mip_solver other = params.solver == Mip_solver::cbc ? Mip_solver::glpk : Mip_solver::cbc;
+  const Mip_solver solver = is_available(params.solver) ? params.solver : other;
+  if(!is_available(solver)) {
+    result.failure = "polyfit: no mixed-integer solver compiled in (CGAL_POINT_SET_PROCESSING_EXT_USE_CBC or "
+                     "CGAL_USE_GLPK; CMake: link CGAL::Point_set_processing_ext_MIP)";
+    return result;
+  }
+  // Planes numbered densely over the regions that have one.
+  std::vector<std::size_t> region_size(segmentation.proxies.size(), 0);
+  for(std::uint32_t label : segmentation.labels)
+    ++region_size[label];
+  std::vector<int> plane_of(region_size.size(), -1);
+  int planes = 0;
+  for(std::size_t i = 0; i < region_size.size(); ++i)
+    if(region_size[i] >= 3)
+      plane_of[i] = planes++;
+  if(std::size_t(planes) > params.max_planes) {
+    result.failure = "polyfit: " + std::to_string(planes) + " planes, more than vsa_polyfit_max_planes (" +
+                     std::to_string(params.max_planes) + ")";
+    return result;
+  }
+  std::vector<Point_with_plane> data;
+  data.reserve(positions.size());
+  for(std::size_t j = 0; j < positions.size(); ++j) {
+    const auto& p = positions[j];
+    data.emplace_back(Epick::Point_3(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())),
+                      Epick::Vector_3(normals[j][0], normals[j][1], normals[j][2]), plane_of[segmentation.labels[j]]);
+  }
+  CGAL::Polygonal_surface_reconstruction<Epick> polyfit(data, CGAL::Nth_of_tuple_property_map<0, Point_with_plane>(),
+                                                        CGAL::Nth_of_tuple_property_map<1, Point_with_plane>(),
+                                                        CGAL::Nth_of_tuple_property_map<2, Point_with_plane>());
+  Vsa_reconstruction::Mesh polyfit_faces;
+  bool built = false;
+  if(polyfit.error_message().empty()) {
+    const Mip_solve_scope scope(params.time_limit, &result.mip);
+#if defined(CGAL_POINT_SET_PROCESSING_EXT_USE_CBC)
+    if(solver == Mip_solver::cbc)
+      built = polyfit.template reconstruct<CBC_traits<double>>(polyfit_faces);
+#endif
+#if defined(CGAL_USE_GLPK)
+    if(solver == Mip_solver::glpk)
+      built = polyfit.template reconstruct<GLPK_time_limited_traits<double>>(polyfit_faces);
+#endif
+  }
+  if(!built) {
+    polyfit_faces.clear();
+    const bool solved = result.mip.status == Mip_status::optimal || result.mip.status == Mip_status::feasible_at_time_limit;
+    result.failure = "polyfit: " + (solved || result.mip.solver.empty()
+                                      ? polyfit.error_message()
+                                      : std::string(to_string(solver)) + " " + to_string(result.mip.status));
+    return result;
+  }
+  // PolyFit's faces are the kept candidate faces, each with its own copy of the edges it
+  // shares (a candidate edge can join four faces): glued by their identical corners.
+  namespace PMP = CGAL::Polygon_mesh_processing;
+  std::vector<Vsa_reconstruction::Mesh::Point> soup_points;
+  std::vector<std::vector<std::size_t>> polygons;
+  PMP::polygon_mesh_to_polygon_soup(polyfit_faces, soup_points, polygons);
+  PMP::merge_duplicate_points_in_polygon_soup(soup_points, polygons);
+  PMP::orient_polygon_soup(soup_points, polygons);
+  result.is_polygon_mesh = PMP::is_polygon_soup_a_polygon_mesh(polygons);
+  if(result.is_polygon_mesh)
+    PMP::polygon_soup_to_polygon_mesh(soup_points, polygons, result.polygon_mesh);
+  check_surface(result, "polyfit");
+  return result;
+}
+
+} // namespace internal
+/// \endcond
+
+/// \ingroup PkgPointSetProcessingExtVsa
+/// Builds the simplified polygonal surface of a VSA segmentation (thesis §5.3, Algorithm 4).
+///
+/// 1. K: for every point, the set of proxies its neighborhood (itself included) touches, when
+///    there are at least three; sets contained in another set of K are removed.
+/// 2. A set of more than three proxies is ordered around its mean normal (the proxies' region
+///    centroids projected onto the plane through their barycenter) and cut into triples,
+///    diagonal by diagonal, taking first the diagonal whose two planes meet closest to the
+///    barycenter (the rule of Fig. 5.3, so that the surface does not fold over itself).
+/// 3. Each triple gives a vertex: the meeting point of its three proxy planes (the plane of a
+///    proxy passes through its region's centroid with normal N_i), constructed exactly. If the
+///    planes do not meet in a point, or meet farther than `vsa_max_vertex_offset` times the
+///    bounding-box diagonal from the centroid of the points that witnessed the triple, the
+///    vertex is that centroid (reported in `far_vertex_triples`).
+/// 4. Vertices closer than `vsa_vertex_merge_distance` are merged (the first one stays): where more
+///    than three planes meet at a corner, the vertices of the triples of its cut lie a little
+///    apart, and the tiny edges between them would fold.
+/// 5. Each proxy's face (`vsa_face_ordering`): by default the vertices of its triples chained
+///    through the neighbor proxies they share (consecutive vertices of a face share a second
+///    proxy), which walks the region's boundary and needs no star-shaped face, then turned
+///    counterclockwise around N_i by the exact sign of the polygon's area. Where the triples do
+///    not chain (a neighbor in other than two of them), and with
+///    `Vsa_face_ordering::angle_around_center`, they are ordered by exact angle around the
+///    region's centroid, as the thesis does, which assumes a face star-shaped about it.
+///    Proxies with fewer than three vertices, or whose boundary visits a vertex twice, get no
+///    face.
+///
+/// The faces are then oriented and assembled into `polygon_mesh` when they form a polygon
+/// mesh; the result reports validity, closedness and self-intersection.
+///
+/// That is `Vsa_reconstruction_method::thesis`. With `polyfit`, the surface is CGAL's PolyFit
+/// (`Polygonal_surface_reconstruction`) on the regions of at least three points, its program
+/// solved by `vsa_mip_solver` within `vsa_mip_time_limit` seconds (the best feasible solution
+/// when the time runs out). With `automatic`, the default, Algorithm 4's surface is returned when
+/// it is closed, manifold and free of self-intersections, else PolyFit's; when neither is,
+/// `polygon_mesh` is empty. `failure` says why a surface is not usable, for each method tried.
+///
+/// \param points the points that were segmented, in the same order
+/// \param segmentation the result of `vsa_segment_point_set()` on them
+/// \param np `point_map`; `neighborhood` (whose proxies a point witnesses, default
+///        `Neighborhood::k_nearest(20)`, twice the segmentation's graph: with 10, a corner of a
+///        sampled cube was seen by no point); `vsa_max_vertex_offset` (0.1, a fraction of the
+///        bounding-box diagonal); `vsa_vertex_merge_distance` (a length, default half the mean
+///        distance of a point to its nearest neighbor: finer than the sampling resolves);
+///        `vsa_face_ordering` (`Vsa_face_ordering::boundary_chain`); `vsa_reconstruction`
+///        (`Vsa_reconstruction_method::automatic`); `normal_map` (PolyFit's normals; without
+///        one, each point takes its proxy's normal); `vsa_mip_solver` (`Mip_solver::cbc`; the
+///        other one when only that is compiled in); `vsa_mip_time_limit` (60 s);
+///        `vsa_polyfit_max_planes` (64: PolyFit is not tried on more planes)
+/// \throws std::invalid_argument if the sizes differ, a label is out of range,
+///         `vsa_max_vertex_offset` is not positive, `vsa_vertex_merge_distance` is negative, or
+///         `vsa_mip_time_limit` is not positive.
+template <typename PointRange, typename NamedParameters = parameters::Default_named_parameters>
+Vsa_reconstruction vsa_reconstruct_surface(const PointRange& points, const Vsa_segmentation& segmentation,
+                                           const NamedParameters& np = parameters::default_values())
+{
+  using NP_helper = CGAL::Point_set_processing_3_np_helper<PointRange, NamedParameters>;
+  using Kernel = typename NP_helper::Geom_traits;
+  using Point_3 = typename Kernel::Point_3;
+
+  const internal::Vsa_surface_params params = internal::vsa_surface_params(np);
+  const auto point_map = NP_helper::get_const_point_map(points, np);
+  std::vector<Point_3> positions;
+  for(const auto& item : points)
+    positions.push_back(get(point_map, item));
+  const std::size_t m = segmentation.proxies.size();
+  internal::require(segmentation.labels.size() == positions.size(), "segmentation", "of the same points",
+                    segmentation.labels.size());
+  for(std::uint32_t label : segmentation.labels)
+    internal::require(label < m, "segmentation", "labels below the number of proxies", label);
+
+  Vsa_reconstruction thesis;
+  if(params.method != Vsa_reconstruction_method::polyfit) {
+    thesis = internal::vsa_thesis_surface<Kernel>(positions, segmentation, params);
+    if(params.method == Vsa_reconstruction_method::thesis || thesis.usable())
+      return thesis;
+  }
+  // PolyFit reads a normal per point: the input's, else the point's proxy normal.
+  std::vector<std::array<double, 3>> normals;
+  if constexpr(NP_helper::has_normal_map()) {
+    const auto normal_map = NP_helper::get_normal_map(points, np);
+    for(const auto& item : points) {
+      const auto n = get(normal_map, item);
+      normals.push_back({CGAL::to_double(n.x()), CGAL::to_double(n.y()), CGAL::to_double(n.z())});
+    }
+  }
+  else
+    for(std::uint32_t label : segmentation.labels)
+      normals.push_back(segmentation.proxies[label].normal);
+  Vsa_reconstruction fitted = internal::vsa_polyfit_surface<Kernel>(positions, normals, segmentation, params);
+  if(params.method == Vsa_reconstruction_method::automatic && !fitted.usable()) {
+    // Neither is usable: no surface, and both reasons.
+    fitted.failure = thesis.failure + "; " + fitted.failure;
+    fitted.polygon_mesh.clear();
+    fitted.triangle_mesh.clear();
+  }
+  return fitted;
 }
 
 } // namespace Point_set_processing_ext
