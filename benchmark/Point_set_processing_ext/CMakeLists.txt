@@ -13,9 +13,10 @@ psx_add_executable(vsa_benchmark vsa_benchmark.cpp)
 psx_add_executable(grid_benchmark grid_benchmark.cpp)
 psx_add_executable(grid_studies grid_studies.cpp)
 psx_add_executable(scaling_benchmark scaling_benchmark.cpp)
+psx_add_executable(polyfit_solvers polyfit_solvers.cpp)
 foreach(program neighborhood_benchmark shape_aware_tables kd_tree_query_cost density_weight_studies
         density_benchmark mls_benchmark mls_studies nvt_benchmark nvt_studies vsa_studies vsa_benchmark
-        grid_benchmark grid_studies scaling_benchmark)
+        grid_benchmark grid_studies scaling_benchmark polyfit_solvers)
   target_link_libraries(${program} PRIVATE psx_studies)
 endforeach()
 # PCL is the MLS reference of the benchmark only (libpcl-dev); without it the benchmark compares
@@ -101,6 +102,13 @@ if(PSX_BUILD_TESTS)
   add_test(NAME benchmark_vsa_smoke
            COMMAND ${check} --json proxies == 20 --json vs_cgal_mesh_vsa_1_thread < 1
                    -- $<TARGET_FILE:vsa_benchmark> --data ${PSX_DATA_DIR} --subdivisions 0 --proxies 20 --iterations 3 --json)
+  # PolyFit's program for the building's 19 planes: CBC solves it to the optimum well inside a
+  # 3 s budget (0.24 s idle), GLPK (25.5 s idle) stops at the budget and says what it had.
+  add_test(NAME benchmark_polyfit_solvers_smoke
+           COMMAND ${check} --json candidate_faces == 642 --json cbc.faces == 96 --json cbc.seconds < 2.5
+                   --json glpk.seconds < 4.5 --text "CBC: optimal"
+                   --text "GLPK: (feasible at time limit|no solution in time)"
+                   -- $<TARGET_FILE:polyfit_solvers> --data ${PSX_DATA_DIR} --budget 3 --json)
   # Faces along the region boundary rebuild the U prism; the thesis's angular order does not.
   add_test(NAME study_vsa_nonconvex
            COMMAND ${check}

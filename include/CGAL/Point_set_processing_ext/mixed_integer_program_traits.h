@@ -39,8 +39,8 @@ namespace Point_set_processing_ext {
 /// \ingroup PkgPointSetProcessingExtVsa
 /// The mixed-integer solvers of the package.
 enum class Mip_solver {
-  /// COIN-OR CBC (`CBC_traits`). The default: on the program of PolyFit for the 19 planes of
-  /// CGAL's scanned building, 0.7 s against GLPK's 21 to 46 s, to the same optimum (design_notes.md).
+  /// COIN-OR CBC (`CBC_traits`). The default: on PolyFit's program for the 19 planes of CGAL's
+  /// scanned building, 0.25 s against GLPK's 21.5 s, to the same optimum (design_notes.md).
   cbc,
   glpk ///< GLPK (`GLPK_time_limited_traits`)
 };
