@@ -206,21 +206,26 @@ Mip_arrays mip_arrays(const CGAL::Mixed_integer_program_traits<FT>& program)
   return a;
 }
 
-// The traits' shared part: the settings taken at construction, and the report written once.
+// The traits' shared part: the settings taken at construction, and solve(), which turns the
+// program into `Mip_arrays`, has the solver's run() solve them, stores the solution and writes
+// the report once.
 template <typename FT>
 class Reporting_mip_traits : public CGAL::Mixed_integer_program_traits<FT>
 {
-protected:
-  using Base = CGAL::Mixed_integer_program_traits<FT>;
-  using Clock = std::chrono::steady_clock;
-
-  // Stores `solution` (one value per column, integers rounded) and ends the report.
-  bool finish(Mip_report& report, const Mip_arrays& a, const double* solution, Clock::time_point start)
+public:
+  bool solve() final
   {
+    const auto start = std::chrono::steady_clock::now();
+    Base::error_message_.clear();
+    Mip_report report;
+    report.solver = solver_name();
+    const Mip_arrays a = mip_arrays<FT>(*this);
     report.variables = a.cost.size();
     report.integer_variables = a.integer_count;
     report.constraints = a.row_lower.size();
-    if(solution) {
+    const std::vector<double> solution = run(a, report);
+    const bool solved = !solution.empty();
+    if(solved) {
       Base::result_.assign(a.cost.size(), FT(0));
       double objective = a.offset;
       for(std::size_t i = 0; i < a.cost.size(); ++i) {
@@ -234,11 +239,19 @@ protected:
     else if(Base::error_message_.empty())
       Base::error_message_ = std::string(report.solver) + ": " + to_string(report.status);
     report.message = Base::error_message_;
-    report.seconds = std::chrono::duration<double>(Clock::now() - start).count();
+    report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     if(m_settings.report)
       *m_settings.report = report;
-    return solution != nullptr;
+    return solved;
   }
+
+protected:
+  using Base = CGAL::Mixed_integer_program_traits<FT>;
+
+  virtual const char* solver_name() const = 0;
+  // Solves `a`: sets `report.status` (and `error_message_` when it is `failed`) and returns one
+  // value per column, or nothing when there is no solution to use.
+  virtual std::vector<double> run(const Mip_arrays& a, Mip_report& report) = 0;
 
   // The time budget of the scope the traits were constructed in, in seconds (infinity: none).
   double budget() const { return m_settings.seconds; }
@@ -262,14 +275,11 @@ class GLPK_time_limited_traits : public internal::Reporting_mip_traits<FT>
 {
   using Base = internal::Reporting_mip_traits<FT>;
 
-public:
-  bool solve() override
+protected:
+  const char* solver_name() const override { return "GLPK"; }
+
+  std::vector<double> run(const internal::Mip_arrays& a, Mip_report& report) override
   {
-    const auto start = Base::Clock::now();
-    Base::error_message_.clear();
-    Mip_report report;
-    report.solver = "GLPK";
-    const internal::Mip_arrays a = internal::mip_arrays<FT>(*this);
     glp_prob* lp = glp_create_prob();
     const int columns = int(a.cost.size()), rows = int(a.row_lower.size());
     glp_add_cols(lp, columns);
@@ -334,7 +344,7 @@ public:
       Base::error_message_ = "GLPK: " + std::string(status == 0 ? "no optimal solution" : "error code ") +
                              (status == 0 ? "" : std::to_string(status));
     glp_delete_prob(lp);
-    return Base::finish(report, a, solution.empty() ? nullptr : solution.data(), start);
+    return solution;
   }
 
 private:
@@ -367,14 +377,11 @@ class CBC_traits : public internal::Reporting_mip_traits<FT>
 {
   using Base = internal::Reporting_mip_traits<FT>;
 
-public:
-  bool solve() override
+protected:
+  const char* solver_name() const override { return "CBC"; }
+
+  std::vector<double> run(const internal::Mip_arrays& a, Mip_report& report) override
   {
-    const auto start = Base::Clock::now();
-    Base::error_message_.clear();
-    Mip_report report;
-    report.solver = "CBC";
-    const internal::Mip_arrays a = internal::mip_arrays<FT>(*this);
     const std::size_t columns = a.cost.size(), rows = a.row_lower.size();
     // CBC loads the matrix by column: transpose the rows.
     std::vector<CoinBigIndex> column_start(columns + 1, 0);
@@ -424,10 +431,11 @@ public:
     if(report.status == Mip_status::failed)
       Base::error_message_ = "CBC: stopped with status " + std::to_string(Cbc_status(model)) + "/" +
                              std::to_string(Cbc_secondaryStatus(model)) + " (solve returned " + std::to_string(code) + ")";
-    const std::vector<double> solution = has_solution && best ? std::vector<double>(best, best + columns)
-                                                              : std::vector<double>();
+    std::vector<double> solution;
+    if(has_solution && best)
+      solution.assign(best, best + columns);
     Cbc_deleteModel(model);
-    return Base::finish(report, a, solution.empty() ? nullptr : solution.data(), start);
+    return solution;
   }
 };
 #endif

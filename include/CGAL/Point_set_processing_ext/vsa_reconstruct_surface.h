@@ -175,11 +175,20 @@ Vsa_surface_params vsa_surface_params(const NamedParameters& np)
   return p;
 }
 
-// Validity, closedness, the triangulation and self-intersection of `result.polygon_mesh`, and
-// `result.failure`: what keeps it from being a closed, manifold, intersection-free surface.
-inline void check_surface(Vsa_reconstruction& result, const std::string& method)
+// The surface `method` built as a polygon soup, into `result`: the soup oriented and, when it
+// is a polygon mesh, `polygon_mesh`; then validity, closedness, the triangulation and
+// self-intersection, and `failure`: what keeps it from being a closed, manifold,
+// intersection-free surface.
+inline void assemble_surface(std::vector<Vsa_reconstruction::Mesh::Point>& soup_points,
+                             std::vector<std::vector<std::size_t>>& polygons, Vsa_reconstruction_method method,
+                             Vsa_reconstruction& result)
 {
   namespace PMP = CGAL::Polygon_mesh_processing;
+  result.method = method;
+  PMP::orient_polygon_soup(soup_points, polygons); // may duplicate points at non-manifold spots
+  result.is_polygon_mesh = PMP::is_polygon_soup_a_polygon_mesh(polygons);
+  if(result.is_polygon_mesh)
+    PMP::polygon_soup_to_polygon_mesh(soup_points, polygons, result.polygon_mesh);
   result.valid = CGAL::is_valid_polygon_mesh(result.polygon_mesh);
   result.closed = result.polygon_mesh.number_of_faces() > 0 && CGAL::is_closed(result.polygon_mesh);
   // Triangulated in the mesh by face splits, which may join two vertices that an edge of
@@ -225,7 +234,7 @@ inline void check_surface(Vsa_reconstruction& result, const std::string& method)
     problem = "open";
   else if(result.self_intersecting)
     problem = "self-intersecting";
-  result.failure = problem.empty() ? std::string() : method + ": " + problem;
+  result.failure = problem.empty() ? std::string() : std::string(to_string(method)) + ": " + problem;
 }
 
 // Algorithm 4 on `positions` (see vsa_reconstruct_surface()).
@@ -398,13 +407,7 @@ Vsa_reconstruction vsa_thesis_surface(const std::vector<typename Kernel::Point_3
   std::vector<Vsa_reconstruction::Mesh::Point> soup_points;
   for(std::uint32_t r : representatives)
     soup_points.emplace_back(result.vertices[r][0], result.vertices[r][1], result.vertices[r][2]);
-  namespace PMP = CGAL::Polygon_mesh_processing;
-  PMP::orient_polygon_soup(soup_points, polygons); // may duplicate points at non-manifold spots
-  result.is_polygon_mesh = PMP::is_polygon_soup_a_polygon_mesh(polygons);
-  if(result.is_polygon_mesh)
-    PMP::polygon_soup_to_polygon_mesh(soup_points, polygons, result.polygon_mesh);
-  result.method = Vsa_reconstruction_method::thesis;
-  check_surface(result, "thesis");
+  assemble_surface(soup_points, polygons, Vsa_reconstruction_method::thesis, result);
   return result;
 }
 // PolyFit on the regions: a region of at least three points gives a plane (PolyFit fits it to
@@ -464,7 +467,6 @@ Vsa_reconstruction vsa_polyfit_surface(const std::vector<typename Kernel::Point_
 #endif
   }
   if(!built) {
-    polyfit_faces.clear();
     const bool solved = result.mip.status == Mip_status::optimal || result.mip.status == Mip_status::feasible_at_time_limit;
     result.failure = "polyfit: " + (solved || result.mip.solver.empty()
                                       ? polyfit.error_message()
@@ -478,11 +480,7 @@ Vsa_reconstruction vsa_polyfit_surface(const std::vector<typename Kernel::Point_
   std::vector<std::vector<std::size_t>> polygons;
   PMP::polygon_mesh_to_polygon_soup(polyfit_faces, soup_points, polygons);
   PMP::merge_duplicate_points_in_polygon_soup(soup_points, polygons);
-  PMP::orient_polygon_soup(soup_points, polygons);
-  result.is_polygon_mesh = PMP::is_polygon_soup_a_polygon_mesh(polygons);
-  if(result.is_polygon_mesh)
-    PMP::polygon_soup_to_polygon_mesh(soup_points, polygons, result.polygon_mesh);
-  check_surface(result, "polyfit");
+  assemble_surface(soup_points, polygons, Vsa_reconstruction_method::polyfit, result);
   return result;
 }
 
