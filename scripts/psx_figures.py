@@ -144,11 +144,12 @@ def read_point_file(path):
 
 def label_colors(labels):
     """Distinct flat colors: up to 10 labels straight from tab10; more from tab20, with
-    neighboring labels (often neighboring regions) far apart in the palette."""
+    neighboring labels (often neighboring regions) far apart in the palette; -1 light gray."""
     labels = np.asarray(labels).astype(int)
-    if len(labels) and labels.min() >= 0 and labels.max() < 10:
-        return [FEW_LABELS[label] for label in labels]
-    return [PALETTE[(7 * label) % len(PALETTE)] for label in labels]
+    unassigned = (0.8, 0.8, 0.8, 1.0)  # label -1: a VSA point in no proxy
+    if len(labels) and labels.min() >= -1 and labels.max() < 10:
+        return [FEW_LABELS[label] if label >= 0 else unassigned for label in labels]
+    return [PALETTE[(7 * label) % len(PALETTE)] if label >= 0 else unassigned for label in labels]
 
 
 def shaded(color, normal, light=np.array([0.4, -0.5, 0.77])):

@@ -52,8 +52,8 @@ if(PSX_BUILD_TESTS)
            "-DARGS=grid-study;--sets;0" -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit_code.cmake)
   # Value tests (check_psx.py): each case runs psx on an input with a known answer and checks
   # what it printed and wrote against that answer or a stated floor.
-  foreach(case normals neighborhoods density mls features denoise compare vsa vsa_bounded_list grid_study
-               grid_bench help)
+  foreach(case normals neighborhoods density mls features denoise compare vsa vsa_bounded_list vsa_building
+               grid_study grid_bench help)
     add_test(NAME psx_check_${case}
              COMMAND ${PSX_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_psx.py ${case} --psx $<TARGET_FILE:psx>
                      --scripts ${PROJECT_SOURCE_DIR}/scripts --data ${PSX_DATA_DIR}

@@ -320,13 +320,28 @@ def case_vsa():
 
 def case_vsa_bounded_list():
     """A segmentation with many small proxies: the JSON lists at most 20 dropped ids, and counts all."""
-    # κ = 0.01 on the fandisk's PCA normals: 348 proxies, 123 of them dropped by the reconstruction.
-    summary = psx_json("vsa", fandisk, work("fandisk_vsa.off"), "--kappa", 0.01, "--reconstruction", "thesis",
+    # The thesis's metric at κ = 0.01 on the fandisk's PCA normals: 348 proxies, 123 of them dropped by the reconstruction.
+    summary = psx_json("vsa", fandisk, work("fandisk_vsa.off"), "--kappa", 0.01, "--metric", "normal",
+                       "--reconstruction", "thesis",
                        expect=None)
     check(len(summary["dropped_proxies"]) == min(20, summary["dropped_proxies_count"]),
           "%d ids printed of %d dropped" % (len(summary["dropped_proxies"]), summary["dropped_proxies_count"]))
     check(summary["dropped_proxies_count"] > 20, "the case drops more than 20 proxies (%d)"
           % summary["dropped_proxies_count"])
+
+
+def case_vsa_building():
+    """VSA on CGAL's scanned building (issue 24): its 19 labelled planes in at most 40 proxies,
+    adjusted Rand index >= 0.7, a closed, manifold, intersection-free model."""
+    building = os.path.join(options.data, "points_3", "building.ply")
+    summary = psx_json("vsa", building, work("building_vsa.off"), "--truth", "segment_index")
+    check(summary["proxies"] <= 40 and summary["stop"] == "converged", "at most 40 proxies, converged (%d, %s)"
+          % (summary["proxies"], summary["stop"]))
+    check(summary["ari"] >= 0.7, "adjusted Rand index %.3f >= 0.7 on the labelled points" % summary["ari"])
+    check(summary["closed"] and summary["manifold"] and not summary["self_intersecting"] and summary["failure"] == "",
+          "closed, manifold, no self-intersection (%s, %s)" % (summary["reconstruction"], summary["failure"]))
+    # Most of the 25,632 points on no plane stay unassigned, few of the labelled ones do.
+    check(15000 <= summary["unassigned"] <= 30000, "%d points unassigned" % summary["unassigned"])
 
 
 def case_grid_study():

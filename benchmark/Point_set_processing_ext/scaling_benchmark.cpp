@@ -160,7 +160,12 @@ std::vector<std::pair<std::string, Measure>> run_all(std::size_t n, std::size_t 
   std::string vsa_detail;
   run("vsa_5_floods", [&] {
                          const auto segmentation = psx::vsa_segment_point_set<CGAL::Parallel_tag>(
-                           points, psx::parameters::normal_map(normal_map).number_of_iterations(long(vsa_floods)));
+                           points, psx::parameters::normal_map(normal_map)
+                                     .number_of_iterations(long(vsa_floods))
+                                     // the thesis's metric and κ, as the manual's figures were measured
+                                     .vsa_metric(psx::Vsa_metric::normal)
+                                     .vsa_kappa_measure(psx::Vsa_kappa_measure::mean)
+                                     .vsa_kappa(0.1));
                          if(segmentation.labels.size() != n)
                            throw std::runtime_error("VSA incomplete");
                          vsa_detail = std::to_string(segmentation.proxies.size()) + " proxies, " +

@@ -59,7 +59,10 @@ Run ours(const Point_set& points, std::size_t proxies, std::size_t iterations)
   const psx::Kd_tree_search<Kernel> search(positions, psx::defaults::bucket_size, psx::Point_layout::spatial_order, ConcurrencyTag());
   const psx::Neighborhoods neighborhoods =
     psx::compute_neighborhoods<ConcurrencyTag>(search, psx::Neighborhood::k_nearest(psx::defaults::vsa_k));
-  psx::Point_set_shape_approximation approximation(positions, normals, neighborhoods);
+  // The thesis's L^{2,1} metric, the one CGAL's mesh VSA below uses.
+  psx::Point_set_shape_approximation::Options options;
+  options.metric = psx::Vsa_metric::normal;
+  psx::Point_set_shape_approximation approximation(positions, normals, neighborhoods, {}, options);
   approximation.initialize_random_seeds(proxies, 2026);
   for(std::size_t i = 0; i < iterations; ++i) {
     if(i > 0)

@@ -149,7 +149,11 @@ void print_row(const std::string& model, const std::string& method, std::size_t 
             << " | " << flags << " | " << std::setprecision(3) << seconds << " |" << std::endl;
 }
 
-// One segmentation and reconstruction with the package's defaults but κ.
+// The studies below are of the thesis's rule: its L^{2,1} metric, κ on the mean measure, with
+// κ = 0.1 unless --kappa says otherwise (the package's default before the plane metric).
+constexpr double thesis_kappa = 0.1;
+
+// One segmentation and reconstruction with the thesis's metric and mean measure, at κ.
 struct Our_result
 {
   psx::Vsa_segmentation segmentation;
@@ -163,7 +167,10 @@ Our_result segment_and_reconstruct(const Point_set& points, double kappa,
   Our_result r;
   const auto start = std::chrono::steady_clock::now();
   r.segmentation = psx::vsa_segment_point_set<CGAL::Sequential_tag>(
-    points, psx::parameters::normal_map(points.normal_map()).vsa_kappa(kappa));
+    points, psx::parameters::normal_map(points.normal_map())
+              .vsa_kappa(kappa)
+              .vsa_metric(psx::Vsa_metric::normal)
+              .vsa_kappa_measure(psx::Vsa_kappa_measure::mean));
   r.reconstruction = psx::vsa_reconstruct_surface(
     points, r.segmentation,
     psx::parameters::vsa_face_ordering(ordering).vsa_reconstruction(psx::Vsa_reconstruction_method::thesis));
@@ -405,6 +412,8 @@ void pipeline_steps(const std::string& data, const std::string& out, double kapp
   const std::vector<Vector> normals(model.points.normals().begin(), model.points.normals().end());
   const psx::Kd_tree_search<Kernel> search(positions);
   psx::Point_set_shape_approximation::Options options;
+  options.metric = psx::Vsa_metric::normal;
+  options.kappa_measure = psx::Vsa_kappa_measure::mean;
   options.kappa = kappa;
   psx::Point_set_shape_approximation approximation(
     positions, normals,
@@ -523,7 +532,7 @@ int main(int argc, char** argv)
 {
   std::string data = "data", out = "vsa_study", study = "all";
   std::size_t samples = 100000;
-  double kappa = psx::defaults::vsa_kappa;
+  double kappa = thesis_kappa;
   for(int i = 1; i + 1 < argc; i += 2) {
     const std::string a = argv[i];
     if(a == "--data")

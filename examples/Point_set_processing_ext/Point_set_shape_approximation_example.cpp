@@ -1,8 +1,12 @@
 // Segments a sampled dodecahedron into flat proxies (thesis §5.2) with the free function and κ,
 // rebuilds the polyhedron from them (§5.3), runs the segmentation step by step with the class,
-// as for CGAL's mesh VSA, and rebuilds a U prism, whose caps are not star-shaped, with both
-// face orderings, and with PolyFit where the thesis's surface folds.
+// as for CGAL's mesh VSA, rebuilds a U prism, whose caps are not star-shaped, with both
+// face orderings, and with PolyFit where the thesis's surface folds, and segments a synthetic
+// scan of a building against its true planes.
 #include <CGAL/Point_set_processing_ext/Point_set_shape_approximation.h>
+#include <CGAL/Point_set_processing_ext/estimate_pca_normals.h>
+#include <CGAL/Point_set_processing_ext/quality_metrics.h>
+#include <CGAL/Point_set_processing_ext/synthetic_scans.h>
 #include <CGAL/Point_set_processing_ext/vsa_segment_point_set.h>
 #include <CGAL/Point_set_processing_ext/vsa_reconstruct_surface.h>
 #include <CGAL/Point_set_processing_ext/synthetic_point_sets.h>
@@ -26,9 +30,10 @@ int main()
   //! [use]
   auto proxy = points.add_property_map<std::size_t>("proxy", 0).first;
 
-  // One random seed; split and merge with κ = 0.1 find the faces.
+  // One random seed; split and merge with the defaults (the plane metric, κ = 0.5) find the
+  // faces. Points no proxy fits would get the proxy -1 (converted to the map's type).
   const psx::Vsa_segmentation result = psx::vsa_segment_point_set<CGAL::Sequential_tag>(
-    points, psx::parameters::normal_map(points.normal_map()).vsa_kappa(0.1).random_seed(42).vsa_proxy_map(proxy));
+    points, psx::parameters::normal_map(points.normal_map()).random_seed(42).vsa_proxy_map(proxy));
   std::cout << result.proxies.size() << " proxies after " << result.floods << " floods ("
             << psx::to_string(result.stop) << "), energy "
             << result.energy << ", " << result.adjacency.size() << " neighboring pairs\n";
@@ -63,8 +68,14 @@ int main()
   for(std::size_t i = 0; i < prism.size(); ++i)
     if(prism.labels[i] == psx::Feature_label::face)
       u.insert(prism.points[i], prism.normals[i]);
-  const psx::Vsa_segmentation u_segments =
-    psx::vsa_segment_point_set<CGAL::Sequential_tag>(u, psx::parameters::normal_map(u.normal_map()));
+  // The thesis's metric: one proxy per face. (The plane metric gives the two walls y = 3 on
+  // either side of the notch one proxy, since they are one plane; Algorithm 4 wants a region
+  // per face, and the automatic reconstruction would build PolyFit's model from that.)
+  const psx::Vsa_segmentation u_segments = psx::vsa_segment_point_set<CGAL::Sequential_tag>(
+    u, psx::parameters::normal_map(u.normal_map())
+         .vsa_metric(psx::Vsa_metric::normal)
+         .vsa_kappa_measure(psx::Vsa_kappa_measure::mean)
+         .vsa_kappa(0.1));
   bool u_ok = true;
   for(const auto ordering : {psx::Vsa_face_ordering::boundary_chain, psx::Vsa_face_ordering::angle_around_center}) {
     const psx::Vsa_reconstruction r =
@@ -85,8 +96,30 @@ int main()
             << (fallback.usable() ? "closed and simple" : fallback.failure) << "\n";
   const bool has_solver = psx::is_available(psx::Mip_solver::cbc) || psx::is_available(psx::Mip_solver::glpk);
   const bool fallback_ok = !has_solver || (fallback.usable() && fallback.method == psx::Vsa_reconstruction_method::polyfit);
+
+  // A scan-like input: an L-shaped building with noise, a 3:1 density, 3 % clutter and no
+  // normals. PCA normals (of either sign), the defaults, and the segmentation against the
+  // true planes by the adjusted Rand index; the clutter mostly stays unassigned.
+  const auto scan = psx::generate_l_building_scan();
+  Point_set building;
+  building.add_normal_map();
+  for(const auto& p : scan.points)
+    building.insert(p);
+  psx::estimate_pca_normals<CGAL::Sequential_tag>(building, 16, psx::parameters::normal_map(building.normal_map()));
+  const psx::Vsa_segmentation planes =
+    psx::vsa_segment_point_set<CGAL::Sequential_tag>(building, psx::parameters::normal_map(building.normal_map()));
+  std::vector<long> found(planes.labels.begin(), planes.labels.end());
+  for(long& label : found)
+    if(label == long(psx::Vsa_segmentation::unassigned))
+      label = -1;
+  const double agreement = psx::adjusted_rand_index(found, scan.plane);
+  std::cout << "L-shaped building scan: " << planes.proxies.size() << " proxies for its " << scan.planes.size()
+            << " planes (" << psx::to_string(planes.stop) << "), " << planes.unassigned_points
+            << " points unassigned, adjusted Rand index " << agreement << "\n";
+  const bool scan_ok = planes.proxies.size() >= scan.planes.size() && planes.proxies.size() <= scan.planes.size() + 2 &&
+                       agreement >= 0.9;
   return result.proxies.size() == 12 && mesh.closed && mesh.polygon_mesh.number_of_vertices() == 20 && u_ok &&
-             fallback_ok
+             fallback_ok && scan_ok
            ? 0
            : 1;
 }

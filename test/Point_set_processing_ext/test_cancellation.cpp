@@ -208,12 +208,24 @@ TEMPLATE_TEST_CASE("cancelling vsa_segment_point_set keeps a consistent partitio
   CHECK(*cancel.refused);
   CHECK(segmentation.stop == psx::Vsa_stop::cancelled);
   CHECK(Snapshot(points) == before);
-  // The partition kept is complete and the output map holds it.
+  // The partition kept is consistent (each label a proxy or unassigned, every proxy holding
+  // points, the counts adding up) and the output map holds it, -1 for unassigned.
   REQUIRE(segmentation.labels.size() == points.size());
   REQUIRE_FALSE(segmentation.proxies.empty());
-  std::size_t i = 0;
+  std::vector<std::size_t> held(segmentation.proxies.size(), 0);
+  std::size_t i = 0, unassigned = 0;
   for(auto it = points.begin(); it != points.end(); ++it, ++i) {
-    REQUIRE(segmentation.labels[i] < segmentation.proxies.size());
-    REQUIRE(proxy[*it] == int(segmentation.labels[i]));
+    const std::uint32_t label = segmentation.labels[i];
+    if(label == psx::Vsa_segmentation::unassigned) {
+      ++unassigned;
+      REQUIRE(proxy[*it] == -1);
+      continue;
+    }
+    REQUIRE(label < segmentation.proxies.size());
+    REQUIRE(proxy[*it] == int(label));
+    ++held[label];
   }
+  CHECK(unassigned == segmentation.unassigned_points);
+  for(std::size_t count : held)
+    CHECK(count > 0);
 }

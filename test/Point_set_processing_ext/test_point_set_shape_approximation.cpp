@@ -3,7 +3,10 @@
 #include <CGAL/Point_set_processing_ext/Point_set_shape_approximation.h>
 #include <CGAL/Point_set_processing_ext/vsa_segment_point_set.h>
 #include <CGAL/Point_set_processing_ext/vsa_reconstruct_surface.h>
+#include <CGAL/Point_set_processing_ext/estimate_pca_normals.h>
+#include <CGAL/Point_set_processing_ext/quality_metrics.h>
 #include <CGAL/Point_set_processing_ext/synthetic_point_sets.h>
+#include <CGAL/Point_set_processing_ext/synthetic_scans.h>
 
 #include <CGAL/Point_set_3.h>
 
@@ -31,6 +34,42 @@ double distance_to_nearest(const Point& p, const std::vector<Point>& candidates)
   for(const Point& c : candidates)
     nearest = std::min(nearest, std::sqrt(CGAL::squared_distance(p, c)));
   return nearest;
+}
+
+// The thesis's metric with the mean measure: the defaults these tests were written for before
+// the plane metric became the default (issue 24). They keep their exact results.
+psx::Point_set_shape_approximation::Options thesis_options()
+{
+  psx::Point_set_shape_approximation::Options options;
+  options.metric = psx::Vsa_metric::normal;
+  options.kappa_measure = psx::Vsa_kappa_measure::mean;
+  return options;
+}
+
+// Checks that the proxy normals minimize the energy of the current partition: any random
+// perturbation of one of them (renormalized when `unit`) costs energy. Returns the normals.
+std::vector<std::array<double, 3>> check_proxy_normals_minimize(const psx::Point_set_shape_approximation& vsa,
+                                                                bool unit, std::mt19937& random)
+{
+  const double optimum = vsa.energy();
+  std::vector<std::array<double, 3>> normals;
+  for(const auto& proxy : vsa.proxies())
+    normals.push_back(proxy.normal);
+  REQUIRE(vsa.energy_with_normals(normals) == Approx(optimum).epsilon(1e-12));
+  std::normal_distribution<double> step(0., 0.05);
+  for(int trial = 0; trial < 200; ++trial) {
+    auto perturbed = normals;
+    auto& v = perturbed[std::size_t(trial) % perturbed.size()];
+    for(double& c : v)
+      c += step(random);
+    if(unit) {
+      const double length = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+      for(double& c : v)
+        c /= length;
+    }
+    CHECK(vsa.energy_with_normals(perturbed) > optimum);
+  }
+  return normals;
 }
 
 double diagonal_of(const std::vector<Point>& points)
@@ -76,31 +115,14 @@ TEST_CASE("VSA proxy update minimizes the energy of a fixed partition (Theorem 1
   for(double& w : weights)
     w = weight(random);
   for(bool unit : {true, false}) {
-    psx::Point_set_shape_approximation::Options options;
+    psx::Point_set_shape_approximation::Options options = thesis_options();
     options.unit_proxy_normals = unit;
     psx::Point_set_shape_approximation vsa(sphere.points, sphere.normals, graph, weights, options);
     vsa.initialize_random_seeds(6, 11);
     vsa.flood();
     vsa.update_proxies();
-    const double optimum = vsa.energy();
-    std::vector<std::array<double, 3>> normals;
-    for(const auto& proxy : vsa.proxies())
-      normals.push_back(proxy.normal);
-    REQUIRE(vsa.energy_with_normals(normals) == Approx(optimum).epsilon(1e-12));
     // Any perturbation of any proxy normal (renormalized when unit) costs energy.
-    std::normal_distribution<double> step(0., 0.05);
-    for(int trial = 0; trial < 200; ++trial) {
-      auto perturbed = normals;
-      auto& v = perturbed[std::size_t(trial) % perturbed.size()];
-      for(double& c : v)
-        c += step(random);
-      if(unit) {
-        const double length = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
-        for(double& c : v)
-          c /= length;
-      }
-      CHECK(vsa.energy_with_normals(perturbed) > optimum);
-    }
+    check_proxy_normals_minimize(vsa, unit, random);
     for(const auto& proxy : vsa.proxies())
       if(unit)
         CHECK(std::hypot(proxy.normal[0], proxy.normal[1], proxy.normal[2]) == Approx(1.).epsilon(1e-12));
@@ -112,7 +134,7 @@ TEST_CASE("VSA energy is not monotone: the counterexample of Fig. 5.1 with n = 1
   const int n = 100;
   const Figure_5_1 setup(n);
   const psx::Neighborhoods path = graph_of(setup.points, psx::Neighborhood::radius(1.5));
-  psx::Point_set_shape_approximation::Options options;
+  psx::Point_set_shape_approximation::Options options = thesis_options();
   options.unit_proxy_normals = false; // (5.5) as printed
   psx::Point_set_shape_approximation vsa(setup.points, setup.normals, path, {}, options);
   vsa.initialize_seeds({std::size_t(n / 2), std::size_t(n + n / 2)}); // one seed on each line
@@ -186,7 +208,7 @@ TEST_CASE("VSA finds one proxy per face of each regular polyhedron from any seed
     for(std::size_t m : {1u, 5u, 50u})
       for(unsigned seed = 0; seed < 10; ++seed) {
         const psx::Vsa_segmentation result = psx::vsa_segment_point_set<CGAL::Sequential_tag>(
-          set, psx::parameters::normal_map(set.normal_map()).vsa_initial_proxies(m).random_seed(seed));
+          set, psx::parameters::normal_map(set.normal_map()).vsa_initial_proxies(m).random_seed(seed).vsa_metric(psx::Vsa_metric::normal).vsa_kappa_measure(psx::Vsa_kappa_measure::mean).vsa_kappa(0.1));
         INFO("faces " << faces << ", m " << m << ", seed " << seed << ": " << result.proxies.size()
                       << " proxies after " << result.floods << " floods, energy " << result.energy);
         CHECK(result.proxies.size() == faces);
@@ -257,7 +279,7 @@ TEST_CASE("VSA reconstructs a U prism, whose caps are not star-shaped, only when
   const double diagonal = diagonal_of(corners);
   for(unsigned seed = 0; seed < 5; ++seed) {
     const psx::Vsa_segmentation result = psx::vsa_segment_point_set<CGAL::Sequential_tag>(
-      set, psx::parameters::normal_map(set.normal_map()).random_seed(seed));
+      set, psx::parameters::normal_map(set.normal_map()).random_seed(seed).vsa_metric(psx::Vsa_metric::normal).vsa_kappa_measure(psx::Vsa_kappa_measure::mean).vsa_kappa(0.1));
     INFO("seed " << seed << ": " << result.proxies.size() << " proxies after " << result.floods << " floods");
     // The walls x = 1 and x = 3 face the same way but are apart: the split in normal space
     // still finds both, since the one without a seed first joins a neighbor and raises its κ.
@@ -351,33 +373,39 @@ TEST_CASE("VSA split and merge: κ sets the number of proxies; the thesis's spli
   // Without split and merge the number of proxies is the number of seeds.
   const auto fixed = psx::vsa_segment_point_set<CGAL::Sequential_tag>(
     set, psx::parameters::normal_map(set.normal_map()).vsa_initial_proxies(3).vsa_kappa(
-           std::numeric_limits<double>::infinity()));
+           std::numeric_limits<double>::infinity()).vsa_metric(psx::Vsa_metric::normal).vsa_kappa_measure(psx::Vsa_kappa_measure::mean));
   CHECK(fixed.proxies.size() == 3);
   // A κ above the union measure of two faces merges everything that touches: fewer than 6.
   const auto coarse = psx::vsa_segment_point_set<CGAL::Sequential_tag>(
-    set, psx::parameters::normal_map(set.normal_map()).vsa_initial_proxies(50).vsa_kappa(0.7).vsa_proxy_map(proxy));
+    set, psx::parameters::normal_map(set.normal_map()).vsa_initial_proxies(50).vsa_kappa(0.7).vsa_proxy_map(proxy).vsa_metric(psx::Vsa_metric::normal).vsa_kappa_measure(psx::Vsa_kappa_measure::mean));
   CHECK(coarse.proxies.size() < 6);
   for(std::size_t i = 0; i < cube.size(); ++i)
     CHECK(proxy[Point_set::Index(static_cast<Point_set::Index::size_type>(i))] == coarse.labels[i]);
   // The sum measure on the same data: κ scales with the region's size.
   const auto summed = psx::vsa_segment_point_set<CGAL::Sequential_tag>(
     set, psx::parameters::normal_map(set.normal_map()).vsa_initial_proxies(1).vsa_kappa(5.).vsa_kappa_measure(
-           psx::Vsa_kappa_measure::sum));
+           psx::Vsa_kappa_measure::sum).vsa_metric(psx::Vsa_metric::normal));
   CHECK(summed.proxies.size() >= 6);
   // The thesis's split by the principal direction of the positions also separates the faces.
   const auto thesis_rule = psx::vsa_segment_point_set<CGAL::Sequential_tag>(
     set, psx::parameters::normal_map(set.normal_map()).vsa_initial_proxies(1).vsa_split_rule(
-           psx::Vsa_split_rule::principal_direction));
+           psx::Vsa_split_rule::principal_direction).vsa_metric(psx::Vsa_metric::normal).vsa_kappa_measure(psx::Vsa_kappa_measure::mean).vsa_kappa(0.1));
   INFO("principal-direction split: " << thesis_rule.proxies.size() << " proxies, " << thesis_rule.floods << " floods");
   CHECK(thesis_rule.proxies.size() >= 6);
   // Area weights on uniform samples change little.
   const auto area = psx::vsa_segment_point_set<CGAL::Sequential_tag>(
-    set, psx::parameters::normal_map(set.normal_map()).vsa_weighting(psx::Vsa_weighting::area));
+    set, psx::parameters::normal_map(set.normal_map()).vsa_weighting(psx::Vsa_weighting::area).vsa_metric(psx::Vsa_metric::normal).vsa_kappa_measure(psx::Vsa_kappa_measure::mean).vsa_kappa(0.1));
   CHECK(area.proxies.size() == 6);
   // Adjacency: every face of a cube touches four others.
-  const auto faces = psx::vsa_segment_point_set<CGAL::Sequential_tag>(set, psx::parameters::normal_map(set.normal_map()));
+  const auto faces = psx::vsa_segment_point_set<CGAL::Sequential_tag>(
+    set, psx::parameters::normal_map(set.normal_map()).vsa_metric(psx::Vsa_metric::normal).vsa_kappa_measure(psx::Vsa_kappa_measure::mean).vsa_kappa(0.1));
   REQUIRE(faces.proxies.size() == 6);
   CHECK(faces.adjacency.size() == 12);
+  // The defaults (plane metric, κ = 0.5 on the saving per point) find the same faces.
+  const auto plane = psx::vsa_segment_point_set<CGAL::Sequential_tag>(set, psx::parameters::normal_map(set.normal_map()));
+  CHECK(plane.proxies.size() == 6);
+  CHECK(plane.adjacency.size() == 12);
+  CHECK(plane.stop == psx::Vsa_stop::converged);
 }
 
 TEST_CASE("VSA stops on a repeated partition with the lowest energy of its period", "[vsa]")
@@ -386,7 +414,7 @@ TEST_CASE("VSA stops on a repeated partition with the lowest energy of its perio
   // a period is found after 18 floods, for every seed tried).
   const auto sphere = psx::generate_sphere(1000, 1., 7);
   const psx::Neighborhoods graph = graph_of(sphere.points, psx::Neighborhood::k_nearest(10));
-  psx::Point_set_shape_approximation::Options options;
+  psx::Point_set_shape_approximation::Options options = thesis_options();
   options.kappa = 0.005;
   psx::Point_set_shape_approximation vsa(sphere.points, sphere.normals, graph, {}, options);
   vsa.initialize_random_seeds(1, 0);
@@ -421,17 +449,24 @@ TEST_CASE("VSA segments each connected component on its own", "[vsa]")
   for(std::size_t i = 0; i < planes.size(); ++i)
     set.insert(planes.points[i], planes.normals[i]);
   const auto result = psx::vsa_segment_point_set<CGAL::Sequential_tag>(
-    set, psx::parameters::normal_map(set.normal_map()).neighborhood(psx::Neighborhood::radius(0.2)));
+    set, psx::parameters::normal_map(set.normal_map()).neighborhood(psx::Neighborhood::radius(0.2)).vsa_metric(psx::Vsa_metric::normal).vsa_kappa_measure(psx::Vsa_kappa_measure::mean));
   CHECK(result.components == 2);
   CHECK(result.proxies.size() == 2);
   CHECK(result.labels.front() != result.labels.back());
   // An isolated point is a proxy of its own, with zero energy.
   set.insert(Point(100., 100., 100.), Vector(0., 0., 1.));
   const auto with_outlier = psx::vsa_segment_point_set<CGAL::Sequential_tag>(
-    set, psx::parameters::normal_map(set.normal_map()).neighborhood(psx::Neighborhood::radius(0.2)));
+    set, psx::parameters::normal_map(set.normal_map()).neighborhood(psx::Neighborhood::radius(0.2)).vsa_metric(psx::Vsa_metric::normal).vsa_kappa_measure(psx::Vsa_kappa_measure::mean));
   CHECK(with_outlier.components == 3);
   CHECK(with_outlier.proxies.size() == 3);
   CHECK(with_outlier.proxies[with_outlier.labels.back()].size == 1);
+  // The plane metric releases it (below the smallest region, 3 points): it stays unassigned.
+  const auto plane = psx::vsa_segment_point_set<CGAL::Sequential_tag>(
+    set, psx::parameters::normal_map(set.normal_map()).neighborhood(psx::Neighborhood::radius(0.2)));
+  CHECK(plane.components == 3);
+  CHECK(plane.proxies.size() == 2);
+  CHECK(plane.unassigned_points == 1);
+  CHECK(plane.labels.back() == psx::Vsa_segmentation::unassigned);
 }
 
 TEST_CASE("VSA rejects bad input", "[vsa]")
@@ -485,3 +520,229 @@ TEST_CASE("VSA rejects bad input", "[vsa]")
   CHECK_THROWS_WITH(psx::Point_set_shape_approximation(cube.points, cube.normals, graph, negative), Contains("`weights`"));
 }
 
+
+TEST_CASE("VSA plane metric: the fitted planes minimize the energy of a fixed partition, in closed form too", "[vsa]")
+{
+  // A box whose normals have random signs: the plane metric does not see them.
+  const auto box = psx::generate_prism({{0, 0}, {2, 0}, {2, 1}, {0, 1}}, 1., 0.05, 7);
+  std::vector<Vector> normals = box.normals;
+  std::mt19937 random(5);
+  for(Vector& n : normals)
+    if(random() % 2)
+      n = -n;
+  const psx::Neighborhoods graph = graph_of(box.points, psx::Neighborhood::k_nearest(10));
+  psx::Point_set_shape_approximation vsa(box.points, normals, graph);
+  REQUIRE(vsa.options().metric == psx::Vsa_metric::plane);
+  CHECK(vsa.options().distance_scale == Approx(0.01 * std::sqrt(6.)).epsilon(1e-12)); // 1 % of the diagonal
+  // The smallest region by default: 0.1 % of the points, at least 3.
+  CHECK(vsa.options().min_region_size == std::max<std::size_t>(3, std::size_t(std::ceil(0.001 * double(box.size())))));
+  vsa.initialize_random_seeds(6, 2);
+  vsa.flood();
+  vsa.update_proxies();
+  check_proxy_normals_minimize(vsa, true, random);
+  // The closed form of the merges (Σ ω + the least eigenvalue) is the sum over the points.
+  const double h2 = vsa.options().distance_scale * vsa.options().distance_scale;
+  for(std::uint32_t i = 0; i < vsa.proxies().size(); ++i) {
+    psx::internal::Vsa_region_sums sums;
+    for(std::size_t j = 0; j < box.size(); ++j)
+      if(vsa.labels()[j] == i) {
+        const Vector n = normals[j] / std::sqrt(normals[j].squared_length());
+        sums.add({box.points[j].x(), box.points[j].y(), box.points[j].z()}, {n.x(), n.y(), n.z()}, 1.);
+      }
+    double closed_form = 0.;
+    REQUIRE(psx::internal::vsa_fitted_plane(sums, 1. / h2, &closed_form));
+    CHECK(closed_form == Approx(vsa.proxies()[i].energy).epsilon(1e-9).margin(1e-9));
+  }
+}
+
+namespace {
+// A scan-like sample of the U prism of the test above: noise along the normals, normals of
+// random sign, and clutter (points anywhere in the bounding box, with random normals).
+struct Noisy_u_prism
+{
+  Point_set set;
+  std::vector<int> face;   // the true face of each point: 0-9, -1 for clutter
+  std::vector<Point> corners;
+  std::size_t clutter = 0;
+  Noisy_u_prism(double noise, double clutter_share, std::uint64_t seed)
+  {
+    const std::vector<std::array<double, 2>> outline{{0, 0}, {3, 0}, {3, 3}, {2, 3}, {2, 1}, {1, 1}, {1, 3}, {0, 3}};
+    const double spacing = 0.05;
+    const auto prism = psx::generate_prism(outline, 1., spacing, seed);
+    std::mt19937_64 random(seed);
+    std::normal_distribution<double> offset(0., noise * spacing);
+    std::uniform_real_distribution<double> unit(0., 1.);
+    set.add_normal_map();
+    std::vector<Vector> face_normals;
+    std::vector<double> face_offsets;
+    for(std::size_t i = 0; i < prism.size(); ++i) {
+      if(prism.labels[i] != psx::Feature_label::face) {
+        corners.push_back(prism.points[i]);
+        continue;
+      }
+      const Vector& n = prism.normals[i];
+      const double d = (prism.points[i] - CGAL::ORIGIN) * n;
+      std::size_t f = 0;
+      while(f < face_normals.size() && !(face_normals[f] * n > 1. - 1e-9 && std::abs(face_offsets[f] - d) < 1e-9))
+        ++f;
+      if(f == face_normals.size()) {
+        face_normals.push_back(n);
+        face_offsets.push_back(d);
+      }
+      set.insert(prism.points[i] + offset(random) * n, unit(random) < 0.5 ? n : -n);
+      face.push_back(int(f));
+    }
+    clutter = std::size_t(clutter_share * double(set.size()));
+    std::normal_distribution<double> gaussian(0., 1.);
+    for(std::size_t c = 0; c < clutter; ++c) {
+      const Vector n(gaussian(random), gaussian(random), gaussian(random));
+      set.insert(Point(3. * unit(random), 3. * unit(random), unit(random)), n / std::sqrt(n.squared_length()));
+      face.push_back(-1);
+    }
+  }
+};
+} // namespace
+
+TEST_CASE("VSA on a scan-like sample: noise, normals of either sign and clutter give one proxy per plane",
+          "[vsa]")
+{
+  const Noisy_u_prism scan(0.3, 0.03, 11);
+  REQUIRE(scan.corners.size() == 16);
+  Point_set set = scan.set;
+  auto proxy = set.add_property_map<int>("proxy", 0).first;
+  for(unsigned seed = 0; seed < 3; ++seed) {
+    const psx::Vsa_segmentation result = psx::vsa_segment_point_set<CGAL::Sequential_tag>(
+      set, psx::parameters::normal_map(set.normal_map()).random_seed(seed).vsa_proxy_map(proxy));
+    INFO("seed " << seed << ": " << result.proxies.size() << " proxies after " << result.floods << " floods, "
+                 << result.unassigned_points << " unassigned");
+    // The U has 10 faces on 9 planes: its walls y = 3 on either side of the notch are one plane,
+    // one proxy although their regions do not touch.
+    CHECK(result.proxies.size() == 9);
+    CHECK(result.stop == psx::Vsa_stop::converged);
+    // Each true face lies in one proxy (all but 1 % of its points), the two coplanar walls in
+    // the same one, and the clutter mostly stays unassigned (-1 in the proxy map).
+    std::vector<std::map<int, std::size_t>> proxies_of_face(10);
+    std::size_t clutter_unassigned = 0, face_unassigned = 0, i = 0;
+    for(const auto item : set) {
+      const int label = proxy[item];
+      CHECK(label == (result.labels[i] == psx::Vsa_segmentation::unassigned ? -1 : int(result.labels[i])));
+      if(scan.face[i] < 0)
+        clutter_unassigned += label < 0;
+      else {
+        face_unassigned += label < 0;
+        ++proxies_of_face[std::size_t(scan.face[i])][label];
+      }
+      ++i;
+    }
+    CHECK(result.unassigned_points == clutter_unassigned + face_unassigned);
+    CHECK(double(clutter_unassigned) >= 0.8 * double(scan.clutter));
+    CHECK(double(face_unassigned) <= 0.01 * double(set.size() - scan.clutter));
+    std::vector<int> main_proxy;
+    for(const auto& counts : proxies_of_face) {
+      std::size_t total = 0;
+      for(const auto& [label, count] : counts)
+        total += count;
+      const auto best = std::max_element(counts.begin(), counts.end(),
+                                         [](const auto& a, const auto& b) { return a.second < b.second; });
+      CHECK(best->first >= 0);
+      CHECK(double(best->second) >= 0.99 * double(total));
+      main_proxy.push_back(best->first);
+    }
+    std::set<int> distinct(main_proxy.begin(), main_proxy.end());
+    CHECK(distinct.size() == 9);
+  }
+  // The thesis's metric on the same points: oriented normals of random sign and clutter break
+  // the faces into many proxies.
+  const psx::Vsa_segmentation thesis = psx::vsa_segment_point_set<CGAL::Sequential_tag>(
+    set, psx::parameters::normal_map(set.normal_map())
+           .vsa_metric(psx::Vsa_metric::normal)
+           .vsa_kappa_measure(psx::Vsa_kappa_measure::mean)
+           .vsa_kappa(0.1));
+  CHECK(thesis.unassigned_points == 0);
+  CHECK(thesis.proxies.size() > 30);
+}
+
+TEST_CASE("VSA plane metric: parameters are checked, degenerate inputs have a documented result", "[vsa]")
+{
+  const auto box = psx::generate_prism({{0, 0}, {1, 0}, {1, 1}, {0, 1}}, 1., 0.1, 3);
+  Point_set set;
+  set.add_normal_map();
+  for(std::size_t i = 0; i < box.size(); ++i)
+    set.insert(box.points[i], box.normals[i]);
+  const auto nm = set.normal_map();
+  CHECK_THROWS_WITH(psx::vsa_segment_point_set<CGAL::Sequential_tag>(set, psx::parameters::normal_map(nm).vsa_distance_scale(0.)),
+                    Contains("`vsa_distance_scale`"));
+  CHECK_THROWS_WITH(psx::vsa_segment_point_set<CGAL::Sequential_tag>(set, psx::parameters::normal_map(nm).vsa_distance_scale(NAN)),
+                    Contains("`vsa_distance_scale`"));
+  CHECK_THROWS_WITH(psx::vsa_segment_point_set<CGAL::Sequential_tag>(set, psx::parameters::normal_map(nm).vsa_outlier_threshold(0.)),
+                    Contains("`vsa_outlier_threshold`"));
+  CHECK_THROWS_WITH(psx::vsa_segment_point_set<CGAL::Sequential_tag>(set, psx::parameters::normal_map(nm).vsa_min_region_size(0)),
+                    Contains("`vsa_min_region_size`"));
+  // Every point at one place: h falls back to 1, the one proxy holds them all.
+  Point_set same;
+  same.add_normal_map();
+  for(int i = 0; i < 20; ++i)
+    same.insert(Point(1., 2., 3.), Vector(0., 0., i % 2 ? 1. : -1.));
+  const auto one = psx::vsa_segment_point_set<CGAL::Sequential_tag>(same, psx::parameters::normal_map(same.normal_map()));
+  CHECK(one.proxies.size() == 1);
+  CHECK(one.unassigned_points == 0);
+  CHECK(one.distance_scale == 1.);
+  CHECK(one.stop == psx::Vsa_stop::converged);
+  // A region below the smallest size is released unless it is the last one: with a smallest
+  // size above the point count, one proxy stays and keeps its points.
+  const auto last = psx::vsa_segment_point_set<CGAL::Sequential_tag>(
+    set, psx::parameters::normal_map(nm).vsa_min_region_size(set.size() + 1));
+  CHECK(last.proxies.size() == 1);
+  CHECK(last.proxies[0].size + last.unassigned_points == set.size());
+  // τ = infinity: every point the flood reaches is taken.
+  const auto all = psx::vsa_segment_point_set<CGAL::Sequential_tag>(
+    set, psx::parameters::normal_map(nm).vsa_outlier_threshold(std::numeric_limits<double>::infinity()));
+  CHECK(all.unassigned_points == 0);
+  CHECK(all.proxies.size() == 6);
+}
+
+TEST_CASE("VSA on a synthetic scan of an L-shaped building: its 8 planes from PCA normals, and its corners",
+          "[vsa]")
+{
+  // Noise 0.3 spacing along the normals, density 3:1, 3 % clutter, no input normals.
+  const auto scan = psx::generate_l_building_scan(0.1, 0.3, 3., 0.03, 5);
+  REQUIRE(scan.planes.size() == 8);
+  REQUIRE(scan.corners.size() == 12);
+  Point_set set;
+  set.add_normal_map();
+  for(const Point& p : scan.points)
+    set.insert(p);
+  REQUIRE(psx::estimate_pca_normals<CGAL::Sequential_tag>(set, 16, psx::parameters::normal_map(set.normal_map())));
+  const double diagonal = diagonal_of(scan.corners);
+  for(unsigned seed = 0; seed < 3; ++seed) {
+    const psx::Vsa_segmentation result = psx::vsa_segment_point_set<CGAL::Sequential_tag>(
+      set, psx::parameters::normal_map(set.normal_map()).random_seed(seed));
+    std::vector<int> ours, truth;
+    for(std::size_t i = 0; i < set.size(); ++i)
+      if(scan.plane[i] >= 0) {
+        ours.push_back(result.labels[i] == psx::Vsa_segmentation::unassigned ? -1 : int(result.labels[i]));
+        truth.push_back(scan.plane[i]);
+      }
+    const double ari = psx::adjusted_rand_index(ours, truth);
+    INFO("seed " << seed << ": " << result.proxies.size() << " proxies after " << result.floods << " floods ("
+                 << psx::to_string(result.stop) << "), " << result.unassigned_points << " unassigned, ARI " << ari);
+    CHECK(result.proxies.size() >= 8);
+    CHECK(result.proxies.size() <= 10);
+    CHECK(result.stop == psx::Vsa_stop::converged);
+    CHECK(ari >= 0.9);
+#if defined(CGAL_POINT_SET_PROCESSING_EXT_USE_CBC) || defined(CGAL_USE_GLPK)
+    const psx::Vsa_reconstruction model =
+      psx::vsa_reconstruct_surface(set, result, psx::parameters::normal_map(set.normal_map()));
+    INFO("reconstruction: " << psx::to_string(model.method) << ", " << model.failure);
+    REQUIRE(model.usable());
+    CHECK(model.closed);
+    CHECK_FALSE(model.self_intersecting);
+    double worst = 0.;
+    for(const Point& corner : scan.corners) {
+      const std::vector<Point> vertices(model.polygon_mesh.points().begin(), model.polygon_mesh.points().end());
+      worst = std::max(worst, distance_to_nearest(corner, vertices));
+    }
+    CHECK(worst <= 0.01 * diagonal);
+#endif
+  }
+}

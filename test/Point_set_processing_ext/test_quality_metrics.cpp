@@ -171,3 +171,26 @@ TEST_CASE("D_v (8.19) of a scaled cube is its vertex distance, of a sampled cube
   CHECK(psx::vertex_distance_error(sampled.points, reconstructed, cube) < 1e-12);
   CHECK_THROWS_WITH(psx::advancing_front_triangles(std::vector<Point>{Point(0, 0, 0)}), Contains("`points`"));
 }
+
+TEST_CASE("adjusted Rand index: hand-computed cases, invariance to renaming, the degenerate cases", "[metrics]")
+{
+  // {0,0,1,1} against {0,0,1,2}: 1 pair together in both, 2 and 1 pairs together in each, 6
+  // pairs: expected 2 * 1 / 6 = 1/3, maximum 3/2, so (1 - 1/3) / (3/2 - 1/3) = 4/7.
+  CHECK(psx::adjusted_rand_index(std::vector<int>{0, 0, 1, 1}, std::vector<int>{0, 0, 1, 2}) ==
+        Approx(4. / 7.).epsilon(1e-15));
+  // Renaming the clusters changes nothing; -1 is a cluster like any other.
+  CHECK(psx::adjusted_rand_index(std::vector<int>{5, 5, -1, -1}, std::vector<long>{7, 7, 1, 2}) ==
+        Approx(4. / 7.).epsilon(1e-15));
+  CHECK(psx::adjusted_rand_index(std::vector<int>{3, 3, 1, 1, 2}, std::vector<unsigned>{0, 0, 9, 9, 4}) == 1.);
+  // Two labelings that disagree on every pair they could: the index is negative.
+  CHECK(psx::adjusted_rand_index(std::vector<int>{0, 0, 1, 1}, std::vector<int>{0, 1, 0, 1}) ==
+        Approx(-0.5).epsilon(1e-15));
+  // Undefined cases give 1: one item, both one cluster, both all singletons.
+  CHECK(psx::adjusted_rand_index(std::vector<int>{4}, std::vector<int>{2}) == 1.);
+  CHECK(psx::adjusted_rand_index(std::vector<int>{1, 1, 1}, std::vector<int>{0, 0, 0}) == 1.);
+  CHECK(psx::adjusted_rand_index(std::vector<int>{0, 1, 2}, std::vector<int>{2, 0, 1}) == 1.);
+  // One cluster against singletons: no agreement beyond chance.
+  CHECK(psx::adjusted_rand_index(std::vector<int>{0, 0, 0}, std::vector<int>{0, 1, 2}) == 0.);
+  CHECK_THROWS_WITH(psx::adjusted_rand_index(std::vector<int>{0, 1}, std::vector<int>{0}),
+                    Catch::Matchers::Contains("`reference_labels`"));
+}

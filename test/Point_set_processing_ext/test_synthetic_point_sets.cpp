@@ -1,5 +1,6 @@
 // Ground truth of the synthetic generators: unit outward normals, right labels, right counts.
 #include <CGAL/Point_set_processing_ext/synthetic_point_sets.h>
+#include <CGAL/Point_set_processing_ext/synthetic_scans.h>
 
 #include <catch2/catch.hpp>
 
@@ -240,4 +241,55 @@ TEST_CASE("torus: points on the surface, outward unit normals, area-uniform", "[
   }
   // By area the outer half (cos v > 0) holds (π R + 2 r) / (2 π R) of the surface: 62.7 %.
   REQUIRE(double(outer) / 20000. == Approx((3.14159265358979 * R + 2. * r) / (2. * 3.14159265358979 * R)).margin(0.01));
+}
+
+TEST_CASE("generate_l_building_scan: 8 planes, samples within the noise of their plane, density and clutter as asked",
+          "[synthetic]")
+{
+  const double spacing = 0.1, noise = 0.3;
+  const auto scan = psx::generate_l_building_scan(spacing, noise, 3., 0.03, 2);
+  REQUIRE(scan.planes.size() == 8);
+  REQUIRE(scan.corners.size() == 12);
+  REQUIRE(scan.normals.size() == scan.size());
+  REQUIRE(scan.plane.size() == scan.size());
+  std::vector<std::size_t> count(8, 0);
+  std::size_t clutter = 0, ground_front = 0, ground_back = 0;
+  double squared_offsets = 0.;
+  for(std::size_t i = 0; i < scan.size(); ++i) {
+    if(scan.plane[i] < 0) {
+      ++clutter;
+      continue;
+    }
+    const auto& [n, d] = scan.planes[std::size_t(scan.plane[i])];
+    CHECK(scan.normals[i] == n);
+    const double offset = (scan.points[i] - CGAL::ORIGIN) * n - d;
+    squared_offsets += offset * offset;
+    CHECK(std::abs(offset) < 6. * noise * spacing);
+    ++count[std::size_t(scan.plane[i])];
+    if(scan.plane[i] == 6) { // the ground: density 1/3 of the densest at y = 0, all of it at y = 8
+      const double y = scan.points[i].y();
+      ground_front += y < 2.;
+      ground_back += y > 6. && scan.points[i].x() < 4.; // the same area, 4 x 2, at either end
+    }
+  }
+  for(std::size_t c : count)
+    CHECK(c > 500);
+  const std::size_t on_planes = scan.size() - clutter;
+  CHECK(double(clutter) == Approx(0.03 * double(on_planes)).margin(1.));
+  CHECK(std::sqrt(squared_offsets / double(on_planes)) == Approx(noise * spacing).epsilon(0.03));
+  // The ground at y < 2 (x in [0, 10], 20 m²) against y > 6 (x in [0, 4], 8 m²): the density
+  // (1 + 2 y / 8) / 3 of the densest averages 0.417 over the first and 0.917 over the second.
+  const double front_density = double(ground_front) / 20., back_density = double(ground_back) / 8.;
+  CHECK(back_density / front_density == Approx(0.917 / 0.417).epsilon(0.1));
+  // Each corner lies on three planes.
+  for(const auto& corner : scan.corners) {
+    int on = 0;
+    for(const auto& [n, d] : scan.planes)
+      on += std::abs((corner - CGAL::ORIGIN) * n - d) < 1e-12;
+    CHECK(on == 3);
+  }
+  CHECK_THROWS_WITH(psx::generate_l_building_scan(0.), Catch::Matchers::Contains("`spacing`"));
+  CHECK_THROWS_WITH(psx::generate_l_building_scan(0.1, -1.), Catch::Matchers::Contains("`noise`"));
+  CHECK_THROWS_WITH(psx::generate_l_building_scan(0.1, 0.3, 0.5), Catch::Matchers::Contains("`density_ratio`"));
+  CHECK_THROWS_WITH(psx::generate_l_building_scan(0.1, 0.3, 3., NAN), Catch::Matchers::Contains("`clutter_share`"));
 }

@@ -5,18 +5,68 @@
 #include "json_writer.h"
 
 #include <CGAL/Point_set_processing_ext/Point_set_shape_approximation.h>
+#include <CGAL/Point_set_processing_ext/quality_metrics.h>
 #include <CGAL/Point_set_processing_ext/vsa_segment_point_set.h>
 #include <CGAL/Point_set_processing_ext/vsa_reconstruct_surface.h>
 
 #include <CGAL/Polygon_mesh_processing/IO/polygon_mesh_io.h>
 
+#include <algorithm>
+#include <cmath>
 #include <iostream>
+#include <limits>
+#include <optional>
+#include <vector>
 
 namespace psx_cli {
 
 namespace {
 
 namespace psx = CGAL::Point_set_processing_ext;
+
+// The int property `name` of the input `path` (its planes, -1 for none).
+Point_set::Property_map<int> int_property(const Point_set& points, const std::string& name, const std::string& path)
+{
+  const auto found = points.property_map<int>(name);
+  if(!found.second)
+    throw Failure(input_error, "psx: " + path + " has no int property `" + name + "`");
+  return found.first;
+}
+
+// The segmentation given by an int property (-1: no plane), each proxy the plane metric's best
+// plane through its points: the reconstruction of given planes, e.g. a scan's labelled ones.
+psx::Vsa_segmentation given_segmentation(const Point_set& points, const Point_set::Property_map<int>& plane)
+{
+  psx::Vsa_segmentation segmentation;
+  std::vector<psx::internal::Vsa_region_sums> sums;
+  for(const auto item : points) {
+    const int label = plane[item];
+    segmentation.labels.push_back(label < 0 ? psx::Vsa_segmentation::unassigned : std::uint32_t(label));
+    if(label < 0)
+      continue;
+    if(std::size_t(label) >= sums.size())
+      sums.resize(std::size_t(label) + 1);
+    const auto& p = points.point(item);
+    const auto n = points.normal(item) / std::sqrt(points.normal(item).squared_length());
+    sums[std::size_t(label)].add({p.x(), p.y(), p.z()}, {n.x(), n.y(), n.z()}, 1.);
+  }
+  const double h = psx::defaults::vsa_distance_scale *
+                   psx::internal::bbox_diagonal(CGAL::bbox_3(points.points().begin(), points.points().end()));
+  for(const auto& region : sums) {
+    psx::Vsa_proxy proxy;
+    if(const auto fitted = psx::internal::vsa_fitted_plane(region, 1. / (h * h), &proxy.energy)) {
+      proxy.normal = fitted->normal;
+      proxy.center = fitted->center;
+    }
+    proxy.size = region.count;
+    proxy.weight = region.weight;
+    segmentation.energy += proxy.energy;
+    segmentation.proxies.push_back(proxy);
+  }
+  segmentation.unassigned_points =
+    std::size_t(std::count(segmentation.labels.begin(), segmentation.labels.end(), psx::Vsa_segmentation::unassigned));
+  return segmentation;
+}
 
 int run_vsa(const Arguments& args)
 {
@@ -32,29 +82,69 @@ int run_vsa(const Arguments& args)
   const psx::Vsa_reconstruction_method method = method_name == "thesis"    ? psx::Vsa_reconstruction_method::thesis
                                                 : method_name == "polyfit" ? psx::Vsa_reconstruction_method::polyfit
                                                                            : psx::Vsa_reconstruction_method::automatic;
+  const std::string metric_name = args.choice("metric", {"plane", "normal"});
+  const psx::Vsa_metric metric = metric_name == "normal" ? psx::Vsa_metric::normal : psx::Vsa_metric::plane;
+  const std::string measure_name = args.choice("kappa-measure", {"saving", "mean", "sum"});
+  const psx::Vsa_kappa_measure measure = measure_name == "mean" ? psx::Vsa_kappa_measure::mean
+                                         : measure_name == "sum" ? psx::Vsa_kappa_measure::sum
+                                                                 : psx::Vsa_kappa_measure::saving_per_point;
   Point_set points = read_points(args.operand(0));
+  // The true planes, if the input has them: an integer property, -1 for no plane.
+  std::optional<Point_set::Property_map<int>> truth, given;
+  if(args.has("truth"))
+    truth = int_property(points, args.text("truth"), args.operand(0));
+  if(args.has("given-planes"))
+    given = int_property(points, args.text("given-planes"), args.operand(0));
   ensure_normals(points, "the proxies");
-  progress("VSA segmentation, kappa " + default_text(kappa) + " (mean squared normal deviation)");
   auto proxy = points.add_property_map<int>("proxy", 0).first;
-  const psx::Vsa_segmentation segmentation = psx::vsa_segment_point_set<CGAL::Parallel_tag>(
-    points, psx::parameters::normal_map(points.normal_map())
-              .vsa_kappa(kappa)
-              .vsa_initial_proxies(m)
-              .random_seed(seed)
-              .number_of_iterations(iterations)
-              .vsa_proxy_map(proxy)
-              .callback(progress_bar("flooding")));
+  if(given)
+    progress("the segmentation of the property `" + args.text("given-planes") + "`");
+  else
+    progress("VSA segmentation, " + metric_name + " metric, kappa " + default_text(kappa) + " on the " + measure_name +
+             " measure");
+  const psx::Vsa_segmentation segmentation =
+    given ? given_segmentation(points, *given)
+          : psx::vsa_segment_point_set<CGAL::Parallel_tag>(points, psx::parameters::normal_map(points.normal_map())
+                                                                     .vsa_kappa(kappa)
+                                                                     .vsa_metric(metric)
+                                                                     .vsa_kappa_measure(measure)
+                                                                     .vsa_initial_proxies(m)
+                                                                     .random_seed(seed)
+                                                                     .number_of_iterations(iterations)
+                                                                     .vsa_proxy_map(proxy)
+                                                                     .callback(progress_bar("flooding")));
+  if(given) { // the proxy map the segmentation would have written
+    std::size_t i = 0;
+    for(const auto item : points) {
+      const std::uint32_t label = segmentation.labels[i++];
+      proxy[item] = label == psx::Vsa_segmentation::unassigned ? -1 : int(label);
+    }
+  }
   progress("reconstruction from " + std::to_string(segmentation.proxies.size()) + " proxies");
   const psx::Vsa_reconstruction reconstruction = psx::vsa_reconstruct_surface(
     points, segmentation, psx::parameters::normal_map(points.normal_map()).vsa_reconstruction(method));
   if(args.has("labels"))
     write_points(args.text("labels"), points);
+  // The adjusted Rand index on the points of a true plane; an unassigned point (-1) is one
+  // more cluster.
+  double agreement = std::numeric_limits<double>::quiet_NaN();
+  if(truth) {
+    std::vector<int> ours, reference;
+    for(const auto item : points)
+      if((*truth)[item] >= 0) {
+        ours.push_back(proxy[item]);
+        reference.push_back((*truth)[item]);
+      }
+    agreement = psx::adjusted_rand_index(ours, reference);
+  }
   if(!reconstruction.polygon_mesh.is_empty() &&
      !CGAL::IO::write_polygon_mesh(args.operand(1), reconstruction.polygon_mesh, CGAL::parameters::stream_precision(17)))
     throw Failure(computation_error, "psx: cannot write " + args.operand(1));
   const std::string json = psx_studies::Json_object()
                              .add("points", points.size())
                              .add("proxies", segmentation.proxies.size())
+                             .add("unassigned", segmentation.unassigned_points)
+                             .add("ari", agreement)
                              .add("energy", segmentation.energy)
                              .add("iterations", segmentation.floods)
                              .add("converged", segmentation.stop == psx::Vsa_stop::converged)
@@ -90,13 +180,19 @@ Command vsa_command()
           "Variational shape approximation on the points (thesis §5.2), with split and merge driven by "
           "kappa, and the polygonal surface from its proxies: Algorithm 4 with exact constructions (§5.3) or "
           "CGAL's PolyFit on the proxies' planes.",
-          {{"kappa", "K", default_text(defaults::vsa_kappa), "split/merge threshold on the mean measure; inf: none"},
+          {{"kappa", "K", default_text(defaults::vsa_kappa), "split/merge threshold; inf: none"},
+           {"metric", "plane|normal", "plane",
+            "plane: unoriented normals and distance, clutter unassigned; normal: the thesis's L21"},
+           {"kappa-measure", "saving|mean|sum", "saving",
+            "what kappa bounds: the saving per point of a cut, or a region's mean or sum (thesis)"},
            {"initial-proxies", "M", std::to_string(defaults::vsa_initial_proxies), "proxies seeded first"},
            {"seed", "S", "0", "seed of the random seeding"},
            {"max-iterations", "N", std::to_string(defaults::vsa_max_floods), "most floods"},
            {"reconstruction", "automatic|thesis|polyfit", "automatic",
             "automatic: Algorithm 4 if closed, manifold and intersection-free, else PolyFit"},
-           {"labels", "LABELS.ply", "", "also write the points with their `proxy` property"},
+           {"labels", "LABELS.ply", "", "also write the points with their `proxy` property (-1: unassigned)"},
+           {"truth", "PROPERTY", "", "int property of IN with the true planes (-1: none): prints the ARI"},
+           {"given-planes", "PROPERTY", "", "no VSA: reconstruct the planes of this int property of IN"},
            flag("json", "print the summary as JSON")},
           run_vsa};
 }

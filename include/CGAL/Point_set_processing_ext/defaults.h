@@ -109,10 +109,19 @@ constexpr double nvt_distance_bandwidth = 4.;
 
 // --- variational shape approximation (ch. 5) ------------------------------------------------------
 
-/// κ on the mean measure: 0.1 keeps the faces of all five regular polyhedra apart (the closest
-/// pair, the icosahedron's, has a union measure of 0.13) while tolerating the blended normals
-/// along sampled edges (up to 0.08 on the tetrahedron's faces). See the manual.
-constexpr double vsa_kappa = 0.1;
+/// κ on the default measure (`Vsa_kappa_measure::saving_per_point`, plane metric): a split must
+/// save, and a merge may cost, half a unit of deviation per point of the smaller side (a face
+/// cut off saves about 1 a point; see the manual). With the mean measure, 0.1 was the
+/// thesis-tuned value: it keeps the faces of all five regular polyhedra apart.
+constexpr double vsa_kappa = 0.5;
+/// h of the plane metric as a fraction of the bounding-box diagonal: a point this far from a
+/// proxy's plane deviates as much as one whose normal is at right angles.
+constexpr double vsa_distance_scale = 0.01;
+/// τ of the plane metric: a point deviating more than this from every proxy that reaches it
+/// (a normal at right angles, or one h off the plane) stays unassigned.
+constexpr double vsa_outlier_threshold = 1.;
+/// The smallest region of the plane metric, as a share of the points (at least 3 points).
+constexpr double vsa_min_region_share = 0.001;
 /// The proxies seeded before the first flood.
 constexpr std::size_t vsa_initial_proxies = 1;
 /// The most floods of one segmentation.

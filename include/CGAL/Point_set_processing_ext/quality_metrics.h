@@ -7,8 +7,8 @@
 /// \file quality_metrics.h
 /// The error measures of thesis §8.4 for comparing denoising and smoothing algorithms: the mean
 /// angular deviation MAD (8.20), the shrinkage measure E_v (8.18), the area-weighted vertex
-/// distance D_v (8.19) on a reconstructed surface, and plain point-to-surface and point-to-points
-/// distances.
+/// distance D_v (8.19) on a reconstructed surface, plain point-to-surface and point-to-points
+/// distances, and the adjusted Rand index of two segmentations.
 
 #include <CGAL/Point_set_processing_ext/Kd_tree_search.h>
 #include <CGAL/Point_set_processing_ext/internal/named_parameters.h>
@@ -27,10 +27,56 @@
 #include <cmath>
 #include <cstddef>
 #include <iterator>
+#include <map>
+#include <utility>
 #include <vector>
 
 namespace CGAL {
 namespace Point_set_processing_ext {
+
+/// \ingroup PkgPointSetProcessingExtMetrics
+/// The adjusted Rand index (Hubert and Arabie, 1985) of two labelings of the same items: the
+/// share of item pairs on which they agree (both together or both apart), corrected for
+/// chance, so that 1 means the same partition and 0 the agreement of random labelings with
+/// the same cluster sizes (it can be negative). Labels are compared as values: -1 (a VSA
+/// point in no proxy) is one more cluster, so leaving points unassigned costs what lumping
+/// them together costs. When the index is undefined (fewer than 2 items, or both labelings one
+/// cluster, or both all singletons) it is 1.
+/// \tparam LabelRange, ReferenceLabelRange ranges of integers, e.g. `Vsa_segmentation::labels`
+///         and a scan's plane labels
+/// \throws std::invalid_argument if the ranges differ in size (nothing computed).
+template <typename LabelRange, typename ReferenceLabelRange>
+double adjusted_rand_index(const LabelRange& labels, const ReferenceLabelRange& reference_labels)
+{
+  const std::size_t n = std::size_t(std::distance(labels.begin(), labels.end()));
+  internal::require(std::size_t(std::distance(reference_labels.begin(), reference_labels.end())) == n,
+                    "reference_labels", "as many as labels", std::distance(reference_labels.begin(), reference_labels.end()));
+  const auto pairs = [](double count) { return count * (count - 1.) / 2.; };
+  std::map<std::pair<long long, long long>, double> joint;
+  std::map<long long, double> first, second;
+  auto b = reference_labels.begin();
+  for(auto a = labels.begin(); a != labels.end(); ++a, ++b) {
+    const long long x = static_cast<long long>(*a), y = static_cast<long long>(*b);
+    joint[{x, y}] += 1.;
+    first[x] += 1.;
+    second[y] += 1.;
+  }
+  double together = 0., first_pairs = 0., second_pairs = 0.;
+  for(const auto& entry : joint)
+    together += pairs(entry.second);
+  for(const auto& entry : first)
+    first_pairs += pairs(entry.second);
+  for(const auto& entry : second)
+    second_pairs += pairs(entry.second);
+  const double all_pairs = pairs(double(n));
+  if(!(all_pairs > 0.))
+    return 1.;
+  const double expected = first_pairs * second_pairs / all_pairs;
+  const double maximum = (first_pairs + second_pairs) / 2.;
+  if(maximum - expected == 0.)
+    return 1.;
+  return (together - expected) / (maximum - expected);
+}
 
 /// \ingroup PkgPointSetProcessingExtMetrics
 /// The angle in degrees, in [0, 180], between each normal and its reference: the summands of

@@ -254,6 +254,8 @@ Vsa_reconstruction vsa_thesis_surface(const std::vector<typename Kernel::Point_3
   std::vector<double> count(m, 0.);
   for(std::size_t j = 0; j < n; ++j) {
     const std::uint32_t i = segmentation.labels[j];
+    if(i == Vsa_segmentation::unassigned)
+      continue;
     for(int c = 0; c < 3; ++c)
       centroid[i][c] += CGAL::to_double(positions[j][c]);
     count[i] += 1.;
@@ -277,10 +279,12 @@ Vsa_reconstruction vsa_thesis_surface(const std::vector<typename Kernel::Point_3
     compute_neighborhoods<CGAL::Sequential_tag>(search, definition, {}, Neighbor_distances::dropped);
   std::map<std::vector<std::uint32_t>, std::vector<std::uint32_t>> witnessed; // set -> points
   for(std::uint32_t p = 0; p < n; ++p) {
+    // The proxies p and its neighbors belong to; unassigned points witness no proxy.
     std::vector<std::uint32_t> seen{segmentation.labels[p]};
     const auto nbrs = neighborhoods.neighbors(p);
     for(std::size_t j = 0; j < nbrs.size(); ++j)
       seen.push_back(segmentation.labels[nbrs.index(j)]);
+    seen.erase(std::remove(seen.begin(), seen.end(), Vsa_segmentation::unassigned), seen.end());
     std::sort(seen.begin(), seen.end());
     seen.erase(std::unique(seen.begin(), seen.end()), seen.end());
     if(seen.size() >= 3)
@@ -432,7 +436,8 @@ Vsa_reconstruction vsa_polyfit_surface(const std::vector<typename Kernel::Point_
   // Planes numbered densely over the regions that have one.
   std::vector<std::size_t> region_size(segmentation.proxies.size(), 0);
   for(std::uint32_t label : segmentation.labels)
-    ++region_size[label];
+    if(label != Vsa_segmentation::unassigned)
+      ++region_size[label];
   std::vector<int> plane_of(region_size.size(), -1);
   int planes = 0;
   for(std::size_t i = 0; i < region_size.size(); ++i)
@@ -448,7 +453,8 @@ Vsa_reconstruction vsa_polyfit_surface(const std::vector<typename Kernel::Point_
   for(std::size_t j = 0; j < positions.size(); ++j) {
     const auto& p = positions[j];
     data.emplace_back(Epick::Point_3(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())),
-                      Epick::Vector_3(normals[j][0], normals[j][1], normals[j][2]), plane_of[segmentation.labels[j]]);
+                      Epick::Vector_3(normals[j][0], normals[j][1], normals[j][2]),
+                      segmentation.labels[j] == Vsa_segmentation::unassigned ? -1 : plane_of[segmentation.labels[j]]);
   }
   CGAL::Polygonal_surface_reconstruction<Epick> polyfit(data, CGAL::Nth_of_tuple_property_map<0, Point_with_plane>(),
                                                         CGAL::Nth_of_tuple_property_map<1, Point_with_plane>(),
@@ -556,7 +562,8 @@ Vsa_reconstruction vsa_reconstruct_surface(const PointRange& points, const Vsa_s
   internal::require(segmentation.labels.size() == positions.size(), "segmentation", "of the same points",
                     segmentation.labels.size());
   for(std::uint32_t label : segmentation.labels)
-    internal::require(label < m, "segmentation", "labels below the number of proxies", label);
+    internal::require(label < m || label == Vsa_segmentation::unassigned, "segmentation",
+                      "labels below the number of proxies, or unassigned", label);
 
   Vsa_reconstruction thesis;
   if(params.method != Vsa_reconstruction_method::polyfit) {
@@ -574,8 +581,9 @@ Vsa_reconstruction vsa_reconstruct_surface(const PointRange& points, const Vsa_s
     }
   }
   else
-    for(std::uint32_t label : segmentation.labels)
-      normals.push_back(segmentation.proxies[label].normal);
+    for(std::uint32_t label : segmentation.labels) // PolyFit reads no normal of an unassigned point
+      normals.push_back(label == Vsa_segmentation::unassigned ? std::array<double, 3>{0., 0., 1.}
+                                                              : segmentation.proxies[label].normal);
   Vsa_reconstruction fitted = internal::vsa_polyfit_surface<Kernel>(positions, normals, segmentation, params);
   if(params.method == Vsa_reconstruction_method::automatic && !fitted.usable()) {
     // Neither is usable: no surface, and both reasons.

@@ -20,7 +20,9 @@
 
 #include <CGAL/boost/graph/named_params_helper.h>
 
+#include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <functional>
 #include <iterator>
@@ -78,6 +80,20 @@ Vsa_params vsa_params(const NamedParameters& np)
   p.options.kappa = double(parameter_or(np, internal_np::vsa_kappa, defaults::vsa_kappa));
   require(p.options.kappa >= 0., "vsa_kappa", ">= 0", p.options.kappa);
   p.options.kappa_measure = parameter_or(np, internal_np::vsa_kappa_measure, defaults::vsa_kappa_measure);
+  p.options.metric = parameter_or(np, internal_np::vsa_metric, defaults::vsa_metric);
+  if constexpr(!CGAL::parameters::is_default_parameter<NamedParameters, internal_np::vsa_distance_scale_t>::value) {
+    p.options.distance_scale = double(parameter_or(np, internal_np::vsa_distance_scale, 0.));
+    require(p.options.distance_scale > 0. && std::isfinite(p.options.distance_scale), "vsa_distance_scale",
+            "finite and > 0", p.options.distance_scale);
+  }
+  p.options.outlier_threshold =
+    double(parameter_or(np, internal_np::vsa_outlier_threshold, defaults::vsa_outlier_threshold));
+  require(p.options.outlier_threshold > 0., "vsa_outlier_threshold", "> 0", p.options.outlier_threshold);
+  if constexpr(!CGAL::parameters::is_default_parameter<NamedParameters, internal_np::vsa_min_region_size_t>::value) {
+    const long smallest = long(parameter_or(np, internal_np::vsa_min_region_size, 1));
+    require(smallest >= 1, "vsa_min_region_size", ">= 1", smallest);
+    p.options.min_region_size = std::size_t(smallest);
+  }
   p.options.split_rule = parameter_or(np, internal_np::vsa_split_rule, defaults::vsa_split_rule);
   p.weighting = parameter_or(np, internal_np::vsa_weighting, defaults::vsa_weighting);
   p.initial_proxies = std::size_t(parameter_or(np, internal_np::vsa_initial_proxies, defaults::vsa_initial_proxies));
@@ -97,18 +113,30 @@ Vsa_params vsa_params(const NamedParameters& np)
 /// The result of `vsa_segment_point_set()`.
 struct Vsa_segmentation
 {
-  std::vector<std::uint32_t> labels; ///< proxy index per point, in the input's order
+  /// The label of a point in no proxy (`Vsa_metric::plane`): `vsa_proxy_map` receives -1.
+  static constexpr std::uint32_t unassigned = Point_set_shape_approximation::unassigned;
+  /// Proxy index per point, in the input's order, or `unassigned`.
+  std::vector<std::uint32_t> labels;
   std::vector<Vsa_proxy> proxies;    ///< the proxies; `seed` indexes the input
   std::vector<std::pair<std::uint32_t, std::uint32_t>> adjacency; ///< neighboring proxies (i < j)
   double energy = 0.;                ///< (5.4)
   std::size_t floods = 0;            ///< floods done (iterations)
   Vsa_stop stop = Vsa_stop::converged; ///< why the loop ended
   std::size_t components = 0;        ///< connected components of the neighborhood graph
+  std::size_t unassigned_points = 0; ///< points labelled `unassigned`
+  double distance_scale = 0.;        ///< h of `Vsa_metric::plane`, as resolved from its default
+  std::size_t min_region_size = 0;   ///< the smallest region of `Vsa_metric::plane`, as resolved
 };
 
 /// \ingroup PkgPointSetProcessingExtVsa
 /// Segments a point set with normals into flat proxies: variational shape approximation on
 /// point sets with split and merge (thesis §5.2.2-§5.2.4), seeded at random.
+///
+/// The defaults are made for scans (`Vsa_metric::plane`, `Vsa_kappa_measure::saving_per_point`):
+/// normals of either sign, noise, clutter that fits no plane (left unassigned), faces cut
+/// apart by recesses (one proxy). The thesis's rule is `vsa_metric(Vsa_metric::normal)`,
+/// `vsa_kappa_measure(Vsa_kappa_measure::sum)` and `vsa_split_rule(
+/// Vsa_split_rule::principal_direction)` with a κ of its scale.
 ///
 /// The points are numbered along a spatial order (`internal::spatial_order()`, the same with
 /// either tag) while they are segmented, so the random seeds and the flood's ties follow that
@@ -118,17 +146,22 @@ struct Vsa_segmentation
 ///         queries; the flood itself is sequential)
 /// \param points the input, read only
 /// \param np `point_map`; `normal_map` (required; normals are normalized); `neighborhood` (the
-///        graph, default `Neighborhood::k_nearest(10)`, symmetrized); `vsa_kappa` (κ, 0.1;
-///        infinity disables split and merge); `vsa_kappa_measure` (`Vsa_kappa_measure::mean`);
+///        graph, default `Neighborhood::k_nearest(10)`, symmetrized); `vsa_metric`
+///        (`Vsa_metric::plane`); `vsa_distance_scale` (h of the plane metric, > 0, default 1 %
+///        of the bounding-box diagonal); `vsa_outlier_threshold` (τ of the plane metric, > 0,
+///        1; infinity assigns every reached point); `vsa_min_region_size` (of the plane metric,
+///        >= 1, default 0.1 % of the points and at least 3); `vsa_kappa` (κ, 0.5; infinity
+///        disables split and merge); `vsa_kappa_measure` (`Vsa_kappa_measure::saving_per_point`);
 ///        `vsa_split_rule` (`Vsa_split_rule::normal_two_means`); `vsa_weighting`
 ///        (`Vsa_weighting::uniform`); `vsa_initial_proxies` (m, 1); `random_seed` (0);
 ///        `number_of_iterations` (the most floods, 100); `vsa_proxy_map` (optional output, per item,
-///        an integer property map receiving the proxy index); `callback` (see
+///        a signed integer property map receiving the proxy index, -1 for unassigned); `callback` (see
 ///        `Point_set_shape_approximation::run()`).
 /// \returns the partition, proxies, adjacency, energy and stopping reason.
 /// \throws Invalid_input_data (a `std::invalid_argument`; nothing written) for an empty range,
 ///         a missing normal map, zero or non-finite normals or non-finite coordinates;
-///         `std::invalid_argument` for κ negative or NaN, m = 0, or `number_of_iterations` = 0.
+///         `std::invalid_argument` for κ negative or NaN, h or τ not positive, a smallest region
+///         of 0, m = 0, or `number_of_iterations` = 0.
 ///
 /// Complexity: per flood O(E log E) for the E edges of the graph.
 template <typename ConcurrencyTag, typename PointRange,
@@ -195,11 +228,16 @@ Vsa_segmentation vsa_segment_point_set(const PointRange& points, const NamedPara
   result.energy = approximation.energy();
   result.floods = approximation.floods();
   result.components = approximation.number_of_components();
+  result.unassigned_points = std::size_t(std::count(result.labels.begin(), result.labels.end(), Vsa_segmentation::unassigned));
+  result.distance_scale = approximation.options().distance_scale;
+  result.min_region_size = approximation.options().min_region_size;
   if constexpr(!CGAL::parameters::is_default_parameter<NamedParameters, internal_np::vsa_proxy_map_t>::value) {
     const auto proxy_map = CGAL::parameters::get_parameter(np, internal_np::vsa_proxy_map);
     std::size_t i = 0;
-    for(const auto& item : points)
-      put(proxy_map, item, result.labels[i++]);
+    for(const auto& item : points) {
+      const std::uint32_t label = result.labels[i++];
+      put(proxy_map, item, label == Vsa_segmentation::unassigned ? -1 : std::int64_t(label));
+    }
   }
   return result;
 }

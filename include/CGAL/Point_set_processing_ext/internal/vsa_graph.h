@@ -107,18 +107,20 @@ public:
     std::uint32_t operator[](std::size_t k) const { return first[k]; }
   };
 
-  // `labels` holds one label in [0, nb_regions) per point.
+  // `labels` holds one label per point, in [0, nb_regions) or above for a point of no region.
   void group(const std::vector<std::uint32_t>& labels, std::size_t nb_regions)
   {
     m_begin.assign(nb_regions + 1, 0);
     for(std::uint32_t label : labels)
-      ++m_begin[label + 1];
+      if(label < nb_regions)
+        ++m_begin[label + 1];
     for(std::size_t i = 1; i < m_begin.size(); ++i)
       m_begin[i] += m_begin[i - 1];
-    m_members.resize(labels.size());
+    m_members.resize(m_begin.back());
     std::vector<std::size_t> next(m_begin.begin(), m_begin.end() - 1);
     for(std::uint32_t j = 0; j < labels.size(); ++j)
-      m_members[next[labels[j]]++] = j;
+      if(labels[j] < nb_regions)
+        m_members[next[labels[j]]++] = j;
   }
 
   Members members(std::size_t region) const
