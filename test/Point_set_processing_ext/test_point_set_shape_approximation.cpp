@@ -561,7 +561,10 @@ namespace {
 struct Noisy_u_prism
 {
   Point_set set;
-  std::vector<int> face;   // the true face of each point: 0-9, -1 for clutter
+  // The true plane of each point, -1 for clutter: the U's 10 faces lie on 9 planes, its walls
+  // y = 3 on either side of the notch on one.
+  std::vector<int> face;
+  std::size_t planes = 0;
   std::vector<Point> corners;
   std::size_t clutter = 0;
   Noisy_u_prism(double noise, double clutter_share, std::uint64_t seed)
@@ -592,6 +595,7 @@ struct Noisy_u_prism
       set.insert(prism.points[i] + offset(random) * n, unit(random) < 0.5 ? n : -n);
       face.push_back(int(f));
     }
+    planes = face_normals.size();
     clutter = std::size_t(clutter_share * double(set.size()));
     std::normal_distribution<double> gaussian(0., 1.);
     for(std::size_t c = 0; c < clutter; ++c) {
@@ -608,6 +612,7 @@ TEST_CASE("VSA on a scan-like sample: noise, normals of either sign and clutter 
 {
   const Noisy_u_prism scan(0.3, 0.03, 11);
   REQUIRE(scan.corners.size() == 16);
+  REQUIRE(scan.planes == 9);
   Point_set set = scan.set;
   auto proxy = set.add_property_map<int>("proxy", 0).first;
   for(unsigned seed = 0; seed < 3; ++seed) {
@@ -619,9 +624,9 @@ TEST_CASE("VSA on a scan-like sample: noise, normals of either sign and clutter 
     // one proxy although their regions do not touch.
     CHECK(result.proxies.size() == 9);
     CHECK(result.stop == psx::Vsa_stop::converged);
-    // Each true face lies in one proxy (all but 1 % of its points), the two coplanar walls in
-    // the same one, and the clutter mostly stays unassigned (-1 in the proxy map).
-    std::vector<std::map<int, std::size_t>> proxies_of_face(10);
+    // Each true plane lies in one proxy (all but 1 % of its points), the two coplanar walls
+    // too, and the clutter mostly stays unassigned (-1 in the proxy map).
+    std::vector<std::map<int, std::size_t>> proxies_of_face(scan.planes);
     std::size_t clutter_unassigned = 0, face_unassigned = 0, i = 0;
     for(const auto item : set) {
       const int label = proxy[item];
@@ -642,6 +647,7 @@ TEST_CASE("VSA on a scan-like sample: noise, normals of either sign and clutter 
       std::size_t total = 0;
       for(const auto& [label, count] : counts)
         total += count;
+      REQUIRE_FALSE(counts.empty());
       const auto best = std::max_element(counts.begin(), counts.end(),
                                          [](const auto& a, const auto& b) { return a.second < b.second; });
       CHECK(best->first >= 0);

@@ -174,10 +174,13 @@ struct Vsa_proxy
 /// either lists the other): k-nearest lists are not symmetric, and the flood must be able to
 /// cross a region's boundary in both directions. Each connected component of the graph is
 /// segmented on its own: seeding adds a seed to every component that has none (documented in
-/// `initialize_random_seeds()`), so an isolated point becomes a proxy of its own.
+/// `initialize_random_seeds()`), so an isolated point becomes a proxy of its own (with
+/// `Vsa_metric::plane`, until the first split and merge releases it as a region below the
+/// smallest size).
 ///
 /// The loop of `run()`: flood, proxy update, then, until the partition is stable, split and merge
-/// (if κ is finite), re-seed, flood, update.
+/// (if κ is finite), re-seed, flood, update; with `Vsa_metric::plane`, then the merge of
+/// coplanar proxies.
 class Point_set_shape_approximation
 {
 public:

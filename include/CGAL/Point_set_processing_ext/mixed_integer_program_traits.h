@@ -416,8 +416,13 @@ protected:
     Cbc_setObjSense(model, a.minimize ? 1. : -1.);
     Cbc_setLogLevel(model, 0);
     Cbc_setParameter(model, "threads", "1");
-    if(std::isfinite(Base::budget()))
+    if(std::isfinite(Base::budget())) {
+      // CBC counts CPU seconds unless told otherwise, and on a loaded machine the search then
+      // ran past the budget: PolyFit on a VSA of the kitten with a 10 s budget, with a build on
+      // both cores, stopped after 18.5 s; with elapsed time, after 9.8 s.
+      Cbc_setParameter(model, "timeMode", "elapsed");
       Cbc_setMaximumSeconds(model, Base::budget());
+    }
     const int code = Cbc_solve(model);
     const double* best = Cbc_getColSolution(model);
     const bool optimal = Cbc_isProvenOptimal(model) != 0;
