@@ -109,6 +109,17 @@ if(PSX_BUILD_TESTS)
                    --json glpk.seconds < 4.5 --text "CBC: optimal"
                    --text "GLPK: (feasible at time limit|no solution in time)"
                    -- $<TARGET_FILE:polyfit_solvers> --data ${PSX_DATA_DIR} --budget 3 --json)
+  # The scans study on the synthetic L building (the floors of issue 24): 8 planes, ARI >= 0.9,
+  # and both of our models the building's 8 faces, closed and intersection-free; PolyFit on
+  # the true planes gives the same 8 faces.
+  set(closed "closed, manifold, no self-intersection")
+  add_test(NAME study_vsa_scans_smoke
+           COMMAND ${check}
+                   --value "synthetic L \\| ours, thesis \\| 8 \\| ([0-9.]+) \\|" >= 0.9
+                   --text "synthetic L \\| ours, thesis \\| 8 \\| [0-9.]+ \\| 8 \\| 20 \\| ${closed}, converged"
+                   --text "synthetic L \\| ours, polyfit \\(optimal\\) \\| 8 \\| [0-9.]+ \\| 8 \\| 20 \\| ${closed}, converged"
+                   --text "synthetic L \\| PolyFit on the true planes \\(optimal\\) \\| 8 \\| 1.000 \\| 8 \\| 20 \\| ${closed} \\|"
+                   -- $<TARGET_FILE:vsa_studies> --study scans --models L --samples 2000)
   # Faces along the region boundary rebuild the U prism; the thesis's angular order does not.
   add_test(NAME study_vsa_nonconvex
            COMMAND ${check}

@@ -1,7 +1,7 @@
 // The studies of thesis ch. 5 (VSA on point sets and the simplified reconstruction), re-made:
 //
-//   vsa_studies [--study table5.1|kappa|pipeline|noise|nonconvex|all] [--data DIR] [--out DIR]
-//               [--samples N] [--kappa K]
+//   vsa_studies [--study table5.1|kappa|pipeline|noise|nonconvex|scans|all] [--data DIR] [--out DIR]
+//               [--samples N] [--kappa K] [--models NAME,NAME...]
 //
 // table5.1: our reconstruction against CGAL's Garland-Heckbert edge collapse at the same
 //   triangle count and CGAL's mesh VSA at the same number of proxies, by two-sided surface
@@ -22,6 +22,14 @@
 // nonconvex: prisms over an L, a U and a plus sign, reconstructed with faces along the region
 //   boundary (ours) and by angle around the centroid (the thesis's, star-shaped faces only).
 //
+// scans (issue 24): the package's defaults (the plane metric) on scans and scan-like samples,
+//   next to what a CGAL user would pick: CGAL's region growing + PolyFit, PolyFit on the true
+//   planes where a model has them, and on a mesh, CGAL's Garland-Heckbert and mesh VSA. Models:
+//   CGAL's scanned building (DIR/points_3/building.ply, true planes in `segment_index`), the
+//   fandisk, anchor and rotor (the mesh vertices with PCA normals, k = 16, as `psx vsa` reads a
+//   mesh), kitten and hippo1 (scans with the files' normals), and the synthetic L-shaped building
+//   (generate_l_building_scan(), PCA normals, k = 16). --models picks some of them.
+//
 // Distances: N random points on each surface measured to the other one (AABB tree); "max" is
 // the two-sided Hausdorff distance; all relative to the reference's bounding-box diagonal.
 #include "benchmark_support.h"
@@ -32,7 +40,9 @@
 #include <CGAL/Point_set_processing_ext/mesh_vertex_normals.h>
 #include <CGAL/Point_set_processing_ext/quality_metrics.h>
 #include <CGAL/Point_set_processing_ext/synthetic_point_sets.h>
+#include <CGAL/Point_set_processing_ext/synthetic_scans.h>
 #include <CGAL/Point_set_processing_ext/vsa_reconstruct_surface.h>
+#include <CGAL/Point_set_processing_ext/vsa_segmentation_from_labels.h>
 
 #include <CGAL/IO/OFF.h>
 #include <CGAL/Point_set_3.h>
@@ -46,7 +56,12 @@
 #include <CGAL/Surface_mesh_simplification/Policies/Edge_collapse/Count_stop_predicate.h>
 #include <CGAL/Surface_mesh_simplification/Policies/Edge_collapse/GarlandHeckbert_plane_policies.h>
 #include <CGAL/Surface_mesh_simplification/edge_collapse.h>
+#include <CGAL/Polygon_mesh_processing/self_intersections.h>
+#include <CGAL/Shape_detection/Region_growing/Region_growing.h>
+#include <CGAL/Shape_detection/Region_growing/Region_growing_on_point_set.h>
 #include <CGAL/convex_hull_3.h>
+#include <CGAL/IO/read_points.h>
+#include <CGAL/property_map.h>
 
 #include <chrono>
 #include <filesystem>
@@ -526,6 +541,321 @@ void nonconvex_study(std::size_t samples, double kappa)
   }
 }
 
+
+// ---------------------------------------------------------------------------------------------
+// The scans study (issue 24 §3).
+
+struct Scan_model
+{
+  std::string name;
+  Point_set points;              // with normals
+  std::vector<int> truth;        // true plane per point (-1: none), or empty
+  Mesh reference;                // the mesh the points sample, or empty
+  double diagonal = 0.;          // of the points' bounding box: the unit of every distance
+};
+
+double points_diagonal(const Point_set& points)
+{
+  return psx::internal::bbox_diagonal(CGAL::bbox_3(points.points().begin(), points.points().end()));
+}
+
+bool read_scan(const std::string& name, const std::string& path, Scan_model& model)
+{
+  std::ifstream in(path, std::ios::binary);
+  model.name = name;
+  if(!in || !CGAL::IO::read_point_set(path, model.points) || model.points.empty())
+    return false;
+  if(!model.points.has_normal_map()) {
+    model.points.add_normal_map();
+    psx::estimate_pca_normals<CGAL::Parallel_tag>(model.points, 16,
+                                                  psx::parameters::normal_map(model.points.normal_map()));
+  }
+  const auto plane = model.points.property_map<int>("segment_index");
+  if(plane.second)
+    for(const auto item : model.points)
+      model.truth.push_back(plane.first[item]);
+  model.diagonal = points_diagonal(model.points);
+  return true;
+}
+
+std::vector<Scan_model> scan_models(const std::string& data, const std::set<std::string>& wanted)
+{
+  const auto want = [&](const std::string& name) { return wanted.empty() || wanted.count(name) > 0; };
+  std::vector<Scan_model> models;
+  const auto add = [&](bool ok, Scan_model&& model, const std::string& path) {
+    if(ok)
+      models.push_back(std::move(model));
+    else
+      std::cerr << "vsa_studies: " << path << " not readable, skipped\n";
+  };
+  if(want("building")) {
+    Scan_model m;
+    add(read_scan("building", data + "/points_3/building.ply", m), std::move(m), data + "/points_3/building.ply");
+  }
+  for(const std::string name : {"fandisk", "anchor", "rotor"})
+    if(want(name)) {
+      Model mesh;
+      const std::string path = data + "/meshes/" + name + ".off";
+      const bool ok = mesh_model(name, path, mesh);
+      Scan_model m{name, std::move(mesh.points), {}, std::move(mesh.reference), 0.};
+      if(ok) { // the vertices as a scan: PCA normals (k = 16), as `psx vsa` gives them
+        psx::estimate_pca_normals<CGAL::Parallel_tag>(m.points, 16, psx::parameters::normal_map(m.points.normal_map()));
+        m.diagonal = points_diagonal(m.points);
+      }
+      add(ok, std::move(m), path);
+    }
+  for(const std::string name : {"kitten", "hippo1"})
+    if(want(name)) {
+      Scan_model m;
+      const std::string path = data + "/points_3/" + name + (name == "kitten" ? ".xyz" : ".ply");
+      add(read_scan(name, path, m), std::move(m), path);
+    }
+  if(want("L")) {
+    // The floors' case: noise 0.3 spacing, density 3:1, 3 % clutter, PCA normals (k = 16).
+    const auto scan = psx::generate_l_building_scan(0.1, 0.3, 3., 0.03, 5);
+    Scan_model m;
+    m.name = "synthetic L";
+    m.points.add_normal_map();
+    for(const Point& p : scan.points)
+      m.points.insert(p);
+    psx::estimate_pca_normals<CGAL::Parallel_tag>(m.points, 16, psx::parameters::normal_map(m.points.normal_map()));
+    m.truth = scan.plane;
+    m.diagonal = points_diagonal(m.points);
+    models.push_back(std::move(m));
+  }
+  return models;
+}
+
+// The adjusted Rand index of `labels` on the points of a true plane (an unassigned point is
+// one more cluster, -1), or NaN without truth.
+double ari_on_planes(const std::vector<std::uint32_t>& labels, const std::vector<int>& truth)
+{
+  if(truth.empty())
+    return std::numeric_limits<double>::quiet_NaN();
+  std::vector<long> ours, reference;
+  for(std::size_t i = 0; i < truth.size(); ++i)
+    if(truth[i] >= 0) {
+      ours.push_back(labels[i] == psx::Vsa_segmentation::unassigned ? -1 : long(labels[i]));
+      reference.push_back(truth[i]);
+    }
+  return psx::adjusted_rand_index(ours, reference);
+}
+
+std::size_t planes_of(const psx::Vsa_segmentation& s)
+{
+  return std::size_t(std::count_if(s.proxies.begin(), s.proxies.end(), [](const psx::Vsa_proxy& p) { return p.size >= 3; }));
+}
+
+// CGAL's Shape_detection region growing on planes, as a CGAL user sets it up for a scan: a
+// sphere of 2 % of the diagonal, 0.2 % of it off the plane, 25 degrees, and regions of at
+// least 0.2 % of the points (200 of the building's 100,000; 10 at least). Labels per point.
+std::vector<int> cgal_region_growing(const Scan_model& model)
+{
+  using Item = std::pair<Point, Vector>;
+  using Items = std::vector<Item>;
+  using Point_map = CGAL::First_of_pair_property_map<Item>;
+  using Normal_map = CGAL::Second_of_pair_property_map<Item>;
+  namespace SD = CGAL::Shape_detection::Point_set;
+  using Neighbor_query = SD::Sphere_neighbor_query<Kernel, Items, Point_map>;
+  using Region_type = SD::Least_squares_plane_fit_region<Kernel, Items, Point_map, Normal_map>;
+  using Sorting = SD::Least_squares_plane_fit_sorting<Kernel, Items, Neighbor_query, Point_map>;
+  using Region_growing = CGAL::Shape_detection::Region_growing<Items, Neighbor_query, Region_type, typename Sorting::Seed_map>;
+  Items items;
+  for(const auto item : model.points)
+    items.emplace_back(model.points.point(item), model.points.normal(item));
+  Neighbor_query neighbors(items, 0.02 * model.diagonal);
+  const std::size_t min_region = std::max<std::size_t>(10, items.size() / 500);
+  Region_type region(items, 0.002 * model.diagonal, 25., min_region);
+  Sorting sorting(items, neighbors);
+  sorting.sort();
+  Region_growing growing(items, neighbors, region, sorting.seed_map());
+  std::vector<std::vector<std::size_t>> regions;
+  growing.detect(std::back_inserter(regions));
+  std::vector<int> labels(items.size(), -1);
+  for(std::size_t r = 0; r < regions.size(); ++r)
+    for(std::size_t i : regions[r])
+      labels[i] = int(r);
+  return labels;
+}
+
+struct Scan_row
+{
+  std::string method;
+  std::size_t planes = 0;
+  double ari = std::numeric_limits<double>::quiet_NaN();
+  std::string checks;
+  const Mesh* triangles = nullptr; // the model measured, or none
+  std::size_t faces = 0;
+  double seconds = 0.;
+};
+
+std::string checks_of(const psx::Vsa_reconstruction& r)
+{
+  if(r.polygon_mesh.is_empty())
+    return "no model: " + r.failure;
+  return std::string(r.closed ? "closed" : "open") + (r.is_polygon_mesh ? ", manifold" : ", not manifold") +
+         (r.self_intersecting ? ", self-intersecting" : ", no self-intersection");
+}
+
+std::string fixed(double v, int digits)
+{
+  if(std::isnan(v))
+    return "-";
+  std::ostringstream out;
+  out << std::fixed << std::setprecision(digits) << v;
+  return out.str();
+}
+
+std::string relative(double v)
+{
+  std::ostringstream out;
+  out << std::scientific << std::setprecision(2) << v;
+  return out.str();
+}
+
+void print_scan_row(const Scan_model& model, const Scan_row& row, std::size_t samples)
+{
+  std::cout << "| " << model.name << " | " << row.method << " | " << row.planes << " | " << fixed(row.ari, 3) << " | "
+            << row.faces << " | " << (row.triangles ? row.triangles->number_of_faces() : 0) << " | " << row.checks
+            << " | ";
+  if(row.triangles && row.triangles->number_of_faces() > 0) {
+    const psx::Distance_statistics to_model = psx::distances_to_surface(model.points, *row.triangles);
+    std::vector<Point> on_model;
+    CGAL::get_default_random() = CGAL::Random(1);
+    PMP::sample_triangle_mesh(*row.triangles, std::back_inserter(on_model),
+                              CGAL::parameters::number_of_points_on_faces(samples).random_seed(1));
+    const psx::Distance_statistics to_points = psx::distances_to_points(on_model, model.points.points());
+    std::cout << relative(to_model.mean / model.diagonal) << " | " << relative(to_model.rms / model.diagonal) << " | "
+              << relative(to_model.max / model.diagonal) << " | " << relative(to_points.max / model.diagonal) << " | ";
+    if(model.reference.is_empty())
+      std::cout << "- | ";
+    else
+      std::cout << relative(compare(model.reference, *row.triangles, samples).max) << " | ";
+  }
+  else
+    std::cout << "- | - | - | - | - | ";
+  std::cout << fixed(row.seconds, 2) << " |" << std::endl;
+}
+
+double seconds_since(std::chrono::steady_clock::time_point start)
+{
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+// The study's PolyFit: any number of planes (the default stops at 64), the default budget.
+psx::Vsa_reconstruction reconstruct(const Point_set& points, const psx::Vsa_segmentation& segmentation,
+                                    psx::Vsa_reconstruction_method method)
+{
+  return psx::vsa_reconstruct_surface(
+    points, segmentation,
+    psx::parameters::normal_map(points.normal_map()).vsa_reconstruction(method).vsa_polyfit_max_planes(1000));
+}
+
+void scans_study(const std::string& data, std::size_t samples, const std::set<std::string>& wanted)
+{
+  std::cout << "## Scans: the defaults against CGAL's region growing + PolyFit, PolyFit on the true planes, and "
+               "Garland-Heckbert and mesh VSA on meshes\n\n"
+            << "Distances relative to the points' bounding-box diagonal: points to model (mean, RMS, max), the "
+               "model's "
+            << samples << " samples to the nearest point (max: its side of the Hausdorff distance), and the "
+                          "two-sided Hausdorff distance to the mesh where the points sample one. One thread.\n\n"
+            << "| model | method | planes | ARI | faces | triangles | checks | points to model, mean | RMS | max | "
+               "model to points, max | Hausdorff to mesh | time [s] |\n"
+            << "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+  for(const Scan_model& model : scan_models(data, wanted)) {
+    std::cerr << "vsa_studies: " << model.name << ", " << model.points.size() << " points\n";
+    const auto start = std::chrono::steady_clock::now();
+    const psx::Vsa_segmentation ours = psx::vsa_segment_point_set<CGAL::Sequential_tag>(
+      model.points, psx::parameters::normal_map(model.points.normal_map()));
+    const double segmentation_seconds = seconds_since(start);
+    const std::string stop = std::string(", ") + psx::to_string(ours.stop) + " after " + std::to_string(ours.floods) + " floods, " +
+                             std::to_string(ours.unassigned_points) + " unassigned";
+    psx::Vsa_reconstruction chosen;
+    for(const auto method : {psx::Vsa_reconstruction_method::thesis, psx::Vsa_reconstruction_method::polyfit}) {
+      const auto reconstruction_start = std::chrono::steady_clock::now();
+      const psx::Vsa_reconstruction r = reconstruct(model.points, ours, method);
+      const double seconds = segmentation_seconds + seconds_since(reconstruction_start);
+      print_scan_row(model,
+                     {std::string("ours, ") + psx::to_string(method) + (method == psx::Vsa_reconstruction_method::polyfit ? std::string(" (") + psx::to_string(r.mip.status) + ")" : std::string()),
+                      planes_of(ours), ari_on_planes(ours.labels, model.truth), checks_of(r) + stop,
+                      &r.triangle_mesh, r.polygon_mesh.number_of_faces(), seconds},
+                     samples);
+      // The default, automatic: Algorithm 4's model when usable, else PolyFit's.
+      if(chosen.polygon_mesh.is_empty() && r.usable())
+        chosen = r;
+    }
+
+    {
+      const auto rg_start = std::chrono::steady_clock::now();
+      const std::vector<int> labels = cgal_region_growing(model);
+      const psx::Vsa_segmentation regions = psx::vsa_segmentation_from_labels<CGAL::Sequential_tag>(
+        model.points, labels, psx::parameters::normal_map(model.points.normal_map()));
+      const psx::Vsa_reconstruction r = reconstruct(model.points, regions, psx::Vsa_reconstruction_method::polyfit);
+      print_scan_row(model,
+                     {std::string("CGAL region growing + PolyFit (") + psx::to_string(r.mip.status) + ")", planes_of(regions),
+                      ari_on_planes(regions.labels, model.truth),
+                      checks_of(r) + ", " + std::to_string(regions.unassigned_points) + " unassigned", &r.triangle_mesh,
+                      r.polygon_mesh.number_of_faces(), seconds_since(rg_start)},
+                     samples);
+    }
+    if(!model.truth.empty()) {
+      const auto truth_start = std::chrono::steady_clock::now();
+      const psx::Vsa_segmentation given = psx::vsa_segmentation_from_labels<CGAL::Sequential_tag>(
+        model.points, model.truth, psx::parameters::normal_map(model.points.normal_map()));
+      const psx::Vsa_reconstruction r = reconstruct(model.points, given, psx::Vsa_reconstruction_method::polyfit);
+      print_scan_row(model,
+                     {std::string("PolyFit on the true planes (") + psx::to_string(r.mip.status) + ")", planes_of(given), 1.,
+                      checks_of(r), &r.triangle_mesh, r.polygon_mesh.number_of_faces(), seconds_since(truth_start)},
+                     samples);
+    }
+    if(!model.reference.is_empty() && !chosen.triangle_mesh.is_empty()) {
+      const std::size_t triangles = chosen.triangle_mesh.number_of_faces();
+      Mesh collapsed = model.reference;
+      const auto gh_start = std::chrono::steady_clock::now();
+      {
+        namespace SMS = CGAL::Surface_mesh_simplification;
+        using GH = SMS::GarlandHeckbert_plane_policies<Mesh, Kernel>;
+        const GH policies(collapsed);
+        SMS::Count_stop_predicate<Mesh> stop_at(3 * triangles / 2); // the edges of a closed mesh of that many triangles
+        SMS::edge_collapse(collapsed, stop_at,
+                           CGAL::parameters::get_cost(policies.get_cost()).get_placement(policies.get_placement()));
+      }
+      const double gh_seconds = seconds_since(gh_start);
+      print_scan_row(model,
+                     {std::string("CGAL Garland-Heckbert, as many triangles as ours (") + psx::to_string(chosen.method) + ")", 0,
+                      std::numeric_limits<double>::quiet_NaN(),
+                      std::string(CGAL::is_closed(collapsed) ? "closed" : "open") +
+                        (PMP::does_self_intersect(collapsed) ? ", self-intersecting" : ", no self-intersection"),
+                      &collapsed, collapsed.number_of_faces(), gh_seconds},
+                     samples);
+
+      const auto vsa_start = std::chrono::steady_clock::now();
+      std::vector<Point> anchors;
+      std::vector<std::array<std::size_t, 3>> out_triangles;
+      CGAL::Surface_mesh_approximation::approximate_triangle_mesh(
+        model.reference, CGAL::parameters::max_number_of_proxies(planes_of(ours))
+                           .number_of_iterations(30)
+                           .anchors(std::back_inserter(anchors))
+                           .triangles(std::back_inserter(out_triangles)));
+      const double vsa_seconds = seconds_since(vsa_start);
+      std::vector<std::vector<std::size_t>> polygons;
+      for(const auto& t : out_triangles)
+        polygons.push_back({t[0], t[1], t[2]});
+      Mesh cgal_vsa;
+      if(PMP::is_polygon_soup_a_polygon_mesh(polygons))
+        PMP::polygon_soup_to_polygon_mesh(anchors, polygons, cgal_vsa);
+      const std::string checks =
+        cgal_vsa.is_empty() ? "not a polygon mesh"
+                            : std::string(CGAL::is_closed(cgal_vsa) ? "closed" : "open") +
+                                (PMP::does_self_intersect(cgal_vsa) ? ", self-intersecting" : ", no self-intersection");
+      print_scan_row(model,
+                     {"CGAL mesh VSA, as many proxies as ours", planes_of(ours), std::numeric_limits<double>::quiet_NaN(),
+                      checks, &cgal_vsa, polygons.size(), vsa_seconds},
+                     samples);
+    }
+  }
+}
+
 } // namespace
 
 int main(int argc, char** argv)
@@ -533,6 +863,7 @@ int main(int argc, char** argv)
   std::string data = "data", out = "vsa_study", study = "all";
   std::size_t samples = 100000;
   double kappa = thesis_kappa;
+  std::set<std::string> models; // of the scans study; empty: all
   for(int i = 1; i + 1 < argc; i += 2) {
     const std::string a = argv[i];
     if(a == "--data")
@@ -545,15 +876,20 @@ int main(int argc, char** argv)
       samples = std::size_t(std::stoul(argv[i + 1]));
     else if(a == "--kappa")
       kappa = std::stod(argv[i + 1]);
+    else if(a == "--models") {
+      std::stringstream list(argv[i + 1]);
+      for(std::string name; std::getline(list, name, ',');)
+        models.insert(name);
+    }
     else {
       study = "";
       break;
     }
   }
-  const std::set<std::string> studies{"table5.1", "kappa", "pipeline", "noise", "nonconvex", "all"};
+  const std::set<std::string> studies{"table5.1", "kappa", "pipeline", "noise", "nonconvex", "scans", "all"};
   if(argc % 2 == 0 || !studies.count(study)) {
-    std::cerr << "usage: vsa_studies [--study table5.1|kappa|pipeline|noise|nonconvex|all] [--data DIR] [--out DIR] "
-                 "[--samples N] [--kappa K]\n";
+    std::cerr << "usage: vsa_studies [--study table5.1|kappa|pipeline|noise|nonconvex|scans|all] [--data DIR] "
+                 "[--out DIR] [--samples N] [--kappa K] [--models building,fandisk,anchor,rotor,kitten,hippo1,L]\n";
     return 2;
   }
   if(study == "table5.1" || study == "all")
@@ -566,5 +902,7 @@ int main(int argc, char** argv)
     noise_study(samples, kappa);
   if(study == "nonconvex" || study == "all")
     nonconvex_study(samples, kappa);
+  if(study == "scans" || study == "all")
+    scans_study(data, samples, models);
   return 0;
 }

@@ -3,6 +3,7 @@
 #include <CGAL/Point_set_processing_ext/Point_set_shape_approximation.h>
 #include <CGAL/Point_set_processing_ext/vsa_segment_point_set.h>
 #include <CGAL/Point_set_processing_ext/vsa_reconstruct_surface.h>
+#include <CGAL/Point_set_processing_ext/vsa_segmentation_from_labels.h>
 #include <CGAL/Point_set_processing_ext/estimate_pca_normals.h>
 #include <CGAL/Point_set_processing_ext/quality_metrics.h>
 #include <CGAL/Point_set_processing_ext/synthetic_point_sets.h>
@@ -751,4 +752,179 @@ TEST_CASE("VSA on a synthetic scan of an L-shaped building: its 8 planes from PC
     CHECK(worst <= 0.01 * diagonal);
 #endif
   }
+}
+
+TEST_CASE("vsa_segmentation_from_labels: the true planes of a synthetic scan, fitted, with their adjacency", "[vsa]")
+{
+  const auto scan = psx::generate_l_building_scan(0.1, 0.3, 3., 0.03, 7);
+  Point_set set;
+  set.add_normal_map();
+  for(const Point& p : scan.points)
+    set.insert(p);
+  REQUIRE(psx::estimate_pca_normals<CGAL::Sequential_tag>(set, 16, psx::parameters::normal_map(set.normal_map())));
+  const psx::Vsa_segmentation given = psx::vsa_segmentation_from_labels<CGAL::Sequential_tag>(
+    set, scan.plane, psx::parameters::normal_map(set.normal_map()));
+
+  REQUIRE(given.proxies.size() == scan.planes.size());
+  CHECK(given.unassigned_points == std::size_t(std::count(scan.plane.begin(), scan.plane.end(), -1)));
+  CHECK(given.floods == 0);
+  CHECK(given.stop == psx::Vsa_stop::converged);
+  CHECK(given.distance_scale == Approx(0.01 * psx::internal::bbox_diagonal(
+                                         CGAL::bbox_3(scan.points.begin(), scan.points.end()))));
+  for(std::size_t l = 0; l < scan.planes.size(); ++l) {
+    const auto& [normal, offset] = scan.planes[l];
+    const psx::Vsa_proxy& proxy = given.proxies[l];
+    const Vector fitted(proxy.normal[0], proxy.normal[1], proxy.normal[2]);
+    const Point center(proxy.center[0], proxy.center[1], proxy.center[2]);
+    INFO("plane " << l << ": fitted normal " << fitted << ", center " << center);
+    CHECK(std::abs(fitted * normal) >= std::cos(0.5 * psx::internal::pi / 180.));
+    // The noise is 0.03 along the normal: the centroid of thousands of samples is far closer.
+    CHECK(std::abs(normal * (center - CGAL::ORIGIN) - offset) <= 0.005);
+    CHECK(proxy.size == std::size_t(std::count(scan.plane.begin(), scan.plane.end(), int(l))));
+    CHECK(proxy.energy > 0.);
+  }
+  // The true adjacency: two planes are neighbors when they share an edge, i.e. two corners.
+  std::map<std::pair<std::uint32_t, std::uint32_t>, int> shared_corners;
+  for(const Point& corner : scan.corners) {
+    std::vector<std::uint32_t> on;
+    for(std::uint32_t l = 0; l < scan.planes.size(); ++l)
+      if(std::abs(scan.planes[l].first * (corner - CGAL::ORIGIN) - scan.planes[l].second) < 1e-9)
+        on.push_back(l);
+    for(std::size_t a = 0; a < on.size(); ++a)
+      for(std::size_t b = a + 1; b < on.size(); ++b)
+        ++shared_corners[{on[a], on[b]}];
+  }
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> truth;
+  for(const auto& [pair, count] : shared_corners)
+    if(count >= 2)
+      truth.push_back(pair);
+  CHECK(truth.size() == 18); // 6 walls in a ring, each on the ground and under the roof
+  CHECK(given.adjacency == truth);
+}
+
+TEST_CASE("vsa_segmentation_from_labels: empty labels, negative labels, and bad input", "[vsa]")
+{
+  Point_set set;
+  set.add_normal_map();
+  for(int i = 0; i < 5; ++i)
+    for(int j = 0; j < 5; ++j)
+      set.insert(Point(i, j, 0.), Vector(0., 0., 2.));
+  // Label 1 has no point; the first row is unassigned.
+  std::vector<int> labels(set.size(), 2);
+  std::fill(labels.begin(), labels.begin() + 5, -3);
+  const auto np = psx::parameters::normal_map(set.normal_map());
+  const psx::Vsa_segmentation s = psx::vsa_segmentation_from_labels<CGAL::Sequential_tag>(set, labels, np);
+  REQUIRE(s.proxies.size() == 3);
+  CHECK(s.proxies[0].size == 0);
+  CHECK(s.proxies[1].size == 0);
+  CHECK(s.proxies[1].normal == std::array<double, 3>{0., 0., 0.});
+  CHECK(s.proxies[2].size == 20);
+  CHECK(s.proxies[2].seed == 5);
+  CHECK(s.proxies[2].normal[2] == Approx(1.));
+  CHECK(s.proxies[2].energy == Approx(0.).margin(1e-12));
+  CHECK(s.unassigned_points == 5);
+  CHECK(s.labels[0] == psx::Vsa_segmentation::unassigned);
+  CHECK(s.adjacency.empty());
+  CHECK(s.components == 1);
+
+  labels.pop_back();
+  CHECK_THROWS_WITH(psx::vsa_segmentation_from_labels<CGAL::Sequential_tag>(set, labels, np), Contains("labels"));
+  labels.push_back(0);
+  CHECK_THROWS_WITH(psx::vsa_segmentation_from_labels<CGAL::Sequential_tag>(
+                      set, labels, np.vsa_distance_scale(-1.)), Contains("vsa_distance_scale"));
+  const std::vector<long long> huge(set.size(), 1ll << 40);
+  CHECK_THROWS_WITH(psx::vsa_segmentation_from_labels<CGAL::Sequential_tag>(set, huge, np), Contains("labels"));
+}
+
+TEST_CASE("merge_coplanar_faces: a cube cut into 24 quads is 6 quads again; an annulus stays cut", "[vsa]")
+{
+  // The unit cube's faces, each cut into 2 x 2 quads: 26 points (corners, edge midpoints, face
+  // centers), 24 quads, oriented outward.
+  std::vector<Point> points;
+  std::map<std::array<int, 3>, std::size_t> index; // doubled coordinates
+  const auto at = [&](std::array<int, 3> c) {
+    const auto found = index.find(c);
+    if(found != index.end())
+      return found->second;
+    points.emplace_back(0.5 * c[0], 0.5 * c[1], 0.5 * c[2]);
+    return index[c] = points.size() - 1;
+  };
+  std::vector<std::vector<std::size_t>> polygons;
+  for(int axis = 0; axis < 3; ++axis)
+    for(int side = 0; side < 2; ++side) {
+      const int u = (axis + 1) % 3, v = (axis + 2) % 3;
+      for(int i = 0; i < 2; ++i)
+        for(int j = 0; j < 2; ++j) {
+          std::vector<std::size_t> quad;
+          for(const auto& [du, dv] : {std::pair{0, 0}, {1, 0}, {1, 1}, {0, 1}}) {
+            std::array<int, 3> c{};
+            c[axis] = 2 * side;
+            c[u] = i + du;
+            c[v] = j + dv;
+            quad.push_back(at(c));
+          }
+          if(side == 0)
+            std::reverse(quad.begin(), quad.end());
+          polygons.push_back(quad);
+        }
+    }
+  REQUIRE(points.size() == 26);
+  REQUIRE(polygons.size() == 24);
+  psx::internal::merge_coplanar_faces(points, polygons);
+  REQUIRE(polygons.size() == 6);
+  std::set<std::size_t> used;
+  for(const auto& face : polygons) {
+    CHECK(face.size() == 4); // the edge midpoints, straight between two faces, are dropped
+    used.insert(face.begin(), face.end());
+  }
+  CHECK(used.size() == 8);
+  for(std::size_t v : used) // the cube's corners only
+    for(double c : {points[v].x(), points[v].y(), points[v].z()})
+      CHECK((c == 0. || c == 1.));
+
+  // A 3 x 3 grid of unit squares without its middle one: one plane, but an annulus, which one
+  // polygon cannot be: kept as it was.
+  std::vector<Point> grid;
+  for(int y = 0; y < 4; ++y)
+    for(int x = 0; x < 4; ++x)
+      grid.emplace_back(x, y, 0.);
+  std::vector<std::vector<std::size_t>> ring;
+  for(std::size_t y = 0; y < 3; ++y)
+    for(std::size_t x = 0; x < 3; ++x)
+      if(x != 1 || y != 1)
+        ring.push_back({4 * y + x, 4 * y + x + 1, 4 * (y + 1) + x + 1, 4 * (y + 1) + x});
+  const auto before = ring;
+  psx::internal::merge_coplanar_faces(grid, ring);
+  CHECK(ring == before);
+}
+
+TEST_CASE("vsa_reconstruct_surface with PolyFit: one polygon per plane, the same model call after call", "[vsa][mip]")
+{
+  const auto scan = psx::generate_l_building_scan(0.2, 0.3, 3., 0.03, 3);
+  Point_set set;
+  set.add_normal_map();
+  for(const Point& p : scan.points)
+    set.insert(p);
+  REQUIRE(psx::estimate_pca_normals<CGAL::Sequential_tag>(set, 16, psx::parameters::normal_map(set.normal_map())));
+  const auto given = psx::vsa_segmentation_from_labels<CGAL::Sequential_tag>(
+    set, scan.plane, psx::parameters::normal_map(set.normal_map()));
+  const auto first = psx::vsa_reconstruct_surface(
+    set, given, psx::parameters::normal_map(set.normal_map()).vsa_reconstruction(psx::Vsa_reconstruction_method::polyfit));
+  std::vector<std::vector<int>> heap(7, std::vector<int>(1000)); // the second call sees other addresses
+  const auto second = psx::vsa_reconstruct_surface(
+    set, given, psx::parameters::normal_map(set.normal_map()).vsa_reconstruction(psx::Vsa_reconstruction_method::polyfit));
+#if defined(CGAL_POINT_SET_PROCESSING_EXT_USE_CBC) || defined(CGAL_USE_GLPK)
+  INFO(first.failure);
+  REQUIRE(first.usable());
+  CHECK(first.polygon_mesh.number_of_faces() == 8); // one polygon per plane of the L building
+  CHECK(second.polygon_mesh.number_of_faces() == first.polygon_mesh.number_of_faces());
+  // The same 12 corners, up to rounding: PolyFit numbers and constructs them in an order of
+  // its own (its containers are keyed by addresses), which may differ from call to call.
+  const std::vector<Point> a(first.polygon_mesh.points().begin(), first.polygon_mesh.points().end());
+  const std::vector<Point> b(second.polygon_mesh.points().begin(), second.polygon_mesh.points().end());
+  CHECK(a.size() == 12);
+  REQUIRE(b.size() == a.size());
+  for(const Point& p : a)
+    CHECK(distance_to_nearest(p, b) <= 1e-9);
+#endif
 }

@@ -7,6 +7,7 @@
 #include <CGAL/Point_set_processing_ext/Point_set_shape_approximation.h>
 #include <CGAL/Point_set_processing_ext/quality_metrics.h>
 #include <CGAL/Point_set_processing_ext/vsa_segment_point_set.h>
+#include <CGAL/Point_set_processing_ext/vsa_segmentation_from_labels.h>
 #include <CGAL/Point_set_processing_ext/vsa_reconstruct_surface.h>
 
 #include <CGAL/Polygon_mesh_processing/IO/polygon_mesh_io.h>
@@ -33,39 +34,13 @@ Point_set::Property_map<int> int_property(const Point_set& points, const std::st
   return found.first;
 }
 
-// The segmentation given by an int property (-1: no plane), each proxy the plane metric's best
-// plane through its points: the reconstruction of given planes, e.g. a scan's labelled ones.
-psx::Vsa_segmentation given_segmentation(const Point_set& points, const Point_set::Property_map<int>& plane)
+// The values of an int property, in the points' order.
+std::vector<int> labels_of(const Point_set& points, const Point_set::Property_map<int>& property)
 {
-  psx::Vsa_segmentation segmentation;
-  std::vector<psx::internal::Vsa_region_sums> sums;
-  for(const auto item : points) {
-    const int label = plane[item];
-    segmentation.labels.push_back(label < 0 ? psx::Vsa_segmentation::unassigned : std::uint32_t(label));
-    if(label < 0)
-      continue;
-    if(std::size_t(label) >= sums.size())
-      sums.resize(std::size_t(label) + 1);
-    const auto& p = points.point(item);
-    const auto n = points.normal(item) / std::sqrt(points.normal(item).squared_length());
-    sums[std::size_t(label)].add({p.x(), p.y(), p.z()}, {n.x(), n.y(), n.z()}, 1.);
-  }
-  const double h = psx::defaults::vsa_distance_scale *
-                   psx::internal::bbox_diagonal(CGAL::bbox_3(points.points().begin(), points.points().end()));
-  for(const auto& region : sums) {
-    psx::Vsa_proxy proxy;
-    if(const auto fitted = psx::internal::vsa_fitted_plane(region, 1. / (h * h), &proxy.energy)) {
-      proxy.normal = fitted->normal;
-      proxy.center = fitted->center;
-    }
-    proxy.size = region.count;
-    proxy.weight = region.weight;
-    segmentation.energy += proxy.energy;
-    segmentation.proxies.push_back(proxy);
-  }
-  segmentation.unassigned_points =
-    std::size_t(std::count(segmentation.labels.begin(), segmentation.labels.end(), psx::Vsa_segmentation::unassigned));
-  return segmentation;
+  std::vector<int> labels;
+  for(const auto item : points)
+    labels.push_back(property[item]);
+  return labels;
 }
 
 int run_vsa(const Arguments& args)
@@ -103,7 +78,8 @@ int run_vsa(const Arguments& args)
     progress("VSA segmentation, " + metric_name + " metric, kappa " + default_text(kappa) + " on the " + measure_name +
              " measure");
   const psx::Vsa_segmentation segmentation =
-    given ? given_segmentation(points, *given)
+    given ? psx::vsa_segmentation_from_labels<CGAL::Parallel_tag>(points, labels_of(points, *given),
+                                                                   psx::parameters::normal_map(points.normal_map()))
           : psx::vsa_segment_point_set<CGAL::Parallel_tag>(points, psx::parameters::normal_map(points.normal_map())
                                                                      .vsa_kappa(kappa)
                                                                      .vsa_metric(metric)

@@ -271,9 +271,7 @@ public:
     m_weights = std::move(weights);
     const std::array<double, 3> extent = {high[0] - low[0], high[1] - low[1], high[2] - low[2]};
     const double diagonal = std::sqrt(internal::dot3(extent, extent));
-    double h = options.distance_scale > 0. ? options.distance_scale : defaults::vsa_distance_scale * diagonal;
-    if(!(h > 0.)) // all points at one place: any plane through them is exact, the unit is arbitrary
-      h = 1.;
+    const double h = internal::vsa_resolved_distance_scale(options.distance_scale, diagonal);
     m_options.distance_scale = h;
     m_inverse_h2 = 1. / (h * h);
     m_flood_threshold = plane_metric() ? m_options.outlier_threshold : std::numeric_limits<double>::infinity();

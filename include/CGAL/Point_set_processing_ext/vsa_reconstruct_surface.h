@@ -28,6 +28,7 @@
 #include <CGAL/Polygon_mesh_processing/repair_polygon_soup.h>
 #include <CGAL/Polygon_mesh_processing/self_intersections.h>
 #include <CGAL/Polygonal_surface_reconstruction.h>
+#include <CGAL/assertions.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/centroid.h>
 #include <CGAL/boost/graph/Euler_operations.h>
@@ -41,6 +42,7 @@
 #include <cstdint>
 #include <map>
 #include <numeric>
+#include <random>
 #include <optional>
 #include <set>
 #include <string>
@@ -449,43 +451,65 @@ Vsa_reconstruction vsa_polyfit_surface(const std::vector<typename Kernel::Point_
     return result;
   }
   std::vector<Point_with_plane> data;
+  // The points moved by up to 1e-6 of the diagonal, by a fixed pseudo-random draw. PolyFit's
+  // confidences come from 2D alpha shapes of each plane's points, and a CAD mesh's vertices lie
+  // on grids: cocircular, with many Delaunay triangulations, of which CGAL builds the one its
+  // insertion order leads to, and PolyFit orders by addresses. On the fandisk's 24 planes the
+  // model then changed from one process to the next (a hull of 14 faces far from the points,
+  // or 54 faces at the 60 s time limit); moved, the program solved to its optimum in 4-6 s, to
+  // 41 faces, in every run. Far below any distance a study reports.
+  const double jitter = 1e-6 * bbox_diagonal(CGAL::bbox_3(positions.begin(), positions.end()));
+  std::mt19937_64 draw(1);
+  std::uniform_real_distribution<double> unit(-jitter, jitter);
   data.reserve(positions.size());
   for(std::size_t j = 0; j < positions.size(); ++j) {
     const auto& p = positions[j];
-    data.emplace_back(Epick::Point_3(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())),
+    const double x = CGAL::to_double(p.x()) + unit(draw), y = CGAL::to_double(p.y()) + unit(draw);
+    data.emplace_back(Epick::Point_3(x, y, CGAL::to_double(p.z()) + unit(draw)),
                       Epick::Vector_3(normals[j][0], normals[j][1], normals[j][2]),
                       segmentation.labels[j] == Vsa_segmentation::unassigned ? -1 : plane_of[segmentation.labels[j]]);
   }
-  CGAL::Polygonal_surface_reconstruction<Epick> polyfit(data, CGAL::Nth_of_tuple_property_map<0, Point_with_plane>(),
-                                                        CGAL::Nth_of_tuple_property_map<1, Point_with_plane>(),
-                                                        CGAL::Nth_of_tuple_property_map<2, Point_with_plane>());
   Vsa_reconstruction::Mesh polyfit_faces;
   bool built = false;
-  if(polyfit.error_message().empty()) {
-    const Mip_solve_scope scope(params.time_limit, &result.mip);
+  std::string error;
+  try {
+    CGAL::Polygonal_surface_reconstruction<Epick> polyfit(data, CGAL::Nth_of_tuple_property_map<0, Point_with_plane>(),
+                                                          CGAL::Nth_of_tuple_property_map<1, Point_with_plane>(),
+                                                          CGAL::Nth_of_tuple_property_map<2, Point_with_plane>());
+    if(polyfit.error_message().empty()) {
+      const Mip_solve_scope scope(params.time_limit, &result.mip);
 #if defined(CGAL_POINT_SET_PROCESSING_EXT_USE_CBC)
-    if(solver == Mip_solver::cbc)
-      built = polyfit.template reconstruct<CBC_traits<double>>(polyfit_faces);
+      if(solver == Mip_solver::cbc)
+        built = polyfit.template reconstruct<CBC_traits<double>>(polyfit_faces);
 #endif
 #if defined(CGAL_USE_GLPK)
-    if(solver == Mip_solver::glpk)
-      built = polyfit.template reconstruct<GLPK_time_limited_traits<double>>(polyfit_faces);
+      if(solver == Mip_solver::glpk)
+        built = polyfit.template reconstruct<GLPK_time_limited_traits<double>>(polyfit_faces);
 #endif
+    }
+    error = polyfit.error_message();
+  }
+  catch(const CGAL::Failure_exception& e) { // a CGAL assertion in PolyFit (debug builds): its input degenerate
+    result.failure = std::string("polyfit: CGAL failed (") + e.what() + ")";
+    return result;
   }
   if(!built) {
     const bool solved = result.mip.status == Mip_status::optimal || result.mip.status == Mip_status::feasible_at_time_limit;
     result.failure = "polyfit: " + (solved || result.mip.solver.empty()
-                                      ? polyfit.error_message()
+                                      ? error
                                       : std::string(to_string(solver)) + " " + to_string(result.mip.status));
     return result;
   }
   // PolyFit's faces are the kept candidate faces, each with its own copy of the edges it
-  // shares (a candidate edge can join four faces): glued by their identical corners.
+  // shares (a candidate edge can join four faces): glued by their identical corners, then
+  // merged into one polygon per flat patch.
   namespace PMP = CGAL::Polygon_mesh_processing;
   std::vector<Vsa_reconstruction::Mesh::Point> soup_points;
   std::vector<std::vector<std::size_t>> polygons;
   PMP::polygon_mesh_to_polygon_soup(polyfit_faces, soup_points, polygons);
   PMP::merge_duplicate_points_in_polygon_soup(soup_points, polygons);
+  merge_coplanar_faces(soup_points, polygons);
+  PMP::remove_isolated_points_in_polygon_soup(soup_points, polygons); // the merged faces' inner corners
   assemble_surface(soup_points, polygons, Vsa_reconstruction_method::polyfit, result);
   return result;
 }
@@ -526,7 +550,11 @@ Vsa_reconstruction vsa_polyfit_surface(const std::vector<typename Kernel::Point_
 /// That is `Vsa_reconstruction_method::thesis`. With `polyfit`, the surface is CGAL's PolyFit
 /// (`Polygonal_surface_reconstruction`) on the regions of at least three points, its program
 /// solved by `vsa_mip_solver` within `vsa_mip_time_limit` seconds (the best feasible solution
-/// when the time runs out). With `automatic`, the default, Algorithm 4's surface is returned when
+/// when the time runs out); PolyFit's kept candidate faces, which the other planes cut apart,
+/// are merged into one polygon per flat patch (where the patch is a disk), and corners left
+/// on a straight edge between two faces are dropped. PolyFit reads the points moved by up to
+/// 1e-6 of the bounding-box diagonal (a fixed draw), which makes grid-like input generic: its
+/// model is then the same from run to run. With `automatic`, the default, Algorithm 4's surface is returned when
 /// it is closed, manifold and free of self-intersections, else PolyFit's; when neither is,
 /// `polygon_mesh` is empty. `failure` says why a surface is not usable, for each method tried.
 ///

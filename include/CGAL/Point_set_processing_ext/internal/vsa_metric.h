@@ -8,6 +8,7 @@
 // splitting a region (§5.2.4), on plain arrays: what Point_set_shape_approximation measures and
 // cuts with.
 
+#include <CGAL/Point_set_processing_ext/defaults.h>
 #include <CGAL/Point_set_processing_ext/internal/vector3.h>
 #include <CGAL/Point_set_processing_ext/internal/weighted_covariance.h>
 
@@ -108,6 +109,15 @@ inline double plane_deviation(const std::array<double, 3>& p, const std::array<d
   const double cosine = dot3(n, normal), distance = dot3(p, normal) - offset;
   // The sine term clamped at 0: for n = N up to rounding, 1 - cos² is a few -1e-16.
   return (std::max)(0., 1. - cosine * cosine) + distance * distance * inverse_h2;
+}
+
+// h of the plane metric: the one asked for (> 0), else defaults::vsa_distance_scale of the
+// bounding-box diagonal; 1 when all points are at one place, where any plane through them is
+// exact and the unit is arbitrary.
+inline double vsa_resolved_distance_scale(double asked, double diagonal)
+{
+  const double h = asked > 0. ? asked : defaults::vsa_distance_scale * diagonal;
+  return h > 0. ? h : 1.;
 }
 
 // The plane of least plane-metric energy Σ ω [1 - (n.N)^2 + ((p - c).N)^2 / h^2] over a region:

@@ -8,6 +8,9 @@
 // predicates: ordering proxies and vertices around an axis, cutting a cycle of proxies into
 // triples, chaining a face's vertices along its boundary, and triangulating a face.
 
+#include <CGAL/Point_set_processing_ext/internal/vector3.h>
+
+#include <CGAL/Bbox_3.h>
 #include <CGAL/Exact_predicates_exact_constructions_kernel.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polygon_2.h>
@@ -15,7 +18,10 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstdint>
+#include <functional>
+#include <limits>
 #include <map>
 #include <numeric>
 #include <optional>
@@ -188,10 +194,23 @@ std::optional<std::vector<std::array<std::size_t, 3>>> triangulate_polygon(const
   const CGAL::Orientation turn = polygon.orientation(); // of the face's own order
   std::vector<std::size_t> left(k);
   std::iota(left.begin(), left.end(), std::size_t(0));
+  // The ear cut is the roundest one (largest area over squared longest side): a corner almost on
+  // the line of its neighbors is then cut with a far vertex, not as a sliver. Slivers on both
+  // sides of an almost straight edge chain, one in each face, were the same three vertices
+  // twice, which the self-intersection test rightly reports.
+  const auto roundness = [&](std::size_t a, std::size_t b, std::size_t c) {
+    const auto &pa = projected[a], &pb = projected[b], &pc = projected[c];
+    const double area = std::abs(CGAL::to_double(CGAL::area(pa, pb, pc)));
+    const double longest = (std::max)({CGAL::to_double(CGAL::squared_distance(pa, pb)),
+                                       CGAL::to_double(CGAL::squared_distance(pb, pc)),
+                                       CGAL::to_double(CGAL::squared_distance(pc, pa))});
+    return longest > 0. ? area / longest : 0.;
+  };
   while(left.size() > 3) {
     const std::size_t m = left.size();
-    bool clipped = false;
-    for(std::size_t i = 0; i < m && !clipped; ++i) {
+    std::optional<std::size_t> best;
+    double best_roundness = -1.;
+    for(std::size_t i = 0; i < m; ++i) {
       const std::size_t a = left[(i + m - 1) % m], b = left[i], c = left[(i + 1) % m];
       if(CGAL::orientation(projected[a], projected[b], projected[c]) != turn)
         continue; // a reflex or flat corner: no ear
@@ -204,18 +223,171 @@ std::optional<std::vector<std::array<std::size_t, 3>>> triangulate_polygon(const
           empty = false; // another corner inside or on the candidate ear
           break;
         }
-      if(!empty)
-        continue;
-      triangles.push_back({a, b, c});
-      left.erase(left.begin() + std::ptrdiff_t(i));
-      clipped = true;
+      if(empty && roundness(a, b, c) > best_roundness) {
+        best = i;
+        best_roundness = roundness(a, b, c);
+      }
     }
-    if(!clipped) // only flat corners left (collinear vertices): fan the rest
+    if(!best) // only flat corners left (collinear vertices): fan the rest
       break;
+    const std::size_t i = *best;
+    triangles.push_back({left[(i + m - 1) % m], left[i], left[(i + 1) % m]});
+    left.erase(left.begin() + std::ptrdiff_t(i));
   }
   for(std::size_t i = 1; i + 1 < left.size(); ++i)
     triangles.push_back({left[0], left[i], left[i + 1]});
   return triangles;
+}
+
+
+// The faces of a polygon soup merged plane by plane: faces on one plane that share edges
+// become one polygon where their union is a disk (its boundary one loop, no vertex of its
+// inside used by another face, no inner edge shared with a third face); then a corner where
+// exactly two polygons meet, on a straight line between the same two neighbors in both, is
+// dropped from both. The points no polygon uses any more stay in `points`, unused. PolyFit
+// returns its kept candidate faces as the other planes cut them: 374 polygons for the 24
+// planes of a fandisk model, where the model has one face per flat patch (and the cuts cost
+// triangles). Faces are on one plane when their Newell normals agree and their offsets differ
+// by less than 1e-9 of the soup's extent: PolyFit's corners are constructions on its planes,
+// rounded once.
+template <typename Point_3>
+void merge_coplanar_faces(const std::vector<Point_3>& points, std::vector<std::vector<std::size_t>>& polygons)
+{
+  const std::size_t m = polygons.size();
+  if(m < 2)
+    return;
+  Bbox_3 box;
+  for(const Point_3& p : points)
+    box += p.bbox();
+  const double tolerance = 1e-9 * bbox_diagonal(box);
+  std::vector<std::array<double, 4>> plane(m); // unit normal, offset
+  for(std::size_t f = 0; f < m; ++f) {
+    const auto& face = polygons[f];
+    std::array<double, 3> n{0., 0., 0.}, c{0., 0., 0.};
+    for(std::size_t i = 0; i < face.size(); ++i) {
+      const Point_3 &a = points[face[i]], &b = points[face[(i + 1) % face.size()]];
+      n[0] += (a.y() - b.y()) * (a.z() + b.z());
+      n[1] += (a.z() - b.z()) * (a.x() + b.x());
+      n[2] += (a.x() - b.x()) * (a.y() + b.y());
+      c = {c[0] + a.x(), c[1] + a.y(), c[2] + a.z()};
+    }
+    const double length = std::sqrt(dot3(n, n));
+    if(!(length > 0.)) {
+      plane[f] = {0., 0., 0., std::numeric_limits<double>::quiet_NaN()}; // degenerate: merged with nothing
+      continue;
+    }
+    for(double& v : n)
+      v /= length;
+    plane[f] = {n[0], n[1], n[2], dot3(n, c) / double(face.size())};
+  }
+  const auto coplanar = [&](std::size_t f, std::size_t g) {
+    const auto &a = plane[f], &b = plane[g];
+    return a[0] * b[0] + a[1] * b[1] + a[2] * b[2] > 1. - 1e-12 && std::abs(a[3] - b[3]) <= tolerance;
+  };
+  // Undirected edges and the faces using them; vertices and the number of faces using them.
+  std::map<std::pair<std::size_t, std::size_t>, std::vector<std::size_t>> faces_of_edge;
+  std::vector<std::size_t> faces_at(points.size(), 0);
+  const auto key = [](std::size_t a, std::size_t b) { return std::make_pair((std::min)(a, b), (std::max)(a, b)); };
+  for(std::size_t f = 0; f < m; ++f)
+    for(std::size_t i = 0; i < polygons[f].size(); ++i) {
+      faces_of_edge[key(polygons[f][i], polygons[f][(i + 1) % polygons[f].size()])].push_back(f);
+      ++faces_at[polygons[f][i]];
+    }
+  // Groups: coplanar faces joined across edges that only they use.
+  std::vector<std::size_t> parent(m);
+  std::iota(parent.begin(), parent.end(), std::size_t(0));
+  const std::function<std::size_t(std::size_t)> root = [&](std::size_t f) {
+    return parent[f] == f ? f : (parent[f] = root(parent[f]));
+  };
+  for(const auto& [edge, faces] : faces_of_edge)
+    if(faces.size() == 2 && coplanar(faces[0], faces[1]))
+      parent[root(faces[0])] = root(faces[1]);
+  std::map<std::size_t, std::vector<std::size_t>> groups;
+  for(std::size_t f = 0; f < m; ++f)
+    groups[root(f)].push_back(f);
+
+  std::vector<std::vector<std::size_t>> merged;
+  for(const auto& [r, group] : groups) {
+    if(group.size() == 1) {
+      merged.push_back(polygons[group[0]]);
+      continue;
+    }
+    // The group's boundary: its directed edges whose edge no other face of the group uses.
+    std::map<std::pair<std::size_t, std::size_t>, int> uses;
+    std::map<std::size_t, std::size_t> uses_at;
+    for(std::size_t f : group)
+      for(std::size_t i = 0; i < polygons[f].size(); ++i) {
+        ++uses[key(polygons[f][i], polygons[f][(i + 1) % polygons[f].size()])];
+        ++uses_at[polygons[f][i]];
+      }
+    std::map<std::size_t, std::size_t> next;
+    bool disk = true;
+    for(std::size_t f : group)
+      for(std::size_t i = 0; i < polygons[f].size() && disk; ++i) {
+        const std::size_t a = polygons[f][i], b = polygons[f][(i + 1) % polygons[f].size()];
+        const int inside = uses[key(a, b)];
+        if(inside == 1)
+          disk = next.emplace(a, b).second; // a vertex starting two boundary edges: pinched
+        else if(inside != 2 || faces_of_edge[key(a, b)].size() != 2)
+          disk = false; // an inner edge that a third face uses
+      }
+    std::vector<std::size_t> loop;
+    if(disk && !next.empty()) {
+      for(std::size_t v = next.begin()->first; loop.size() <= next.size();) {
+        loop.push_back(v);
+        const auto it = next.find(v);
+        if(it == next.end()) {
+          disk = false;
+          break;
+        }
+        v = it->second;
+        if(v == loop.front())
+          break;
+      }
+      disk = disk && loop.size() == next.size();
+    }
+    for(const auto& [v, count] : uses_at) // an inside vertex must be the group's alone
+      if(disk && !next.count(v) && count != faces_at[v])
+        disk = false;
+    if(disk)
+      merged.push_back(std::move(loop));
+    else
+      for(std::size_t f : group)
+        merged.push_back(polygons[f]);
+  }
+
+  // Straight corners between exactly two polygons, dropped from both. Straight: within the
+  // tolerance of the segment of its neighbors. PolyFit's corners on one edge are each rounded,
+  // and it makes corners a rounding apart (a tiny edge to a neighbor, whose direction is noise):
+  // both are dropped, and the surface moves by less than the tolerance.
+  const auto straight = [tolerance](const Point_3& a, const Point_3& v, const Point_3& b) {
+    const std::array<double, 3> ab = {b.x() - a.x(), b.y() - a.y(), b.z() - a.z()};
+    const std::array<double, 3> av = {v.x() - a.x(), v.y() - a.y(), v.z() - a.z()};
+    const double length2 = dot3(ab, ab);
+    const double t = length2 > 0. ? std::clamp(dot3(av, ab) / length2, 0., 1.) : 0.;
+    const std::array<double, 3> off = {av[0] - t * ab[0], av[1] - t * ab[1], av[2] - t * ab[2]};
+    return dot3(off, off) <= tolerance * tolerance;
+  };
+  std::vector<std::vector<std::size_t>> polygons_at(points.size());
+  for(std::size_t f = 0; f < merged.size(); ++f)
+    for(std::size_t v : merged[f])
+      polygons_at[v].push_back(f);
+  const auto neighbors_in = [&](std::size_t f, std::size_t v) {
+    const auto& face = merged[f];
+    const std::size_t k = face.size(), i = std::size_t(std::find(face.begin(), face.end(), v) - face.begin());
+    return key(face[(i + k - 1) % k], face[(i + 1) % k]);
+  };
+  for(std::size_t v = 0; v < points.size(); ++v) {
+    const auto& at = polygons_at[v];
+    if(at.size() != 2 || merged[at[0]].size() <= 3 || merged[at[1]].size() <= 3)
+      continue;
+    const auto around = neighbors_in(at[0], v);
+    if(around != neighbors_in(at[1], v) || !straight(points[around.first], points[v], points[around.second]))
+      continue;
+    for(std::size_t f : at)
+      merged[f].erase(std::find(merged[f].begin(), merged[f].end(), v));
+  }
+  polygons = std::move(merged);
 }
 
 } // namespace internal
