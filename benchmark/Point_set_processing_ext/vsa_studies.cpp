@@ -26,8 +26,8 @@
 //   next to what a CGAL user would pick: CGAL's region growing + PolyFit, PolyFit on the true
 //   planes where a model has them, and on a mesh, CGAL's Garland-Heckbert and mesh VSA. Models:
 //   CGAL's scanned building (DIR/points_3/building.ply, true planes in `segment_index`), the
-//   fandisk, anchor and rotor (the mesh vertices with PCA normals, k = 16, as `psx vsa` reads a
-//   mesh), kitten and hippo1 (scans with the files' normals), and the synthetic L-shaped building
+//   fandisk, anchor and rotor (20,000 random samples of the mesh with PCA normals, k = 16),
+//   kitten and hippo1 (scans with the files' normals), and the synthetic L-shaped building
 //   (generate_l_building_scan(), PCA normals, k = 16). --models picks some of them.
 //
 // Distances: N random points on each surface measured to the other one (AABB tree); "max" is
@@ -594,11 +594,23 @@ std::vector<Scan_model> scan_models(const std::string& data, const std::set<std:
   }
   for(const std::string name : {"fandisk", "anchor", "rotor"})
     if(want(name)) {
-      Model mesh;
+      // A scan of the mesh: 20,000 uniform random samples of its faces (the anchor and rotor
+      // have 519 and 600 vertices), with PCA normals (k = 16), as `psx vsa` estimates them.
+      Scan_model m;
+      m.name = name;
       const std::string path = data + "/meshes/" + name + ".off";
-      const bool ok = mesh_model(name, path, mesh);
-      Scan_model m{name, std::move(mesh.points), {}, std::move(mesh.reference), 0.};
-      if(ok) { // the vertices as a scan: PCA normals (k = 16), as `psx vsa` gives them
+      const bool ok = PMP::IO::read_polygon_mesh(path, m.reference) && !m.reference.is_empty();
+      if(ok) {
+        PMP::triangulate_faces(m.reference);
+        std::vector<Point> samples;
+        PMP::sample_triangle_mesh(m.reference, std::back_inserter(samples),
+                                  CGAL::parameters::number_of_points_on_faces(20000)
+                                    .do_sample_edges(false)
+                                    .do_sample_vertices(false)
+                                    .random_seed(1));
+        m.points.add_normal_map();
+        for(const Point& p : samples)
+          m.points.insert(p);
         psx::estimate_pca_normals<CGAL::Parallel_tag>(m.points, 16, psx::parameters::normal_map(m.points.normal_map()));
         m.diagonal = points_diagonal(m.points);
       }
@@ -742,13 +754,15 @@ double seconds_since(std::chrono::steady_clock::time_point start)
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
-// The study's PolyFit: any number of planes (the default stops at 64), the default budget.
+// The study's PolyFit: up to 100 planes (the default stops at 64), the default budget. The
+// budget bounds the program's solve, not the candidate faces' making: on the kitten's region
+// growing (213 planes), that ran for more than 10 minutes and took 7 GB.
 psx::Vsa_reconstruction reconstruct(const Point_set& points, const psx::Vsa_segmentation& segmentation,
                                     psx::Vsa_reconstruction_method method)
 {
   return psx::vsa_reconstruct_surface(
     points, segmentation,
-    psx::parameters::normal_map(points.normal_map()).vsa_reconstruction(method).vsa_polyfit_max_planes(1000));
+    psx::parameters::normal_map(points.normal_map()).vsa_reconstruction(method).vsa_polyfit_max_planes(100));
 }
 
 void scans_study(const std::string& data, std::size_t samples, const std::set<std::string>& wanted)

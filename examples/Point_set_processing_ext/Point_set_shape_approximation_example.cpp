@@ -8,6 +8,7 @@
 #include <CGAL/Point_set_processing_ext/quality_metrics.h>
 #include <CGAL/Point_set_processing_ext/synthetic_scans.h>
 #include <CGAL/Point_set_processing_ext/vsa_segment_point_set.h>
+#include <CGAL/Point_set_processing_ext/vsa_segmentation_from_labels.h>
 #include <CGAL/Point_set_processing_ext/vsa_reconstruct_surface.h>
 #include <CGAL/Point_set_processing_ext/synthetic_point_sets.h>
 
@@ -116,8 +117,14 @@ int main()
   std::cout << "L-shaped building scan: " << planes.proxies.size() << " proxies for its " << scan.planes.size()
             << " planes (" << psx::to_string(planes.stop) << "), " << planes.unassigned_points
             << " points unassigned, adjusted Rand index " << agreement << "\n";
+  // The true planes as a segmentation of their own, for a model to compare ours with (the
+  // adjusted Rand index compares partitions; PolyFit on these planes is the reference model).
+  const psx::Vsa_segmentation truth = psx::vsa_segmentation_from_labels<CGAL::Sequential_tag>(
+    building, scan.plane, psx::parameters::normal_map(building.normal_map()));
+  std::cout << "  its true planes: " << truth.proxies.size() << " proxies, " << truth.adjacency.size()
+            << " neighboring pairs, " << truth.unassigned_points << " clutter points\n";
   const bool scan_ok = planes.proxies.size() >= scan.planes.size() && planes.proxies.size() <= scan.planes.size() + 2 &&
-                       agreement >= 0.9;
+                       agreement >= 0.9 && truth.proxies.size() == scan.planes.size() && truth.adjacency.size() == 18;
   return result.proxies.size() == 12 && mesh.closed && mesh.polygon_mesh.number_of_vertices() == 20 && u_ok &&
              fallback_ok && scan_ok
            ? 0
