@@ -603,6 +603,7 @@ std::vector<Scan_model> scan_models(const std::string& data, const std::set<std:
       if(ok) {
         PMP::triangulate_faces(m.reference);
         std::vector<Point> samples;
+        CGAL::get_default_random() = CGAL::Random(1); // the sampling draws from it too (seeded from the clock)
         PMP::sample_triangle_mesh(m.reference, std::back_inserter(samples),
                                   CGAL::parameters::number_of_points_on_faces(20000)
                                     .do_sample_edges(false)
