@@ -73,6 +73,17 @@ std::vector<std::array<double, 3>> check_proxy_normals_minimize(const psx::Point
   return normals;
 }
 
+// The points of a synthetic scan with PCA normals (k = 16): a scan comes without normals.
+Point_set with_pca_normals(const std::vector<Point>& points)
+{
+  Point_set set;
+  set.add_normal_map();
+  for(const Point& p : points)
+    set.insert(p);
+  REQUIRE(psx::estimate_pca_normals<CGAL::Sequential_tag>(set, 16, psx::parameters::normal_map(set.normal_map())));
+  return set;
+}
+
 double diagonal_of(const std::vector<Point>& points)
 {
   return psx::internal::bbox_diagonal(CGAL::bbox_3(points.begin(), points.end()));
@@ -715,11 +726,7 @@ TEST_CASE("VSA on a synthetic scan of an L-shaped building: its 8 planes from PC
   const auto scan = psx::generate_l_building_scan(0.1, 0.3, 3., 0.03, 5);
   REQUIRE(scan.planes.size() == 8);
   REQUIRE(scan.corners.size() == 12);
-  Point_set set;
-  set.add_normal_map();
-  for(const Point& p : scan.points)
-    set.insert(p);
-  REQUIRE(psx::estimate_pca_normals<CGAL::Sequential_tag>(set, 16, psx::parameters::normal_map(set.normal_map())));
+  const Point_set set = with_pca_normals(scan.points);
   const double diagonal = diagonal_of(scan.corners);
   for(unsigned seed = 0; seed < 3; ++seed) {
     const psx::Vsa_segmentation result = psx::vsa_segment_point_set<CGAL::Sequential_tag>(
@@ -757,11 +764,7 @@ TEST_CASE("VSA on a synthetic scan of an L-shaped building: its 8 planes from PC
 TEST_CASE("vsa_segmentation_from_labels: the true planes of a synthetic scan, fitted, with their adjacency", "[vsa]")
 {
   const auto scan = psx::generate_l_building_scan(0.1, 0.3, 3., 0.03, 7);
-  Point_set set;
-  set.add_normal_map();
-  for(const Point& p : scan.points)
-    set.insert(p);
-  REQUIRE(psx::estimate_pca_normals<CGAL::Sequential_tag>(set, 16, psx::parameters::normal_map(set.normal_map())));
+  const Point_set set = with_pca_normals(scan.points);
   const psx::Vsa_segmentation given = psx::vsa_segmentation_from_labels<CGAL::Sequential_tag>(
     set, scan.plane, psx::parameters::normal_map(set.normal_map()));
 
@@ -901,11 +904,7 @@ TEST_CASE("merge_coplanar_faces: a cube cut into 24 quads is 6 quads again; an a
 TEST_CASE("vsa_reconstruct_surface with PolyFit: one polygon per plane, the same model call after call", "[vsa][mip]")
 {
   const auto scan = psx::generate_l_building_scan(0.2, 0.3, 3., 0.03, 3);
-  Point_set set;
-  set.add_normal_map();
-  for(const Point& p : scan.points)
-    set.insert(p);
-  REQUIRE(psx::estimate_pca_normals<CGAL::Sequential_tag>(set, 16, psx::parameters::normal_map(set.normal_map())));
+  const Point_set set = with_pca_normals(scan.points);
   const auto given = psx::vsa_segmentation_from_labels<CGAL::Sequential_tag>(
     set, scan.plane, psx::parameters::normal_map(set.normal_map()));
   const auto first = psx::vsa_reconstruct_surface(

@@ -160,6 +160,21 @@ inline bool is_counterclockwise(const std::vector<std::uint32_t>& face, const Ex
   return CGAL::sign(area * normal) != CGAL::NEGATIVE;
 }
 
+// The Newell normal of a polygon of k corners, corner_at(i) the i-th: twice its area times its
+// unit normal, for any simple polygon, planar or nearly so.
+template <typename CornerAt>
+std::array<double, 3> newell_normal(std::size_t k, const CornerAt& corner_at)
+{
+  std::array<double, 3> n{0., 0., 0.};
+  for(std::size_t i = 0; i < k; ++i) {
+    const auto &a = corner_at(i), &b = corner_at((i + 1) % k);
+    n[0] += (a.y() - b.y()) * (a.z() + b.z());
+    n[1] += (a.z() - b.z()) * (a.x() + b.x());
+    n[2] += (a.x() - b.x()) * (a.y() + b.y());
+  }
+  return n;
+}
+
 // Triangles of a polygon face (vertex positions in order, any orientation) by ear clipping on
 // its projection onto the coordinate plane most orthogonal to its Newell normal, with exact
 // predicates: a simple face gets a proper triangulation in its own orientation, as ears (a, b,
@@ -174,13 +189,7 @@ std::optional<std::vector<std::array<std::size_t, 3>>> triangulate_polygon(const
   using K = CGAL::Exact_predicates_inexact_constructions_kernel;
   const std::size_t k = corners.size();
   std::vector<std::array<std::size_t, 3>> triangles;
-  std::array<double, 3> newell{0., 0., 0.};
-  for(std::size_t i = 0; i < k; ++i) {
-    const Point_3 &a = corners[i], &b = corners[(i + 1) % k];
-    newell[0] += (a.y() - b.y()) * (a.z() + b.z());
-    newell[1] += (a.z() - b.z()) * (a.x() + b.x());
-    newell[2] += (a.x() - b.x()) * (a.y() + b.y());
-  }
+  const std::array<double, 3> newell = newell_normal(k, [&](std::size_t i) -> const Point_3& { return corners[i]; });
   int drop = 0;
   for(int c = 1; c < 3; ++c)
     if(std::abs(newell[c]) > std::abs(newell[drop]))
@@ -223,9 +232,12 @@ std::optional<std::vector<std::array<std::size_t, 3>>> triangulate_polygon(const
           empty = false; // another corner inside or on the candidate ear
           break;
         }
-      if(empty && roundness(a, b, c) > best_roundness) {
+      if(!empty)
+        continue;
+      const double r = roundness(a, b, c);
+      if(r > best_roundness) {
         best = i;
-        best_roundness = roundness(a, b, c);
+        best_roundness = r;
       }
     }
     if(!best) // only flat corners left (collinear vertices): fan the rest
@@ -263,14 +275,10 @@ void merge_coplanar_faces(const std::vector<Point_3>& points, std::vector<std::v
   std::vector<std::array<double, 4>> plane(m); // unit normal, offset
   for(std::size_t f = 0; f < m; ++f) {
     const auto& face = polygons[f];
-    std::array<double, 3> n{0., 0., 0.}, c{0., 0., 0.};
-    for(std::size_t i = 0; i < face.size(); ++i) {
-      const Point_3 &a = points[face[i]], &b = points[face[(i + 1) % face.size()]];
-      n[0] += (a.y() - b.y()) * (a.z() + b.z());
-      n[1] += (a.z() - b.z()) * (a.x() + b.x());
-      n[2] += (a.x() - b.x()) * (a.y() + b.y());
-      c = {c[0] + a.x(), c[1] + a.y(), c[2] + a.z()};
-    }
+    std::array<double, 3> n = newell_normal(face.size(), [&](std::size_t i) -> const Point_3& { return points[face[i]]; });
+    std::array<double, 3> c{0., 0., 0.};
+    for(std::size_t v : face)
+      c = {c[0] + points[v].x(), c[1] + points[v].y(), c[2] + points[v].z()};
     const double length = std::sqrt(dot3(n, n));
     if(!(length > 0.)) {
       plane[f] = {0., 0., 0., std::numeric_limits<double>::quiet_NaN()}; // degenerate: merged with nothing
@@ -313,22 +321,20 @@ void merge_coplanar_faces(const std::vector<Point_3>& points, std::vector<std::v
       continue;
     }
     // The group's boundary: its directed edges whose edge no other face of the group uses.
-    std::map<std::pair<std::size_t, std::size_t>, int> uses;
     std::map<std::size_t, std::size_t> uses_at;
     for(std::size_t f : group)
-      for(std::size_t i = 0; i < polygons[f].size(); ++i) {
-        ++uses[key(polygons[f][i], polygons[f][(i + 1) % polygons[f].size()])];
-        ++uses_at[polygons[f][i]];
-      }
+      for(std::size_t v : polygons[f])
+        ++uses_at[v];
     std::map<std::size_t, std::size_t> next;
     bool disk = true;
     for(std::size_t f : group)
       for(std::size_t i = 0; i < polygons[f].size() && disk; ++i) {
         const std::size_t a = polygons[f][i], b = polygons[f][(i + 1) % polygons[f].size()];
-        const int inside = uses[key(a, b)];
+        const std::vector<std::size_t>& users = faces_of_edge[key(a, b)];
+        const auto inside = std::count_if(users.begin(), users.end(), [&, r = r](std::size_t g) { return root(g) == r; });
         if(inside == 1)
           disk = next.emplace(a, b).second; // a vertex starting two boundary edges: pinched
-        else if(inside != 2 || faces_of_edge[key(a, b)].size() != 2)
+        else if(inside != 2 || users.size() != 2)
           disk = false; // an inner edge that a third face uses
       }
     std::vector<std::size_t> loop;
