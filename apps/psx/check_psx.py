@@ -342,6 +342,15 @@ def case_vsa_building():
           "closed, manifold, no self-intersection (%s, %s)" % (summary["reconstruction"], summary["failure"]))
     # Most of the 25,632 points on no plane stay unassigned, few of the labelled ones do.
     check(15000 <= summary["unassigned"] <= 30000, "%d points unassigned" % summary["unassigned"])
+    check(summary["kappa"] == 0.5 and summary["outlier_threshold"] == 1 and summary["clutter_share"] is None,
+          "the defaults: kappa 0.5, outlier threshold 1, no estimate")
+    # --auto: a quarter of the building's points look like clutter, so the defaults stay.
+    estimated = psx_json("vsa", building, work("building_vsa_auto.off"), "--auto")
+    check(0.15 < estimated["clutter_share"] < 0.4 and estimated["kappa"] == 0.5 and estimated["outlier_threshold"] == 1,
+          "--auto keeps kappa 0.5 and the outlier threshold 1 (clutter share %.3f)" % estimated["clutter_share"])
+    check(estimated["proxies"] == summary["proxies"] and estimated["unassigned"] == summary["unassigned"],
+          "--auto's segmentation is the defaults' (%d proxies)" % estimated["proxies"])
+    psx("vsa", building, work("building_vsa_auto.off"), "--auto", "--kappa", 1, expect=2)
 
 
 def case_grid_study():

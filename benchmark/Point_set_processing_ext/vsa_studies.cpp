@@ -42,6 +42,7 @@
 #include <CGAL/Point_set_processing_ext/synthetic_point_sets.h>
 #include <CGAL/Point_set_processing_ext/synthetic_scans.h>
 #include <CGAL/Point_set_processing_ext/vsa_reconstruct_surface.h>
+#include <CGAL/Point_set_processing_ext/vsa_estimate_parameters.h>
 #include <CGAL/Point_set_processing_ext/vsa_segmentation_from_labels.h>
 
 #include <CGAL/IO/OFF.h>
@@ -800,6 +801,34 @@ void scans_study(const std::string& data, std::size_t samples, const std::set<st
         chosen = r;
     }
 
+    // --auto: κ and τ from the data; a row of its own where they differ from the defaults.
+    psx::Vsa_reconstruction automatic;
+    const auto auto_start = std::chrono::steady_clock::now();
+    const psx::Vsa_parameter_estimate estimate =
+      psx::estimate_vsa_parameters<CGAL::Sequential_tag>(model.points, psx::parameters::normal_map(model.points.normal_map()));
+    std::ostringstream estimated_text;
+    estimated_text << "median deviation " << std::setprecision(2) << estimate.plane_deviation << ", clutter share "
+                   << estimate.clutter_share << ": kappa "
+                   << estimate.kappa << ", tau " << estimate.outlier_threshold;
+    const std::string estimated = estimated_text.str();
+    if(estimate.kappa == psx::defaults::vsa_kappa && estimate.outlier_threshold == psx::defaults::vsa_outlier_threshold)
+      std::cout << "| " << model.name << " | ours, --auto (" << estimated << "): the defaults, as above | | | | | | | | | | | |\n";
+    else {
+      const psx::Vsa_segmentation tuned = psx::vsa_segment_point_set<CGAL::Sequential_tag>(
+        model.points, psx::parameters::normal_map(model.points.normal_map())
+                        .vsa_kappa(estimate.kappa)
+                        .vsa_outlier_threshold(estimate.outlier_threshold));
+      automatic = reconstruct(model.points, tuned, psx::Vsa_reconstruction_method::automatic);
+      print_scan_row(model,
+                     {"ours, --auto (" + estimated + "), " + psx::to_string(automatic.method) + " (" +
+                        psx::to_string(automatic.mip.status) + ")",
+                      planes_of(tuned), ari_on_planes(tuned.labels, model.truth),
+                      checks_of(automatic) + ", " + psx::to_string(tuned.stop) + " after " + std::to_string(tuned.floods) +
+                        " floods, " + std::to_string(tuned.unassigned_points) + " unassigned",
+                      &automatic.triangle_mesh, automatic.polygon_mesh.number_of_faces(), seconds_since(auto_start)},
+                     samples);
+    }
+
     {
       const auto rg_start = std::chrono::steady_clock::now();
       const std::vector<int> labels = cgal_region_growing(model);
@@ -823,8 +852,11 @@ void scans_study(const std::string& data, std::size_t samples, const std::set<st
                       checks_of(r), &r.triangle_mesh, r.polygon_mesh.number_of_faces(), seconds_since(truth_start)},
                      samples);
     }
-    if(!model.reference.is_empty() && !chosen.triangle_mesh.is_empty()) {
-      const std::size_t triangles = chosen.triangle_mesh.number_of_faces();
+    // Garland-Heckbert at the triangle count of the defaults' model, and of --auto's.
+    for(const psx::Vsa_reconstruction* compared : {&chosen, &automatic}) {
+      if(model.reference.is_empty() || compared->triangle_mesh.is_empty())
+        continue;
+      const std::size_t triangles = compared->triangle_mesh.number_of_faces();
       Mesh collapsed = model.reference;
       const auto gh_start = std::chrono::steady_clock::now();
       {
@@ -837,13 +869,16 @@ void scans_study(const std::string& data, std::size_t samples, const std::set<st
       }
       const double gh_seconds = seconds_since(gh_start);
       print_scan_row(model,
-                     {std::string("CGAL Garland-Heckbert, as many triangles as ours (") + psx::to_string(chosen.method) + ")", 0,
+                     {std::string("CGAL Garland-Heckbert, as many triangles as ours") +
+                        (compared == &automatic ? " --auto (" : " (") + psx::to_string(compared->method) + ")", 0,
                       std::numeric_limits<double>::quiet_NaN(),
                       std::string(CGAL::is_closed(collapsed) ? "closed" : "open") +
                         (PMP::does_self_intersect(collapsed) ? ", self-intersecting" : ", no self-intersection"),
                       &collapsed, collapsed.number_of_faces(), gh_seconds},
                      samples);
 
+      if(compared != &chosen)
+        continue;
       const auto vsa_start = std::chrono::steady_clock::now();
       std::vector<Point> anchors;
       std::vector<std::array<std::size_t, 3>> out_triangles;

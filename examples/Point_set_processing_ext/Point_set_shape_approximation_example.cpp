@@ -8,6 +8,7 @@
 #include <CGAL/Point_set_processing_ext/quality_metrics.h>
 #include <CGAL/Point_set_processing_ext/synthetic_scans.h>
 #include <CGAL/Point_set_processing_ext/vsa_segment_point_set.h>
+#include <CGAL/Point_set_processing_ext/vsa_estimate_parameters.h>
 #include <CGAL/Point_set_processing_ext/vsa_segmentation_from_labels.h>
 #include <CGAL/Point_set_processing_ext/vsa_reconstruct_surface.h>
 #include <CGAL/Point_set_processing_ext/synthetic_point_sets.h>
@@ -123,7 +124,12 @@ int main()
     building, scan.plane, psx::parameters::normal_map(building.normal_map()));
   std::cout << "  its true planes: " << truth.proxies.size() << " proxies, " << truth.adjacency.size()
             << " neighboring pairs, " << truth.unassigned_points << " clutter points\n";
-  const bool scan_ok = planes.proxies.size() >= scan.planes.size() && planes.proxies.size() <= scan.planes.size() + 2 &&
+  // κ and τ from the data (psx vsa --auto): 3 % clutter is too little to keep points unassigned.
+  const psx::Vsa_parameter_estimate estimate =
+    psx::estimate_vsa_parameters<CGAL::Sequential_tag>(building, psx::parameters::normal_map(building.normal_map()));
+  std::cout << "  estimated: " << estimate.clutter_share * 100. << " % clutter-like points, kappa " << estimate.kappa
+            << ", outlier threshold " << estimate.outlier_threshold << "\n";
+  const bool scan_ok = estimate.kappa >= psx::defaults::vsa_kappa && planes.proxies.size() >= scan.planes.size() && planes.proxies.size() <= scan.planes.size() + 2 &&
                        agreement >= 0.9 && truth.proxies.size() == scan.planes.size() && truth.adjacency.size() == 18;
   return result.proxies.size() == 12 && mesh.closed && mesh.polygon_mesh.number_of_vertices() == 20 && u_ok &&
              fallback_ok && scan_ok

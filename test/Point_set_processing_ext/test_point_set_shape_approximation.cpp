@@ -3,6 +3,7 @@
 #include <CGAL/Point_set_processing_ext/Point_set_shape_approximation.h>
 #include <CGAL/Point_set_processing_ext/vsa_segment_point_set.h>
 #include <CGAL/Point_set_processing_ext/vsa_reconstruct_surface.h>
+#include <CGAL/Point_set_processing_ext/vsa_estimate_parameters.h>
 #include <CGAL/Point_set_processing_ext/vsa_segmentation_from_labels.h>
 #include <CGAL/Point_set_processing_ext/estimate_pca_normals.h>
 #include <CGAL/Point_set_processing_ext/quality_metrics.h>
@@ -926,4 +927,65 @@ TEST_CASE("vsa_reconstruct_surface with PolyFit: one polygon per plane, the same
   for(const Point& p : a)
     CHECK(distance_to_nearest(p, b) <= 1e-9);
 #endif
+}
+
+TEST_CASE("estimate_vsa_parameters: no clutter on a plane, clutter in a cloud, kappa above a face's noise", "[vsa]")
+{
+  const auto np_of = [](const Point_set& set) { return psx::parameters::normal_map(set.normal_map()); };
+  // A grid plane with exact normals: every neighborhood plane is exact, no normal scatters.
+  Point_set plane;
+  plane.add_normal_map();
+  for(int i = 0; i < 40; ++i)
+    for(int j = 0; j < 40; ++j)
+      plane.insert(Point(0.1 * i, 0.1 * j, 0.), Vector(0., 0., (i + j) % 2 ? 1. : -3.)); // either sign, any length
+  const psx::Vsa_parameter_estimate flat = psx::estimate_vsa_parameters<CGAL::Sequential_tag>(plane, np_of(plane));
+  CHECK(flat.plane_deviation == Approx(0.).margin(1e-12));
+  CHECK(flat.clutter_share == 0.);
+  CHECK(flat.kappa == psx::defaults::vsa_kappa);
+  CHECK(flat.outlier_threshold == std::numeric_limits<double>::infinity());
+
+  // The plane with 30 % more points at random in its box, with random normals: clutter.
+  Point_set cluttered = plane;
+  std::mt19937 random(3);
+  std::uniform_real_distribution<double> unit(-1., 1.);
+  for(int c = 0; c < 480; ++c)
+    cluttered.insert(Point(2. + 2. * unit(random), 2. + 2. * unit(random), unit(random)),
+                     Vector(unit(random), unit(random), unit(random) + 1e-3));
+  const psx::Vsa_parameter_estimate mixed = psx::estimate_vsa_parameters<CGAL::Sequential_tag>(cluttered, np_of(cluttered));
+  INFO("clutter share " << mixed.clutter_share);
+  CHECK(mixed.clutter_share > psx::defaults::vsa_auto_clutter_share);
+  CHECK(mixed.clutter_share < 0.3); // at most the clutter itself
+  CHECK(mixed.outlier_threshold == psx::defaults::vsa_outlier_threshold);
+
+  // A face with Gaussian noise of 3 h along its exact normal: the default κ cuts it into
+  // layers, the estimated one keeps it one proxy.
+  Point_set noisy;
+  noisy.add_normal_map();
+  std::normal_distribution<double> offset(0., 0.03);
+  for(int i = 0; i < 60; ++i)
+    for(int j = 0; j < 60; ++j)
+      noisy.insert(Point(0.1 * i, 0.1 * j, offset(random)), Vector(0., 0., 1.));
+  const auto np = np_of(noisy).vsa_distance_scale(0.01);
+  const psx::Vsa_parameter_estimate rough = psx::estimate_vsa_parameters<CGAL::Sequential_tag>(noisy, np);
+  INFO("median deviation " << rough.plane_deviation << ", kappa " << rough.kappa);
+  // Hand-computed: 9 (the mean squared offset in units of h) x 0.455 x 8/11, about 3.
+  CHECK(rough.plane_deviation == Approx(3.).epsilon(0.25));
+  CHECK(rough.kappa == Approx(psx::defaults::vsa_auto_kappa_per_deviation * rough.plane_deviation));
+  CHECK(rough.clutter_share == 0.);
+  CHECK(rough.outlier_threshold == psx::defaults::vsa_outlier_threshold); // noisy: not a CAD sample
+  // κ alone compared (every point assigned in both runs).
+  const auto all_assigned = np.vsa_outlier_threshold(std::numeric_limits<double>::infinity());
+  const psx::Vsa_segmentation by_default = psx::vsa_segment_point_set<CGAL::Sequential_tag>(noisy, all_assigned);
+  const psx::Vsa_segmentation estimated =
+    psx::vsa_segment_point_set<CGAL::Sequential_tag>(noisy, all_assigned.vsa_kappa(rough.kappa));
+  INFO("default: " << by_default.proxies.size() << " proxies, estimated: " << estimated.proxies.size());
+  CHECK(by_default.proxies.size() > 1);
+  CHECK(estimated.proxies.size() == 1);
+  CHECK(estimated.unassigned_points == 0);
+
+  Point_set empty;
+  empty.add_normal_map();
+  CHECK_THROWS_AS(psx::estimate_vsa_parameters<CGAL::Sequential_tag>(empty, np_of(empty)), psx::Invalid_input_data);
+  CHECK_THROWS_WITH(psx::estimate_vsa_parameters<CGAL::Sequential_tag>(plane, np_of(plane).vsa_distance_scale(0.)),
+                    Contains("vsa_distance_scale"));
 }

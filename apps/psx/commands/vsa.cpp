@@ -6,6 +6,7 @@
 
 #include <CGAL/Point_set_processing_ext/Point_set_shape_approximation.h>
 #include <CGAL/Point_set_processing_ext/quality_metrics.h>
+#include <CGAL/Point_set_processing_ext/vsa_estimate_parameters.h>
 #include <CGAL/Point_set_processing_ext/vsa_segment_point_set.h>
 #include <CGAL/Point_set_processing_ext/vsa_segmentation_from_labels.h>
 #include <CGAL/Point_set_processing_ext/vsa_reconstruct_surface.h>
@@ -45,7 +46,11 @@ std::vector<int> labels_of(const Point_set& points, const Point_set::Property_ma
 
 int run_vsa(const Arguments& args)
 {
-  const double kappa = args.number("kappa");
+  const bool automatic = args.has("auto");
+  for(const char* excluded : {"kappa", "metric", "kappa-measure", "given-planes"})
+    if(automatic && args.has(excluded))
+      throw Failure(usage_error, std::string("--auto and --") + excluded + " exclude each other");
+  double kappa = args.number("kappa");
   if(!(kappa >= 0.))
     throw Failure(usage_error, "--kappa must be >= 0 (inf: no split or merge)");
   const unsigned m = args.count("initial-proxies");
@@ -71,6 +76,16 @@ int run_vsa(const Arguments& args)
   if(args.has("given-planes"))
     given = int_property(points, args.text("given-planes"), args.operand(0));
   ensure_normals(points, "the proxies");
+  std::optional<psx::Vsa_parameter_estimate> estimate;
+  double outlier_threshold = psx::defaults::vsa_outlier_threshold;
+  if(automatic) {
+    estimate = psx::estimate_vsa_parameters<CGAL::Parallel_tag>(points, psx::parameters::normal_map(points.normal_map()));
+    kappa = estimate->kappa;
+    outlier_threshold = estimate->outlier_threshold;
+    progress("--auto: " + std::to_string(estimate->clutter_share * 100.) + " % of the points look like clutter, " +
+             "median deviation from the neighborhoods' planes " + std::to_string(estimate->plane_deviation) +
+             ": kappa " + default_text(kappa) + ", outlier threshold " + default_text(outlier_threshold));
+  }
   auto proxy = points.add_property_map<int>("proxy", 0).first;
   if(given)
     progress("the segmentation of the property `" + args.text("given-planes") + "`");
@@ -82,6 +97,7 @@ int run_vsa(const Arguments& args)
                                                                    psx::parameters::normal_map(points.normal_map()))
           : psx::vsa_segment_point_set<CGAL::Parallel_tag>(points, psx::parameters::normal_map(points.normal_map())
                                                                      .vsa_kappa(kappa)
+                                                                     .vsa_outlier_threshold(outlier_threshold)
                                                                      .vsa_metric(metric)
                                                                      .vsa_kappa_measure(measure)
                                                                      .vsa_initial_proxies(m)
@@ -120,6 +136,9 @@ int run_vsa(const Arguments& args)
                              .add("points", points.size())
                              .add("proxies", segmentation.proxies.size())
                              .add("unassigned", segmentation.unassigned_points)
+                             .add("kappa", kappa)
+                             .add("outlier_threshold", outlier_threshold)
+                             .add("clutter_share", estimate ? estimate->clutter_share : std::numeric_limits<double>::quiet_NaN())
                              .add("ari", agreement)
                              .add("energy", segmentation.energy)
                              .add("iterations", segmentation.floods)
@@ -157,6 +176,8 @@ Command vsa_command()
           "kappa, and the polygonal surface from its proxies: Algorithm 4 with exact constructions (§5.3) or "
           "CGAL's PolyFit on the proxies' planes.",
           {{"kappa", "K", default_text(defaults::vsa_kappa), "split/merge threshold; inf: none"},
+           flag("auto", "kappa and the outlier threshold from the data (estimate_vsa_parameters): clutter "
+                        "unassigned only where the normals show clutter"),
            {"metric", "plane|normal", "plane",
             "plane: unoriented normals and distance, clutter unassigned; normal: the thesis's L21"},
            {"kappa-measure", "saving|mean|sum", "saving",

@@ -948,23 +948,9 @@ private:
     return any;
   }
 
-  // m_scatter[j]: the mean of 1 - (n_j . n_q)² over j's neighbors q in the graph (1 without
-  // neighbors): low where the normals agree, where a new proxy is seeded.
-  void compute_local_scatter()
-  {
-    m_scatter.assign(size(), 1.f);
-    for(std::size_t j = 0; j < size(); ++j) {
-      const std::size_t degree = m_graph_offsets[j + 1] - m_graph_offsets[j];
-      if(degree == 0)
-        continue;
-      double sum = 0.;
-      for(std::size_t e = m_graph_offsets[j]; e < m_graph_offsets[j + 1]; ++e) {
-        const double cosine = internal::dot3(m_normals[j], m_normals[m_graph[e]]);
-        sum += 1. - cosine * cosine;
-      }
-      m_scatter[j] = float(sum / double(degree));
-    }
-  }
+  // m_scatter: see internal::vsa_local_scatter(); low where the normals agree, where a new
+  // proxy is seeded.
+  void compute_local_scatter() { internal::vsa_local_scatter(m_graph_offsets, m_graph, m_normals, m_scatter); }
 
   // The pairs of proxies whose regions an edge of the graph joins.
   void find_adjacency()

@@ -120,6 +120,28 @@ constexpr double vsa_distance_scale = 0.01;
 /// τ of the plane metric: a point deviating more than this from every proxy that reaches it
 /// (a normal at right angles, or one h off the plane) stays unassigned.
 constexpr double vsa_outlier_threshold = 1.;
+/// `estimate_vsa_parameters()`: a point whose neighbors' normal lines are at a mean squared
+/// sine above this counts as clutter. Normals at random give 2/3; a plane's, under the noise
+/// of CGAL's sample scans, a median of 0.07 (the building's labelled points, 10 neighbors).
+constexpr double vsa_auto_clutter_scatter = 1. / 3.;
+/// `estimate_vsa_parameters()`: τ is infinity only where at most this share of the points are
+/// clutter-like and the data is noise-free. Measured shares (PCA or file normals, 10
+/// neighbors): 0.9-1.9 % on the kitten, hippo1 and the fandisk and anchor samples, 3.1 % on
+/// the synthetic L (3 % clutter), 27 % on CGAL's building and 29 % on the rotor's thin blades.
+constexpr double vsa_auto_clutter_share = 0.1;
+/// `estimate_vsa_parameters()`: data whose median deviation from the neighborhoods' planes is
+/// at most this is noise-free (a normal 4° off, or a point 0.07 h off the plane). Measured:
+/// 1.5e-4 and 8e-4 on the fandisk and anchor samples; 0.011-0.035 on the kitten, hippo1, the
+/// building, the rotor and the synthetic L (noise 0.3 spacing).
+constexpr double vsa_auto_noise_free_deviation = 0.005;
+/// `estimate_vsa_parameters()`: κ is at least this many times the median deviation of a point
+/// from its neighborhood's plane. For Gaussian noise across a face, a cut into the two sides
+/// of its plane saves 2/π of the face's mean deviation per point, 4/π per point of either side
+/// (what the saving-per-point κ is compared with), while the median deviation is about a third
+/// of that mean (the median of a squared Gaussian is 0.455 of its mean, and a plane fitted to
+/// a point and its 10 neighbors absorbs 3/11 of it): the cut saves about 3.9 times the median,
+/// and 8 times is twice that.
+constexpr double vsa_auto_kappa_per_deviation = 8.;
 /// The smallest region of the plane metric, as a share of the points (at least 3 points).
 constexpr double vsa_min_region_share = 0.001;
 /// The proxies seeded before the first flood.

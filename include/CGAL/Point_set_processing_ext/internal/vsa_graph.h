@@ -62,6 +62,30 @@ void build_symmetric_graph(const Neighborhoods& neighborhoods, OffsetArray& star
   start[0] = 0;
 }
 
+// scatter[j]: the mean of 1 - (n_j . n_q)² over j's neighbors q in the graph (offsets +
+// targets; unit normals), 1 without neighbors: the squared sine of the angle between
+// neighboring normals' lines, 0 on a plane and 2/3 on average for normals at random.
+template <typename OffsetArray, typename TargetArray, typename NormalArray>
+void vsa_local_scatter(const OffsetArray& start, const TargetArray& targets, const NormalArray& normals,
+                       std::vector<float>& scatter)
+{
+  const std::size_t n = normals.size();
+  scatter.assign(n, 1.f);
+  for(std::size_t j = 0; j < n; ++j) {
+    const std::size_t degree = start[j + 1] - start[j];
+    if(degree == 0)
+      continue;
+    double sum = 0.;
+    for(std::size_t e = start[j]; e < start[j + 1]; ++e) {
+      const auto& a = normals[j];
+      const auto& b = normals[targets[e]];
+      const double cosine = a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+      sum += 1. - cosine * cosine;
+    }
+    scatter[j] = float(sum / double(degree));
+  }
+}
+
 // The connected components of the graph (offsets + targets), numbered in the order of their
 // smallest point; returns their number.
 template <typename OffsetArray, typename TargetArray, typename ComponentArray>
