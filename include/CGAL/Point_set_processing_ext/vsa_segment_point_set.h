@@ -16,6 +16,7 @@
 #include <CGAL/Point_set_processing_ext/internal/uninitialized_vector.h>
 #include <CGAL/Point_set_processing_ext/internal/validation.h>
 #include <CGAL/Point_set_processing_ext/internal/vector3.h>
+#include <CGAL/Point_set_processing_ext/internal/vsa_graph.h>
 #include <CGAL/Point_set_processing_ext/neighborhoods.h>
 
 #include <CGAL/boost/graph/named_params_helper.h>
@@ -59,6 +60,42 @@ inline std::vector<double> vsa_point_weights(const Neighborhoods& neighborhoods,
     if(neighborhoods.neighbors(i).empty() || !(weights[i] > 0.))
       weights[i] = fallback > 0. ? fallback : 1.;
   return weights;
+}
+
+// The positions and unit normals of a range whose named parameters give a normal map, checked
+// as every VSA entry point checks its input (Invalid_input_data for a zero or non-finite normal,
+// a non-finite coordinate, or an empty range).
+template <typename PointRange, typename NamedParameters>
+struct Vsa_input
+{
+  using NP_helper = CGAL::Point_set_processing_3_np_helper<PointRange, NamedParameters>;
+  using Point_3 = typename NP_helper::Geom_traits::Point_3;
+  std::vector<Point_3> positions;
+  std::vector<std::array<double, 3>> normals;
+
+  Vsa_input(const PointRange& points, const NamedParameters& np)
+  {
+    const auto point_map = NP_helper::get_const_point_map(points, np);
+    const auto normal_map = NP_helper::get_normal_map(points, np);
+    for(const auto& item : points) {
+      positions.push_back(get(point_map, item));
+      normals.push_back(unit_normal(get(normal_map, item), normals.size()));
+    }
+    require_data(!positions.empty(), "points", "non-empty", "an empty range");
+    for(std::size_t i = 0; i < positions.size(); ++i)
+      require_finite_point(positions[i], i);
+  }
+};
+
+// The symmetrized neighborhood graph of `positions` (offsets + targets), as the segmentation
+// builds it from `graph`.
+template <typename ConcurrencyTag, typename Kernel>
+void vsa_symmetric_graph(const std::vector<typename Kernel::Point_3>& positions, const Neighborhood& graph,
+                         std::vector<std::size_t>& start, std::vector<std::uint32_t>& targets)
+{
+  const Kd_tree_search<Kernel> search(positions);
+  build_symmetric_graph(compute_neighborhoods<ConcurrencyTag>(search, graph, {}, Neighbor_distances::dropped), start,
+                        targets);
 }
 
 // The named parameters of `vsa_segment_point_set()`, read and checked once.

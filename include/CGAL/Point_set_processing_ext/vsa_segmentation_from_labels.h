@@ -60,23 +60,13 @@ Vsa_segmentation vsa_segmentation_from_labels(const PointRange& points, const La
 {
   using NP_helper = CGAL::Point_set_processing_3_np_helper<PointRange, NamedParameters>;
   using Kernel = typename NP_helper::Geom_traits;
-  using Point_3 = typename Kernel::Point_3;
   static_assert(NP_helper::has_normal_map(), "vsa_segmentation_from_labels requires a normal_map");
   internal::require_data(internal::has_normals(points, np), "normal_map", "present", "none");
   const internal::Vsa_params params = internal::vsa_params(np); // h and the graph, checked as the segmentation's
-
-  const auto point_map = NP_helper::get_const_point_map(points, np);
-  const auto normal_map = NP_helper::get_normal_map(points, np);
-  std::vector<Point_3> positions;
-  std::vector<std::array<double, 3>> normals;
-  for(const auto& item : points) {
-    positions.push_back(get(point_map, item));
-    normals.push_back(internal::unit_normal(get(normal_map, item), normals.size()));
-  }
+  const internal::Vsa_input<PointRange, NamedParameters> input(points, np);
+  const auto& positions = input.positions;
+  const auto& normals = input.normals;
   const std::size_t n = positions.size();
-  internal::require_data(n > 0, "points", "non-empty", "an empty range");
-  for(std::size_t i = 0; i < n; ++i)
-    internal::require_finite_point(positions[i], i);
 
   Vsa_segmentation result;
   result.labels.reserve(n);
@@ -121,12 +111,9 @@ Vsa_segmentation vsa_segmentation_from_labels(const PointRange& points, const La
     result.energy += proxy.energy;
   }
 
-  const Kd_tree_search<Kernel> search(positions);
   std::vector<std::size_t> start;
   std::vector<std::uint32_t> targets, component;
-  internal::build_symmetric_graph(compute_neighborhoods<ConcurrencyTag>(search, params.graph, {},
-                                                                        Neighbor_distances::dropped),
-                                  start, targets);
+  internal::vsa_symmetric_graph<ConcurrencyTag, Kernel>(positions, params.graph, start, targets);
   result.components = internal::connected_components(start, targets, component);
   for(std::size_t i = 0; i < n; ++i)
     for(std::size_t e = start[i]; e < start[i + 1]; ++e) {
