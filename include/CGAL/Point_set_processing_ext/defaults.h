@@ -127,11 +127,11 @@ constexpr double vsa_auto_clutter_scatter = 1. / 3.;
 /// `estimate_vsa_parameters()`: τ is infinity only where at most this share of the points are
 /// clutter-like and the data is noise-free. Measured shares (PCA or file normals, 10
 /// neighbors): 0.9-1.9 % on the kitten, hippo1 and the fandisk and anchor samples, 3.1 % on
-/// the synthetic L (3 % clutter), 27 % on CGAL's building and 29 % on the rotor's thin blades.
+/// the synthetic L (3 % clutter), 27 % on CGAL's building and 28 % on the rotor's thin blades.
 constexpr double vsa_auto_clutter_share = 0.1;
 /// `estimate_vsa_parameters()`: data whose median deviation from the neighborhoods' planes is
 /// at most this is noise-free (a normal 4° off, or a point 0.07 h off the plane). Measured:
-/// 1.5e-4 and 8e-4 on the fandisk and anchor samples; 0.011-0.035 on the kitten, hippo1, the
+/// 1.4e-4 and 8e-4 on the fandisk and anchor samples; 0.011-0.035 on the kitten, hippo1, the
 /// building, the rotor and the synthetic L (noise 0.3 spacing).
 constexpr double vsa_auto_noise_free_deviation = 0.005;
 /// `estimate_vsa_parameters()`: κ is at least this many times the median deviation of a point
