@@ -51,16 +51,21 @@ if(PSX_BUILD_TESTS)
   # a factor of two, so a smoke run bounds them loosely (a regression of several times fails)
   # and checks the figures that do not depend on timing against their expected values.
   set(check ${PSX_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_output.py)
-  # From N to 2N points every function's time should double; the floor of the scaling study,
-  # 12 from 10^6 to 10^7 points, is 1.2 times linear: 2.4 here, and 2.6 for the noise of runs
-  # of a few hundredths of a second. Memory: a few hundred bytes per point.
+  # From N to 2N points every function's time should double (quadratic growth would give 4);
+  # the floor of the scaling study, 12 from 10^6 to 10^7 points, is 1.2 times linear. Here the
+  # bound is 3: at 4,000 points on two threads, with CTest running a second test, a CI run
+  # measured 2.66 for an O(N) function (runs of 0.01-0.04 s). One thread, 10,000 points, the
+  # best of five runs and no other test at the same time make the timings steadier. Memory: a
+  # few hundred bytes a point.
   set(scaling_checks "")
   foreach(f 0 1 2 3 4)
-    list(APPEND scaling_checks --json results.${f}.time_ratio < 2.6 --json results.${f}.bytes_per_point.1 < 1000)
+    list(APPEND scaling_checks --json results.${f}.time_ratio < 3 --json results.${f}.bytes_per_point.1 < 1000)
   endforeach()
   add_test(NAME benchmark_scaling_smoke
            COMMAND ${check} ${scaling_checks} --text "\"function\": \"nvt_one_iteration\""
-                   -- $<TARGET_FILE:scaling_benchmark> --points 4000 --factor 2 --repeat 2 --json)
+                   -- $<TARGET_FILE:scaling_benchmark> --points 10000 --factor 2 --threads 1 --repeat 5 --json)
+  # Alone on the machine: next to another test a 0.1 s run was measured 3.8 times slower at 2N.
+  set_tests_properties(benchmark_scaling_smoke PROPERTIES RUN_SERIAL TRUE)
   # Floors at 10^6 (neighborhood_benchmark.md): 16-NN <= 0.6x raw CGAL, PCA <= 0.5x CGAL, size
   # selection <= 2x one 20-NN pass; here 1.5x, 1.5x and 4x (measured 0.9, 0.8, 2.3 under load).
   add_test(NAME benchmark_neighborhood_smoke
