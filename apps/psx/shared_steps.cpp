@@ -4,6 +4,7 @@
 #include <CGAL/Point_set_processing_ext/Grid_search.h>
 #include <CGAL/Point_set_processing_ext/defaults.h>
 #include <CGAL/Point_set_processing_ext/estimate_pca_normals.h>
+#include <CGAL/Point_set_processing_ext/estimate_robust_normals.h>
 #include <CGAL/Point_set_processing_ext/mesh_vertex_normals.h>
 
 #include <CGAL/Polygon_mesh_processing/IO/polygon_mesh_io.h>
@@ -34,11 +35,17 @@ std::size_t estimate_normals(Point_set& points, const Normal_estimation& how)
   if(!points.has_normal_map())
     points.add_normal_map();
   const auto normals = psx::parameters::normal_map(points.normal_map());
-  if(how.method == "pca" && how.backend == "grid") {
+  if(how.method != "jet" && how.backend == "grid") {
     const psx::Grid_search<Kernel> grid(std::vector<Point>(points.points().begin(), points.points().end()));
-    psx::estimate_pca_normals<CGAL::Parallel_tag>(points, grid, how.k, normals.callback(progress_bar("PCA normals (grid)")));
+    if(how.method == "robust")
+      psx::estimate_robust_normals<CGAL::Parallel_tag>(points, grid, how.k,
+                                                       normals.callback(progress_bar("robust normals (grid)")));
+    else
+      psx::estimate_pca_normals<CGAL::Parallel_tag>(points, grid, how.k, normals.callback(progress_bar("PCA normals (grid)")));
   } else if(how.method == "pca")
     psx::estimate_pca_normals<CGAL::Parallel_tag>(points, how.k, normals.callback(progress_bar("PCA normals")));
+  else if(how.method == "robust")
+    psx::estimate_robust_normals<CGAL::Parallel_tag>(points, how.k, normals.callback(progress_bar("robust normals")));
   else
     CGAL::jet_estimate_normals<CGAL::Parallel_tag>(points, how.k, CGAL::parameters::normal_map(points.normal_map()));
   if(!how.orient)

@@ -13,14 +13,14 @@
 
 namespace psx_cli {
 
-/// How `estimate_normals` works: PCA through the package's layer (on the exact k-d tree or the
-/// neighborhood grid of ch. 3) or CGAL's jet fit; MST orientation or none.
+/// How `estimate_normals` works: PCA or the robust estimator through the package's layer (on the
+/// exact k-d tree or the neighborhood grid of ch. 3) or CGAL's jet fit; MST orientation or none.
 struct Normal_estimation
 {
-  std::string method = "pca"; ///< pca or jet
+  std::string method = "pca"; ///< pca, robust or jet
   unsigned k;                 ///< neighbors of the fit and of the MST
   bool orient = true;         ///< MST orientation (CGAL's mst_orient_normals)
-  std::string backend = "kd"; ///< kd or grid (PCA only)
+  std::string backend = "kd"; ///< kd or grid (not jet)
 };
 
 /// The default estimation: PCA with k = defaults::pca_k, MST-oriented, on the k-d tree.

@@ -6,6 +6,7 @@ set(psx_examples
   shape_aware_neighborhoods_example
   synthetic_point_sets_example
   estimate_pca_normals_example
+  estimate_robust_normals_example
   mesh_vertex_normals_example
   density_weights_example
   mls_projection_example

@@ -1,5 +1,5 @@
-// psx normals: PCA normals through the package's neighborhood layer (on the exact k-d tree or the
-// neighborhood grid of ch. 3) or CGAL's jet normals, MST-oriented unless --orient none.
+// psx normals: PCA or robust normals through the package's neighborhood layer (on the exact k-d
+// tree or the neighborhood grid of ch. 3) or CGAL's jet normals, MST-oriented unless --orient none.
 #include "commands.h"
 
 #include "../shared_steps.h"
@@ -15,14 +15,14 @@ namespace {
 int run_normals(const Arguments& args)
 {
   Normal_estimation how;
-  how.method = args.choice("method", {"pca", "jet"});
+  how.method = args.choice("method", {"pca", "robust", "jet"});
   how.k = args.count("k");
   if(how.k < 2)
     throw Failure(usage_error, "--k must be >= 2");
   how.orient = args.choice("orient", {"mst", "none"}) == "mst";
   how.backend = args.choice("backend", {"kd", "grid"});
-  if(how.backend == "grid" && how.method != "pca")
-    throw Failure(usage_error, "--backend grid works with --method pca only");
+  if(how.backend == "grid" && how.method == "jet")
+    throw Failure(usage_error, "--backend grid works with --method pca or robust only");
   Point_set points = read_points(args.operand(0));
   progress("estimating normals (" + how.method + ", k = " + std::to_string(how.k) + ")");
   const std::size_t unoriented = estimate_normals(points, how);
@@ -42,12 +42,13 @@ Command normals_command()
           "IN OUT",
           2,
           2,
-          "Estimates a normal per point: PCA through the package's neighborhood layer or CGAL's jet fit, "
-          "then CGAL's MST orientation.",
-          {{"method", "pca|jet", "pca", "normal estimator"},
+          "Estimates a normal per point: PCA or the robust estimator (a shifted neighborhood's plane, "
+          "refitted: it stays on one face at sharp edges) through the package's neighborhood layer, "
+          "or CGAL's jet fit; then CGAL's MST orientation.",
+          {{"method", "pca|robust|jet", "pca", "normal estimator"},
            {"k", "K", std::to_string(defaults::pca_k), "neighbors of the fit and of the orientation"},
            {"orient", "mst|none", "mst", "orientation"},
-           {"backend", "kd|grid", "kd", "neighbors from the exact k-d tree or the neighborhood grid (PCA only)"}},
+           {"backend", "kd|grid", "kd", "neighbors from the exact k-d tree or the neighborhood grid (not jet)"}},
           run_normals};
 }
 

@@ -40,6 +40,37 @@ std::array<double, 3> pca_normal(std::size_t count, PointAt point_at)
   return eigen.valid ? eigen.eigenvectors[0] : std::array<double, 3>{0., 0., 0.};
 }
 
+// The input checks of the normal estimators (PCA, robust): k, a normal map, and, when a search
+// is given, that it holds the same number of points.
+template <typename PointRange, typename NamedParameters>
+void check_normal_estimation_input(const PointRange& points, const NamedParameters& np, unsigned int k)
+{
+  require(k >= 2, "k", ">= 2", k);
+  require_data(has_normals(points, np), "normal_map", "present (Point_set_3::add_normal_map())", "none");
+}
+template <typename PointRange, typename NamedParameters, typename NeighborSearch>
+void check_normal_estimation_input(const PointRange& points, const NamedParameters& np, unsigned int k,
+                                   const NeighborSearch& search)
+{
+  check_normal_estimation_input(points, np, k);
+  require(search.size() == std::size_t(std::distance(points.begin(), points.end())), "search",
+          "built on the same points", search.size());
+}
+
+// Writes `normals` (input order) into the normal map of `np`.
+template <typename PointRange, typename NamedParameters>
+void put_normals(PointRange& points, const NamedParameters& np, const std::vector<std::array<double, 3>>& normals)
+{
+  using NP_helper = CGAL::Point_set_processing_3_np_helper<PointRange, NamedParameters>;
+  using Vector_3 = typename NP_helper::Geom_traits::Vector_3;
+  auto normal_map = NP_helper::get_normal_map(points, np);
+  std::size_t i = 0;
+  for(auto& item : points) {
+    put(normal_map, item, Vector_3(normals[i][0], normals[i][1], normals[i][2]));
+    ++i;
+  }
+}
+
 } // namespace internal
 /// \endcond
 
@@ -69,8 +100,7 @@ bool estimate_pca_normals(PointRange& points, unsigned int k,
 {
   using NP_helper = CGAL::Point_set_processing_3_np_helper<PointRange, NamedParameters>;
   static_assert(NP_helper::has_normal_map(), "estimate_pca_normals requires a normal_map");
-  internal::require(k >= 2, "k", ">= 2", k);
-  internal::require_data(internal::has_normals(points, np), "normal_map", "present (Point_set_3::add_normal_map())", "none");
+  internal::check_normal_estimation_input(points, np, k);
   return estimate_pca_normals<ConcurrencyTag>(points, make_kd_tree_search<ConcurrencyTag>(points, np), k, np);
 }
 
@@ -87,12 +117,7 @@ bool estimate_pca_normals(PointRange& points, const NeighborSearch& search, unsi
 {
   using NP_helper = CGAL::Point_set_processing_3_np_helper<PointRange, NamedParameters>;
   static_assert(NP_helper::has_normal_map(), "estimate_pca_normals requires a normal_map");
-  using Kernel = typename NP_helper::Geom_traits;
-  internal::require(k >= 2, "k", ">= 2", k);
-  internal::require_data(internal::has_normals(points, np), "normal_map", "present (Point_set_3::add_normal_map())", "none");
-  internal::require(search.size() == std::size_t(std::distance(points.begin(), points.end())), "search",
-                    "built on the same points", search.size());
-  auto normal_map = NP_helper::get_normal_map(points, np);
+  internal::check_normal_estimation_input(points, np, k, search);
   const std::function<bool(double)> callback =
     internal::parameter_or(np, CGAL::internal_np::callback, std::function<bool(double)>());
   std::vector<std::array<double, 3>> normals(search.size());
@@ -107,24 +132,21 @@ bool estimate_pca_normals(PointRange& points, const NeighborSearch& search, unsi
     callback);
   if(!complete)
     return false;
-  std::size_t i = 0;
-  for(auto& item : points) {
-    put(normal_map, item, typename Kernel::Vector_3(normals[i][0], normals[i][1], normals[i][2]));
-    ++i;
-  }
+  internal::put_normals(points, np, normals);
   return true;
 }
 
 /// \cond SKIP_IN_MANUAL
 namespace internal {
 
-// PCA normals (k neighbors) oriented by CGAL's MST (Hoppe et al.), in input order: what the
-// package's algorithms use when the input has no normals. mst_orient_normals() reorders the
-// range it works on, so it runs on a copy that remembers each point's index; normals it cannot
-// orient keep PCA's sign.
-template <typename Point_3>
-std::vector<typename CGAL::Kernel_traits<Point_3>::Kernel::Vector_3> oriented_pca_normals(const std::vector<Point_3>& points,
-                                                                                         unsigned int k)
+// Normals from `estimate(set, k)` (an estimator writing the normal map of a Point_set_3 with k
+// neighbors) oriented by CGAL's MST (Hoppe et al.), in input order: what the package's
+// algorithms use when the input has no normals. mst_orient_normals() reorders the range it works
+// on, so it runs on a copy that remembers each point's index; normals it cannot orient keep the
+// estimator's sign.
+template <typename Point_3, typename Estimate>
+std::vector<typename CGAL::Kernel_traits<Point_3>::Kernel::Vector_3> mst_oriented_normals(const std::vector<Point_3>& points,
+                                                                                         unsigned int k, Estimate estimate)
 {
   using Vector_3 = typename CGAL::Kernel_traits<Point_3>::Kernel::Vector_3;
   CGAL::Point_set_3<Point_3, Vector_3> set;
@@ -132,12 +154,22 @@ std::vector<typename CGAL::Kernel_traits<Point_3>::Kernel::Vector_3> oriented_pc
   auto index = set.template add_property_map<std::size_t>("psx_index", 0).first;
   for(std::size_t i = 0; i < points.size(); ++i)
     index[*set.insert(points[i])] = i;
-  estimate_pca_normals<CGAL::Parallel_tag>(set, k, parameters::normal_map(set.normal_map()));
+  estimate(set, k);
   CGAL::mst_orient_normals(set, k, CGAL::parameters::point_map(set.point_map()).normal_map(set.normal_map()));
   std::vector<Vector_3> normals(points.size());
   for(auto it = set.begin(); it != set.end(); ++it)
     normals[index[*it]] = set.normal(*it);
   return normals;
+}
+
+// PCA normals (k neighbors), MST-oriented, in input order.
+template <typename Point_3>
+std::vector<typename CGAL::Kernel_traits<Point_3>::Kernel::Vector_3> oriented_pca_normals(const std::vector<Point_3>& points,
+                                                                                         unsigned int k)
+{
+  return mst_oriented_normals(points, k, [](auto& set, unsigned int nb_neighbors) {
+    estimate_pca_normals<CGAL::Parallel_tag>(set, nb_neighbors, parameters::normal_map(set.normal_map()));
+  });
 }
 
 } // namespace internal

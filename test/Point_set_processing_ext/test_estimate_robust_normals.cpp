@@ -1,0 +1,195 @@
+// Robust normals against the true normals of a noisy cube (near and far from its edges) and of
+// a noisy sphere, next to PCA, CGAL's jet fit and CGAL's VCM; exact on clean planes; the
+// input contract.
+#include <CGAL/Point_set_processing_ext/estimate_pca_normals.h>
+#include <CGAL/Point_set_processing_ext/estimate_robust_normals.h>
+#include <CGAL/Point_set_processing_ext/synthetic_point_sets.h>
+
+#include <CGAL/Point_set_3.h>
+#include <CGAL/jet_estimate_normals.h>
+#include <CGAL/vcm_estimate_normals.h>
+
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <limits>
+
+namespace psx = CGAL::Point_set_processing_ext;
+using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
+using Point = Kernel::Point_3;
+using Vector = Kernel::Vector_3;
+using Point_set = CGAL::Point_set_3<Point>;
+
+namespace {
+constexpr double degree = 3.14159265358979323846 / 180.;
+
+Point_set without_normals(const std::vector<Point>& points)
+{
+  Point_set set;
+  set.add_normal_map();
+  for(const Point& p : points)
+    set.insert(p, CGAL::NULL_VECTOR);
+  return set;
+}
+std::vector<Vector> normals_of(const Point_set& set)
+{
+  return std::vector<Vector>(set.normals().begin(), set.normals().end());
+}
+double unsigned_angle(const Vector& a, const Vector& b)
+{
+  const double c = std::abs(a * b) / std::sqrt(a.squared_length() * b.squared_length());
+  return std::acos(std::min(1., c));
+}
+
+// The noisy cube of the denoising issue: [-1/2, 1/2]^3 on a 21-point grid per edge, the two
+// sides orthogonal to z at quarter density, Gaussian noise of 0.3 spacing along the normal.
+struct Noisy_cube
+{
+  psx::Synthetic_point_set<Kernel> clean = psx::generate_cube(21, 1., true), noisy = clean;
+  double spacing = psx::add_gaussian_noise(noisy, 0.3, psx::Noise_direction::along_normal, 44);
+
+  // Within two spacings of an edge line (clean position).
+  bool near_edge(std::size_t i) const
+  {
+    std::array<double, 3> a{std::abs(clean.points[i].x()), std::abs(clean.points[i].y()), std::abs(clean.points[i].z())};
+    std::sort(a.begin(), a.end());
+    return 0.5 - a[1] <= 2. * spacing;
+  }
+  // The angle to the nearest normal of the faces the clean point lies on (two at an edge).
+  double angle_to_faces(std::size_t i, const Vector& v) const
+  {
+    const Point& p = clean.points[i];
+    double best = std::numeric_limits<double>::infinity();
+    for(int axis = 0; axis < 3; ++axis)
+      if(std::abs(std::abs(p[axis]) - 0.5) < 1e-9)
+        best = std::min(best, unsigned_angle(v, Vector(axis == 0, axis == 1, axis == 2)));
+    return best;
+  }
+  struct Scores
+  {
+    double near_within_10_degrees = 0.; // share of the near-edge points
+    double far_mad = 0.;                // mean angle (degrees) of the others
+  };
+  Scores scores(const std::vector<Vector>& normals) const
+  {
+    std::size_t nb_near = 0, nb_good = 0, nb_far = 0;
+    double far = 0.;
+    for(std::size_t i = 0; i < normals.size(); ++i) {
+      const double a = angle_to_faces(i, normals[i]);
+      if(near_edge(i)) {
+        ++nb_near;
+        nb_good += a <= 10. * degree;
+      } else {
+        ++nb_far;
+        far += a / degree;
+      }
+    }
+    return {double(nb_good) / double(nb_near), far / double(nb_far)};
+  }
+};
+} // namespace
+
+TEST_CASE("Robust normals of a noisy cube stay on their face near the edges, where PCA, jet and VCM blend",
+          "[robust_normals]")
+{
+  const Noisy_cube cube;
+  Point_set set = without_normals(cube.noisy.points);
+  REQUIRE(psx::estimate_robust_normals<CGAL::Parallel_tag>(set, 16, psx::parameters::normal_map(set.normal_map())));
+  const auto robust = cube.scores(normals_of(set));
+  psx::estimate_pca_normals<CGAL::Parallel_tag>(set, 16, psx::parameters::normal_map(set.normal_map()));
+  const auto pca = cube.scores(normals_of(set));
+  CGAL::jet_estimate_normals<CGAL::Sequential_tag>(set, 16, CGAL::parameters::normal_map(set.normal_map()));
+  const auto jet = cube.scores(normals_of(set));
+  // VCM: offset radius 0.1 (a tenth of the side), convolution radius 3 spacings.
+  CGAL::vcm_estimate_normals(set, 0.1, 3. * cube.spacing, CGAL::parameters::normal_map(set.normal_map()));
+  const auto vcm = cube.scores(normals_of(set));
+  INFO("near-edge share within 10 degrees / far MAD (degrees): robust " << robust.near_within_10_degrees << " / "
+       << robust.far_mad << ", PCA " << pca.near_within_10_degrees << " / " << pca.far_mad << ", jet "
+       << jet.near_within_10_degrees << " / " << jet.far_mad << ", VCM " << vcm.near_within_10_degrees << " / "
+       << vcm.far_mad);
+  // Measured: robust 0.93 / 2.83, PCA 0.43 / 4.53, jet 0.42 / 4.79, VCM 0.29 / 2.10.
+  CHECK(robust.near_within_10_degrees >= 0.85);
+  CHECK(robust.near_within_10_degrees >= 2. * std::max({pca.near_within_10_degrees, jet.near_within_10_degrees,
+                                                        vcm.near_within_10_degrees}));
+  CHECK(robust.far_mad <= 0.7 * pca.far_mad); // the 2k-point refit averages more noise away
+  CHECK(robust.far_mad <= 0.7 * jet.far_mad);
+}
+
+TEST_CASE("Robust normals of a noisy sphere are at least as accurate as PCA's", "[robust_normals]")
+{
+  auto sphere = psx::generate_sphere(5000, 1., 7);
+  psx::add_gaussian_noise(sphere, 0.3, psx::Noise_direction::along_normal, 3);
+  Point_set set = without_normals(sphere.points);
+  psx::estimate_robust_normals<CGAL::Sequential_tag>(set, 16, psx::parameters::normal_map(set.normal_map()));
+  const auto robust = normals_of(set);
+  psx::estimate_pca_normals<CGAL::Sequential_tag>(set, 16, psx::parameters::normal_map(set.normal_map()));
+  const auto pca = normals_of(set);
+  double robust_mad = 0., pca_mad = 0.;
+  for(std::size_t i = 0; i < sphere.size(); ++i) {
+    robust_mad += unsigned_angle(robust[i], sphere.normals[i]) / degree / double(sphere.size());
+    pca_mad += unsigned_angle(pca[i], sphere.normals[i]) / degree / double(sphere.size());
+  }
+  INFO("MAD robust " << robust_mad << ", PCA " << pca_mad << " degrees"); // measured 1.96 and 2.76
+  CHECK(robust_mad <= pca_mad);
+}
+
+TEST_CASE("Robust normals: exact on a clean plane, the same with one thread or two, orthogonal to a line",
+          "[robust_normals]")
+{
+  // A tilted 20 x 20 grid: every neighborhood is flat, σ̂ is the floor, every normal exact to
+  // the accuracy of the eigen-solve.
+  const Vector u(1., 2., 0.5), v(-2., 1., 0.), expected = CGAL::cross_product(u, v);
+  std::vector<Point> grid;
+  for(int a = 0; a < 20; ++a)
+    for(int b = 0; b < 20; ++b)
+      grid.push_back(Point(3., -1., 7.) + 0.01 * a * u + 0.01 * b * v);
+  Point_set sequential = without_normals(grid), parallel = without_normals(grid);
+  psx::estimate_robust_normals<CGAL::Sequential_tag>(sequential, 12, psx::parameters::normal_map(sequential.normal_map()));
+  psx::estimate_robust_normals<CGAL::Parallel_tag>(parallel, 12, psx::parameters::normal_map(parallel.normal_map()));
+  for(std::size_t i = 0; i < grid.size(); ++i) {
+    const Vector n = sequential.normal(Point_set::Index(std::uint32_t(i)));
+    REQUIRE(std::abs(std::sqrt(n.squared_length()) - 1.) < 1e-12);
+    REQUIRE(unsigned_angle(n, expected) < 1e-7); // the closed-form 3x3 eigen-solve: 2e-8 measured
+    REQUIRE(n == parallel.normal(Point_set::Index(std::uint32_t(i))));
+  }
+  // Collinear points span no plane: a unit normal orthogonal to the line, as PCA gives.
+  std::vector<Point> line;
+  for(int a = 0; a < 30; ++a)
+    line.push_back(Point(0.1 * a, 0.2 * a, -0.1 * a));
+  Point_set on_line = without_normals(line);
+  psx::estimate_robust_normals<CGAL::Sequential_tag>(on_line, 8, psx::parameters::normal_map(on_line.normal_map()));
+  for(const Vector& n : on_line.normals()) {
+    REQUIRE(std::abs(std::sqrt(n.squared_length()) - 1.) < 1e-12);
+    REQUIRE(std::abs(n * Vector(1., 2., -1.)) < 1e-9);
+  }
+  // All points at one place: no plane anywhere, zero normals.
+  Point_set coincident = without_normals(std::vector<Point>(10, Point(1., 1., 1.)));
+  psx::estimate_robust_normals<CGAL::Sequential_tag>(coincident, 4, psx::parameters::normal_map(coincident.normal_map()));
+  for(const Vector& n : coincident.normals())
+    REQUIRE(n == CGAL::NULL_VECTOR);
+}
+
+TEST_CASE("Robust normals: bad input is refused, a cancel writes nothing", "[robust_normals]")
+{
+  Point_set set = without_normals(psx::generate_sphere(500, 1., 4).points);
+  const std::vector<Vector> before = normals_of(set);
+  const auto np = psx::parameters::normal_map(set.normal_map());
+  REQUIRE_THROWS_WITH(psx::estimate_robust_normals<CGAL::Sequential_tag>(set, 1, np), Catch::Contains("k"));
+  Point_set empty;
+  empty.add_normal_map();
+  REQUIRE_THROWS_AS(psx::estimate_robust_normals<CGAL::Sequential_tag>(empty, 16, psx::parameters::normal_map(empty.normal_map())),
+                    std::invalid_argument);
+  Point_set no_normals;
+  no_normals.insert(Point(0., 0., 0.));
+  REQUIRE_THROWS_WITH(psx::estimate_robust_normals<CGAL::Sequential_tag>(no_normals, 16), Catch::Contains("normal_map"));
+  Point_set with_nan = set;
+  with_nan.point(*with_nan.begin()) = Point(std::numeric_limits<double>::quiet_NaN(), 0., 0.);
+  REQUIRE_THROWS_AS(psx::estimate_robust_normals<CGAL::Sequential_tag>(with_nan, 16,
+                                                                       psx::parameters::normal_map(with_nan.normal_map())),
+                    std::invalid_argument);
+  std::size_t calls = 0;
+  const bool completed = psx::estimate_robust_normals<CGAL::Parallel_tag>(
+    set, 16, np.callback([&](double) { return ++calls < 2; }));
+  CHECK_FALSE(completed);
+  CHECK(normals_of(set) == before);
+}
