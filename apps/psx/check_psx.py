@@ -257,7 +257,20 @@ def case_denoise():
     spacing = 1.0 / 30
     noisy = xyz + normals * rng.normal(0.0, 0.2 * spacing, size=(len(xyz), 1))
     write_xyz(work("noisy_cube.xyz"), noisy)
-    summary = psx_json("denoise", work("noisy_cube.xyz"), work("noisy_cube_denoised.ply"), "--iterations", 10)
+    # The default finds corners and edges from the tangent planes through a point: it labels the
+    # points on two faces' planes, and this sampling has none on an edge line (the nearest rows
+    # lie half a spacing off it). Its points near the edges are checked by where they end; the
+    # thesis's stage 2 from PCA normals, which labels a band along each edge, by its labels.
+    default = psx_json("denoise", work("noisy_cube.xyz"), work("noisy_cube_default.ply"), "--iterations", 10)
+    check(default["features"] == "tangent-planes" and default["noise"] > 0, "the default: tangent planes, noise %.2e"
+          % default["noise"])
+    default_xyz, _ = read(work("noisy_cube_default.ply"))
+    near_before = np.mean(distance_to_cube(noisy[near_edge]))
+    near_after = np.mean(distance_to_cube(default_xyz[near_edge]))
+    check(near_after < 0.6 * near_before, "near the edges, mean distance to the cube %.2e -> %.2e (< 0.6x)"
+          % (near_before, near_after))
+    summary = psx_json("denoise", work("noisy_cube.xyz"), work("noisy_cube_denoised.ply"), "--iterations", 10,
+                       "--features", "covariance", "--initial-normals", "pca")
     out_xyz, properties = read(work("noisy_cube_denoised.ply"))
     before, after = np.mean(distance_to_cube(noisy)), np.mean(distance_to_cube(out_xyz))
     check(after < 0.7 * before, "mean distance to the cube %.2e -> %.2e (< 0.7x)" % (before, after))

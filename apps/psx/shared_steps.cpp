@@ -64,13 +64,12 @@ std::size_t estimate_normals(Point_set& points, const Normal_estimation& how)
   return nb_unoriented;
 }
 
-void ensure_normals(Point_set& points, const std::string& for_what)
+void ensure_normals(Point_set& points, const std::string& for_what, const Normal_estimation& how)
 {
   if(points.has_normal_map())
     return;
-  const Normal_estimation how = default_normal_estimation();
-  std::cerr << "psx: the input has no normals: estimating them for " << for_what << " (PCA, k = " << how.k
-            << ", MST orientation)\n";
+  std::cerr << "psx: the input has no normals: estimating them for " << for_what << " (" << how.method
+            << ", k = " << how.k << ", MST orientation)\n";
   const std::size_t unoriented = estimate_normals(points, how);
   if(unoriented > 0)
     std::cerr << "psx: warning: " << unoriented << " normals could not be oriented\n";

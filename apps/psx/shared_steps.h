@@ -31,9 +31,11 @@ Normal_estimation default_normal_estimation();
 /// that lets the user choose, refuses the grid with jet before reading its input.
 std::size_t estimate_normals(Point_set& points, const Normal_estimation& how);
 
-/// Makes sure the points have normals: the input's if it has them, else the default estimation,
-/// said on stderr with what they are `for_what` ("the curvature signs", ...).
-void ensure_normals(Point_set& points, const std::string& for_what);
+/// Makes sure the points have normals: the input's if it has them, else the estimation `how`
+/// (by default the default estimation), said on stderr with what they are `for_what` ("the
+/// curvature signs", ...).
+void ensure_normals(Point_set& points, const std::string& for_what,
+                    const Normal_estimation& how = default_normal_estimation());
 
 /// Vertex normals of the mesh in `path` as the plain mean of the incident face normals (the
 /// thesis's choice for Tables B.1-B.4), in vertex order; input errors if there is no such mesh.

@@ -246,3 +246,83 @@ TEST_CASE("Stage 2 classifies a clean cube's points as its labels say", "[nvt]")
   }
   CHECK(wrong == 0);
 }
+
+TEST_CASE("With the cut-off rho, lambda2 <= 1 - rho^2: the BEO's edge branch needs tau <= 1 - rho^2", "[nvt]")
+{
+  // Voters within arccos ρ of n: λ1 >= <n, T n> >= ρ², so λ2 + λ3 <= 1 - ρ². Random voters of
+  // every spread, for three ρ: the bound holds. Voters on the cone's rim reach it, and show
+  // where each branch can fire.
+  std::mt19937 random(3);
+  std::normal_distribution<double> gauss(0., 1.);
+  const Vec3 n{0., 0., 1.};
+  for(double rho : {0.5, 0.8, 0.95}) {
+    double largest_second = 0.;
+    for(int trial = 0; trial < 2000; ++trial) {
+      std::vector<Vec3> voters;
+      const double spread = 0.05 + 2. * double(trial % 20) / 20.;
+      while(voters.size() < 16) {
+        const Vec3 v = psx::internal::normalized3({spread * gauss(random), spread * gauss(random), 1.});
+        if(psx::internal::dot3(v, n) >= rho)
+          voters.push_back(v);
+      }
+      const auto r = update(n, voters, rho);
+      REQUIRE(r.eigenvalues[1] + r.eigenvalues[2] <= 1. - rho * rho + 1e-12);
+      largest_second = std::max(largest_second, r.eigenvalues[1]);
+    }
+    INFO("rho " << rho << ": largest lambda2 of random voters " << largest_second << ", bound " << 1. - rho * rho);
+    if(rho * rho < 1. / 3.)
+      continue; // below, a ring on the rim has λ3 = ρ², not (1 - ρ²)/2
+    // A ring of voters on the rim of the cone: λ2 = λ3 = (1 - ρ²)/2, the corner branch's bound.
+    const double s = std::sqrt(1. - rho * rho);
+    std::vector<Vec3> rim;
+    for(int j = 0; j < 16; ++j)
+      rim.push_back({s * std::cos(2. * M_PI * j / 16.), s * std::sin(2. * M_PI * j / 16.), rho});
+    const auto ring = update(n, rim, rho - 1e-12, 0.5 * (1. - rho * rho) - 1e-9);
+    CHECK(ring.eigenvalues[2] == Approx(0.5 * (1. - rho * rho)).epsilon(1e-9));
+    CHECK(ring.kind == psx::Feature_label::corner); // τ just below (1 - ρ²)/2: the corner branch fires
+    // Two groups on opposite sides of the rim: λ2 = 1 - ρ², the edge branch's bound. With τ = 0.3
+    // it fires for ρ = 0.8 (1 - ρ² = 0.36), never for ρ = 0.95 (0.0975).
+    const std::vector<Vec3> pair(8, Vec3{s, 0., rho}), other(8, Vec3{-s, 0., rho});
+    std::vector<Vec3> two = pair;
+    two.insert(two.end(), other.begin(), other.end());
+    const auto split = update(n, two, rho - 1e-12, 0.3);
+    CHECK(split.eigenvalues[1] == Approx(1. - rho * rho).epsilon(1e-9));
+    CHECK(split.kind == (1. - rho * rho >= 0.3 ? psx::Feature_label::edge : psx::Feature_label::face));
+  }
+}
+
+TEST_CASE("Stage 2 by tangent planes: a point on an edge, on a corner, beside an edge, on a face", "[nvt]")
+{
+  // Two faces z = 0 (normal z) and x = 0 (normal x) meeting on the y axis, and a third y = 0 for
+  // the corner; neighbors on a grid of spacing 1, normals exact, band 0.3, τ = 0.3.
+  std::vector<Vec3> offsets, normals;
+  const auto classify = [&](const Vec3& at) {
+    std::vector<Vec3> relative;
+    for(const Vec3& p : offsets)
+      relative.push_back({p[0] - at[0], p[1] - at[1], p[2] - at[2]});
+    std::vector<std::size_t> voters;
+    // The point's own normal: that of the first face it lies on.
+    const Vec3 own = at[2] == 0. ? Vec3{0., 0., 1.} : at[0] == 0. ? Vec3{1., 0., 0.} : Vec3{0., 1., 0.};
+    return psx::internal::classify_by_tangent_planes(
+      own, relative.size(), [&](std::size_t j) { return relative[j]; }, [&](std::size_t j) { return normals[j]; }, 0.3,
+      0.3, voters);
+  };
+  for(int a = 1; a <= 3; ++a)
+    for(int b = 0; b <= 3; ++b) {
+      offsets.push_back({double(a), double(b), 0.}); // z = 0, x > 0
+      normals.push_back({0., 0., 1.});
+      offsets.push_back({0., double(b), double(a)}); // x = 0, z > 0
+      normals.push_back({1., 0., 0.});
+    }
+  const auto on_edge = classify({0., 1., 0.});
+  CHECK(on_edge.kind == psx::Feature_label::edge);
+  CHECK(std::abs(on_edge.edge_direction[1]) == Approx(1.).epsilon(1e-9)); // along y
+  CHECK(classify({1., 1., 0.}).kind == psx::Feature_label::face); // a spacing beside the edge: only z = 0 passes
+  CHECK(classify({2., 2., 0.}).kind == psx::Feature_label::face);
+  for(int a = 1; a <= 3; ++a)
+    for(int b = 0; b <= 3; ++b) {
+      offsets.push_back({double(a), 0., double(b)}); // y = 0
+      normals.push_back({0., 1., 0.});
+    }
+  CHECK(classify({0., 0., 0.}).kind == psx::Feature_label::corner); // 13, 12 and 12 voters of the three faces
+}

@@ -1,6 +1,7 @@
 // Algorithm 5 (thesis ch. 8) on a noisy cube and a noisy sphere against ground truth, its
 // bounds, and its input contract.
 #include <CGAL/Point_set_processing_ext/estimate_pca_normals.h>
+#include <CGAL/Point_set_processing_ext/estimate_robust_normals.h>
 #include <CGAL/Point_set_processing_ext/nvt_denoise_point_set.h>
 #include <CGAL/Point_set_processing_ext/synthetic_point_sets.h>
 
@@ -9,6 +10,7 @@
 #include <CGAL/Point_set_processing_ext/quality_metrics.h>
 #include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
 #include <CGAL/Surface_mesh.h>
+#include <CGAL/bilateral_smooth_point_set.h>
 
 #include <catch2/catch.hpp>
 
@@ -31,6 +33,10 @@ double distance_to_cube(const Point& p)
                                    std::pow(std::max(a[2], 0.), 2));
   return outside > 0. ? outside : -std::max({a[0], a[1], a[2]});
 }
+std::vector<Vector> normals_of(const Point_set& set)
+{
+  return std::vector<Vector>(set.normals().begin(), set.normals().end());
+}
 Point_set with_normals(const std::vector<Point>& points, const std::vector<Vector>& normals)
 {
   Point_set set;
@@ -49,8 +55,10 @@ TEST_CASE("NVT denoising of a noisy cube: closer to the surface, better normals 
   const std::vector<Vector> pca = psx::internal::oriented_pca_normals(noisy, 16);
   Point_set set = with_normals(noisy, pca);
   auto feature = set.add_property_map<int>("feature", -1).first;
+  // The thesis's stages 2 and 3 (8.8)-(8.10), whose classes this test counts.
+  const auto thesis = psx::parameters::nvt_features(psx::Nvt_features::covariance);
   const psx::Nvt_denoising_summary summary = psx::nvt_denoise_point_set<CGAL::Parallel_tag>(
-    set, psx::parameters::normal_map(set.normal_map()).nvt_feature_map(feature));
+    set, thesis.normal_map(set.normal_map()).nvt_feature_map(feature));
   REQUIRE(summary.completed);
   CHECK(set.size() == noisy.size());
   // Away from the edges (2 l from every edge) the exact normal is the face's.
@@ -106,7 +114,7 @@ TEST_CASE("NVT denoising of a noisy cube: closer to the surface, better normals 
   // The automatic τ (§8.3.1) lands in the thesis's range for synthetic data and keeps the floors.
   Point_set automatic = with_normals(noisy, pca);
   const auto chosen = psx::nvt_denoise_point_set<CGAL::Parallel_tag>(
-    automatic, psx::parameters::normal_map(automatic.normal_map()).nvt_automatic_tau(true));
+    automatic, thesis.normal_map(automatic.normal_map()).nvt_automatic_tau(true));
   const auto [after_automatic, mad_automatic] = score(automatic);
   INFO("automatic tau " << chosen.tau << ": mean distance " << after_automatic << ", MAD away from edges "
                         << mad_automatic << " deg");
@@ -122,7 +130,7 @@ TEST_CASE("NVT denoising of a noisy cube: closer to the surface, better normals 
   // of §8.3.1), and the floors hold.
   Point_set both = with_normals(noisy, pca);
   const auto chosen_both = psx::nvt_denoise_point_set<CGAL::Parallel_tag>(
-    both, psx::parameters::normal_map(both.normal_map()).nvt_automatic_tau(true).nvt_automatic_rho(true));
+    both, thesis.normal_map(both.normal_map()).nvt_automatic_tau(true).nvt_automatic_rho(true));
   const auto [after_both, mad_both] = score(both);
   INFO("automatic rho " << chosen_both.rho << ", tau " << chosen_both.tau << ": mean distance " << after_both
                         << ", MAD away from edges " << mad_both << " deg");
@@ -186,7 +194,8 @@ TEST_CASE("NVT denoising of the thesis's noisy cube mesh pulls edge points onto 
       v = -v;
   Point_set set = with_normals(noisy, normals);
   psx::nvt_denoise_point_set<CGAL::Parallel_tag>(
-    set, psx::parameters::normal_map(set.normal_map()).nvt_tau(0.3).nvt_rho(0.95).number_of_iterations(150));
+    set, psx::parameters::normal_map(set.normal_map()).nvt_tau(0.3).nvt_rho(0.95).number_of_iterations(150)
+           .nvt_features(psx::Nvt_features::covariance));
   const auto denoised = [&](std::size_t i) {
     return set.point(Point_set::Index(static_cast<Point_set::Index::size_type>(i)));
   };
@@ -328,4 +337,109 @@ TEST_CASE("NVT denoising rejects bad input and leaves it untouched, also when ca
   CHECK_FALSE(cancelled.completed);
   CHECK(cancelled.iterations == 3);
   CHECK(untouched());
+}
+
+TEST_CASE("NVT denoising of raw points keeps the cube's edges and corners sharp, better than CGAL's bilateral "
+          "smoothing", "[nvt_denoise]")
+{
+  // The set-up of the scans issue: the thesis's cube with two sides at quarter density, noise of
+  // 0.3 spacings along the normal, no input normals. The defaults: robust initial normals,
+  // corners and edges from the tangent planes through each point.
+  auto cube = psx::generate_cube(21, 1., true);
+  const std::vector<Point> clean = cube.points;
+  const double spacing = psx::add_gaussian_noise(cube, 0.3, psx::Noise_direction::along_normal, 44);
+  const std::vector<Point> noisy = cube.points;
+  Point_set raw;
+  for(const Point& p : noisy)
+    raw.insert(p);
+  const auto raw_summary = psx::nvt_denoise_point_set<CGAL::Parallel_tag>(raw);
+  REQUIRE(raw_summary.estimated_normals);
+  CHECK(raw_summary.features == psx::Nvt_features::tangent_planes);
+  CHECK(raw_summary.noise > 0.);
+  // The same run with the initial normals it estimated given, to read the filtered normals.
+  Point_set ours = with_normals(noisy, psx::internal::oriented_robust_normals(noisy, psx::defaults::pca_k));
+  psx::nvt_denoise_point_set<CGAL::Parallel_tag>(ours, psx::parameters::normal_map(ours.normal_map()));
+  for(std::size_t i = 0; i < noisy.size(); ++i)
+    REQUIRE(ours.point(Point_set::Index(std::uint32_t(i))) == raw.point(Point_set::Index(std::uint32_t(i))));
+  // CGAL's bilateral smoothing from PCA normals (k = 16, MST), 3 passes of k = 16.
+  const std::vector<Vector> pca = psx::internal::oriented_pca_normals(noisy, 16);
+  std::vector<std::pair<Point, Vector>> bilateral;
+  for(std::size_t i = 0; i < noisy.size(); ++i)
+    bilateral.emplace_back(noisy[i], pca[i]);
+  for(int pass = 0; pass < 3; ++pass)
+    CGAL::bilateral_smooth_point_set<CGAL::Parallel_tag>(
+      bilateral, 16,
+      CGAL::parameters::point_map(CGAL::First_of_pair_property_map<std::pair<Point, Vector>>())
+        .normal_map(CGAL::Second_of_pair_property_map<std::pair<Point, Vector>>()));
+  Point_set theirs;
+  theirs.add_normal_map();
+  for(const auto& [p, n] : bilateral)
+    theirs.insert(p, n);
+
+  struct Figures
+  {
+    double near_normals = 0., near_distance = 0., all_distance = 0., far_mad = 0., corner_distance = 0.;
+    std::size_t corners_within = 0;
+  };
+  const auto angle_to_faces = [&](std::size_t i, const Vector& v) {
+    double best = 180.;
+    for(int axis = 0; axis < 3; ++axis)
+      if(std::abs(std::abs(clean[i][axis]) - 0.5) < 1e-9) {
+        const double c = std::abs(v[axis]) / std::sqrt(v.squared_length());
+        best = std::min(best, std::acos(std::min(1., c)) * 180. / M_PI);
+      }
+    return best;
+  };
+  const auto figures = [&](const Point_set& result, const std::vector<Vector>& normals) {
+    Figures f;
+    std::size_t nb_near = 0, nb_far = 0;
+    double near_before = 0., all_before = 0., far_pca = 0.;
+    for(std::size_t i = 0; i < noisy.size(); ++i) {
+      std::array<double, 3> a{std::abs(clean[i].x()), std::abs(clean[i].y()), std::abs(clean[i].z())};
+      std::sort(a.begin(), a.end());
+      const Point& p = result.point(Point_set::Index(std::uint32_t(i)));
+      all_before += std::abs(distance_to_cube(noisy[i]));
+      f.all_distance += std::abs(distance_to_cube(p));
+      if(0.5 - a[1] <= 2. * spacing) {
+        ++nb_near;
+        f.near_normals += angle_to_faces(i, normals[i]) <= 10.;
+        near_before += std::abs(distance_to_cube(noisy[i]));
+        f.near_distance += std::abs(distance_to_cube(p));
+      } else {
+        ++nb_far;
+        f.far_mad += std::acos(std::min(1., std::abs(normals[i] * cube.normals[i]) / std::sqrt(normals[i].squared_length()))) * 180. / M_PI;
+        far_pca += std::acos(std::min(1., std::abs(pca[i] * cube.normals[i]) / std::sqrt(pca[i].squared_length()))) * 180. / M_PI;
+      }
+    }
+    f.near_normals /= double(nb_near);
+    f.near_distance /= near_before;
+    f.all_distance /= all_before;
+    f.far_mad /= far_pca; // relative to PCA's normals
+    for(int c = 0; c < 8; ++c) {
+      const Point corner(c & 1 ? 0.5 : -0.5, c & 2 ? 0.5 : -0.5, c & 4 ? 0.5 : -0.5);
+      double nearest = std::numeric_limits<double>::infinity();
+      for(const Point& p : result.points())
+        nearest = std::min(nearest, std::sqrt(CGAL::squared_distance(corner, p)));
+      f.corners_within += nearest <= 0.75 * spacing;
+      f.corner_distance += nearest / spacing / 8.;
+    }
+    return f;
+  };
+  const Figures a = figures(ours, normals_of(ours)), b = figures(theirs, normals_of(theirs));
+  INFO("ours / bilateral: near-edge normals within 10 degrees " << a.near_normals << " / " << b.near_normals
+       << ", near-edge distance " << a.near_distance << " / " << b.near_distance << ", all points' distance "
+       << a.all_distance << " / " << b.all_distance << ", MAD away from edges (x PCA) " << a.far_mad << " / "
+       << b.far_mad << ", corners within 0.75 spacing " << a.corners_within << " / " << b.corners_within
+       << ", mean corner distance (spacings) " << a.corner_distance << " / " << b.corner_distance);
+  CHECK(a.near_normals >= 0.75);
+  CHECK(a.near_distance <= 0.6);
+  CHECK(a.all_distance <= 0.5);
+  CHECK(a.far_mad <= 0.7);
+  CHECK(a.corners_within >= 8 * 9 / 10 + 1); // at least 90 % of the 8 corners
+  CHECK(a.near_normals > b.near_normals);
+  CHECK(a.near_distance < b.near_distance);
+  CHECK(a.all_distance < b.all_distance);
+  CHECK(a.far_mad < b.far_mad);
+  CHECK(a.corners_within >= b.corners_within);
+  CHECK(a.corner_distance < b.corner_distance);
 }

@@ -25,13 +25,22 @@ int run_denoise(const Arguments& args)
   if(shape_aware)
     psx::check_sigmoid_parameters(a, b);
   psx::check_nvt_parameters(psx::parameters::number_of_iterations(iterations).nvt_tau(tau).nvt_rho(rho));
+  const auto initial = args.choice("initial-normals", {"robust", "pca"}) == "robust" ? psx::Nvt_initial_normals::robust
+                                                                                      : psx::Nvt_initial_normals::pca;
+  const auto features = args.choice("features", {"tangent-planes", "covariance"}) == "tangent-planes"
+                          ? psx::Nvt_features::tangent_planes
+                          : psx::Nvt_features::covariance;
   Point_set points = read_points(args.operand(0));
-  ensure_normals(points, "the votes");
+  // The normals nvt_denoise_point_set() would estimate, here so that the filtered ones are written.
+  Normal_estimation how = default_normal_estimation();
+  how.method = initial == psx::Nvt_initial_normals::robust ? "robust" : "pca";
+  ensure_normals(points, "the votes", how);
   // The output's `feature` property: an input one of that name (as from an earlier run) is
   // overwritten.
   auto feature = points.add_property_map<int>("feature", 0).first;
   const auto np = psx::parameters::normal_map(points.normal_map())
                     .nvt_feature_map(feature)
+                    .nvt_features(features)
                     .number_of_iterations(iterations)
                     .shape_aware(shape_aware)
                     .sigmoid_b(b)
@@ -59,6 +68,8 @@ int run_denoise(const Arguments& args)
                              .add("corners", summary.corners)
                              .add("edges", summary.edges)
                              .add("flats", summary.flats)
+                             .add("features", features == psx::Nvt_features::tangent_planes ? "tangent-planes" : "covariance")
+                             .add("noise", summary.noise)
                              .str();
   print_result(args, args.operand(1), "denoised points, filtered normals, feature 0 flat 1 edge 2 corner", json);
   return ok;
@@ -81,6 +92,9 @@ Command denoise_command()
            {"rho", "R", default_text(defaults::nvt_rho), "ρ, the cosine of the voters' cone (8.1)"},
            {"sigmoid-a", "A", "", "shape-aware votes (§1.5.1) with this sigmoid shift a (default ρ)"},
            {"sigmoid-b", "B", default_text(defaults::sigmoid_b), "shape-aware votes with this steepness b"},
+           {"initial-normals", "robust|pca", "robust", "normals estimated where the input has none"},
+           {"features", "tangent-planes|covariance", "tangent-planes",
+            "corners and edges from the tangent planes through a point, or the thesis's covariance (8.8)"},
            flag("json", "print the summary as JSON")},
           run_denoise};
 }

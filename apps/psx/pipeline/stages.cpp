@@ -150,7 +150,11 @@ void denoise_stage(Pipeline_run& run)
   run.report.run("denoise", "NVT, Algorithm 5, " + (s.automatic_tau ? std::string("automatic tau") : "tau " + fixed(s.tau)),
                  [&] {
                    auto feature = run.points.add_property_map<int>("feature", 0).first;
+                   // The thesis's stage 2 (8.8)-(8.10) for now: the pipeline starts from PCA normals,
+                   // and with the tangent planes its VSA stage finds 7 proxies on the cube (6 faces);
+                   // the move to the raw-scan defaults comes with that stage's re-measurement.
                    const auto np = psx::parameters::normal_map(run.points.normal_map())
+                                     .nvt_features(psx::Nvt_features::covariance)
                                      .nvt_feature_map(feature)
                                      .number_of_iterations(s.iterations)
                                      .callback(progress_bar("denoising"));

@@ -132,6 +132,13 @@ constexpr double nvt_feature_threshold = 0.05;
 constexpr double nvt_normal_bandwidth = 16.;
 /// The distance bandwidth of W_ij (8.17), a factor of 1/δ²: the printed 4.
 constexpr double nvt_distance_bandwidth = 4.;
+/// `Nvt_features::tangent_planes`: a neighbor's filtered tangent plane votes at a point when it
+/// passes within this many σ̂ of it (σ̂: the noise of the input, as in `estimate_robust_normals()`).
+/// On the noisy cube of the tests (noise 0.3 spacings) 1, 2 and 3 put every corner within 0.75
+/// spacings of an output point and left the mean distance to the cube within 0.02 of each other;
+/// 3 classified twice as many points edges as 1 (a band of 0.9 spacings reaches the row beside an
+/// edge line), 2 keeps to the edge lines' noise.
+constexpr double nvt_plane_band = 2.;
 
 // --- variational shape approximation (ch. 5) ------------------------------------------------------
 

@@ -128,6 +128,40 @@ std::array<double, 3> robust_normal(std::size_t i, std::size_t count, NeighborAt
   return refit.eigenvectors[0];
 }
 
+// σ̂ of the estimator: the root of the median of `residuals` (the planes' mean squared residuals,
+// reordered), at least `floor` times the mean of `nearest` (the distances to the nearest
+// neighbors), so that noise-free data keep a positive scale.
+inline double noise_scale(std::vector<double>& residuals, const std::vector<double>& nearest, double floor)
+{
+  if(residuals.empty())
+    return 0.;
+  double spacing = 0.;
+  for(double d : nearest)
+    spacing += d;
+  spacing /= double(nearest.size());
+  const auto middle = residuals.begin() + std::ptrdiff_t(residuals.size() / 2);
+  std::nth_element(residuals.begin(), middle, residuals.end());
+  return (std::max)(std::sqrt(*middle), floor * spacing);
+}
+
+// σ̂ of the points of `search` with planes of k neighbors, as `estimate_robust_normals()` finds it:
+// the noise scale the denoising's tangent planes are compared with.
+template <typename ConcurrencyTag, typename NeighborSearch>
+double plane_noise_scale(const NeighborSearch& search, unsigned int k)
+{
+  const std::size_t n = search.size();
+  std::vector<double> residuals(n, 0.), nearest(n, 0.);
+  for_each_neighborhood<ConcurrencyTag>(search, Neighborhood::k_nearest(k),
+                                        [&](std::size_t i, const std::vector<Neighbor>& neighbors) {
+                                          residuals[i] = local_plane(neighbors.size(), [&](std::size_t j) {
+                                                           return offset(search, i, neighbors[j].index);
+                                                         }).residual;
+                                          if(!neighbors.empty())
+                                            nearest[i] = std::sqrt(neighbors.front().squared_distance);
+                                        });
+  return noise_scale(residuals, nearest, defaults::robust_normal_noise_floor);
+}
+
 // The estimator over all points of `search`, normals in input order. The neighborhoods (the
 // reach × k nearest, stored once: the planes read their first k) take the first half of the
 // progress, the planes and the normals a quarter each. Returns false if `callback` cancelled.
@@ -167,13 +201,7 @@ bool robust_normals(const NeighborSearch& search, unsigned int k, const Robust_n
        },
        part(0.5, 0.25)))
     return false;
-  double spacing = 0.;
-  for(double d : nearest)
-    spacing += d;
-  spacing /= double((std::max)(n, std::size_t(1)));
-  const auto middle = residuals.begin() + std::ptrdiff_t(n / 2);
-  std::nth_element(residuals.begin(), middle, residuals.end());
-  const double sigma = (std::max)(std::sqrt(*middle), options.noise_floor * spacing);
+  const double sigma = noise_scale(residuals, nearest, options.noise_floor);
   return for_each_chunk<ConcurrencyTag>(
     n,
     [&](std::size_t begin, std::size_t end) {

@@ -11,6 +11,7 @@
 #include <CGAL/Point_set_processing_ext/defaults.h>
 #include <CGAL/Point_set_processing_ext/Kd_tree_search.h>
 #include <CGAL/Point_set_processing_ext/estimate_pca_normals.h>
+#include <CGAL/Point_set_processing_ext/estimate_robust_normals.h>
 #include <CGAL/Point_set_processing_ext/internal/named_parameters.h>
 #include <CGAL/Point_set_processing_ext/internal/normal_voting_tensor.h>
 #include <CGAL/Point_set_processing_ext/internal/parallel_chunks.h>
@@ -30,6 +31,36 @@
 namespace CGAL {
 namespace Point_set_processing_ext {
 
+/// \ingroup PkgPointSetProcessingExtDenoising
+/// The normals `nvt_denoise_point_set()` starts from when the input has none
+/// (`nvt_initial_normals`). Both use k = `defaults::pca_k` and CGAL's MST orientation.
+enum class Nvt_initial_normals
+{
+  robust, ///< `estimate_robust_normals()`: each point's normal stays on its face at sharp edges
+  pca     ///< `estimate_pca_normals()`: blended across edges (the package's start until 0.1)
+};
+
+/// \ingroup PkgPointSetProcessingExtDenoising
+/// How `nvt_denoise_point_set()` finds corners and edges and which planes move them
+/// (`nvt_features`).
+enum class Nvt_features
+{
+  /// The neighbors whose filtered tangent planes pass within `nvt_plane_band` σ̂ of the point
+  /// vote; the BEO of their normals' tensor with τ classifies, and the corner (8.11) and edge
+  /// (8.13) quadrics use the voters' planes only (see `internal::classify_by_tangent_planes()`).
+  tangent_planes,
+  /// The thesis's §8.2.2: the covariance (8.8)-(8.10) of the neighbors with similar normals,
+  /// the quadrics over all neighbors.
+  covariance
+};
+
+namespace defaults {
+/// `nvt_initial_normals`: on raw scans PCA's blended normals round the edges (see the manual).
+constexpr Nvt_initial_normals nvt_initial_normals = Nvt_initial_normals::robust;
+/// `nvt_features`: with normals that stay on their faces, (8.8)-(8.10) finds no feature.
+constexpr Nvt_features nvt_features = Nvt_features::tangent_planes;
+} // namespace defaults
+
 /// \cond SKIP_IN_MANUAL
 namespace internal {
 
@@ -43,6 +74,9 @@ struct Nvt_options
   Flat_update_bandwidths bandwidths; // the factors of (8.17)
   bool shape_aware;           // §1.5.1: sigmoid votes in stage 1
   double sigmoid_a, sigmoid_b; // (1.13); a defaults to ρ, as the thesis set it (a = 0.95 with ρ = 0.95)
+  Nvt_initial_normals initial_normals; // without input normals
+  Nvt_features features;      // stages 2 and 3
+  double plane_band;          // of Nvt_features::tangent_planes, in σ̂
 };
 
 template <typename NamedParameters>
@@ -69,6 +103,10 @@ Nvt_options nvt_options(const NamedParameters& np)
           "non-negative and finite", o.bandwidths.normal);
   require(o.bandwidths.distance >= 0. && std::isfinite(o.bandwidths.distance), "nvt_distance_bandwidth",
           "non-negative and finite", o.bandwidths.distance);
+  o.initial_normals = parameter_or(np, internal_np::nvt_initial_normals, defaults::nvt_initial_normals);
+  o.features = parameter_or(np, internal_np::nvt_features, defaults::nvt_features);
+  o.plane_band = double(parameter_or(np, internal_np::nvt_plane_band, defaults::nvt_plane_band));
+  require(o.plane_band > 0. && std::isfinite(o.plane_band), "nvt_plane_band", "positive and finite", o.plane_band);
   o.shape_aware = bool(parameter_or(np, internal_np::shape_aware, false));
   o.sigmoid_a = double(parameter_or(np, internal_np::sigmoid_a, o.rho));
   o.sigmoid_b = double(parameter_or(np, internal_np::sigmoid_b, defaults::sigmoid_b));
@@ -111,7 +149,9 @@ struct Nvt_denoising_summary
   double sigmoid_a = 0., sigmoid_b = 0.; ///< their (a, b) (1.13), when `shape_aware`
   std::size_t corners = 0, edges = 0, flats = 0; ///< classes of the last iteration
   double moved_mean = 0.;     ///< mean distance of the output to the input positions
-  bool estimated_normals = false; ///< the input had none: PCA + MST normals were used
+  bool estimated_normals = false; ///< the input had none: `nvt_initial_normals` were estimated
+  Nvt_features features = defaults::nvt_features; ///< how corners and edges were found
+  double noise = 0.;          ///< σ̂ of the input (`Nvt_features::tangent_planes` only, else 0)
   bool completed = true;      ///< false if the callback cancelled (nothing was written)
 };
 
@@ -124,19 +164,35 @@ struct Nvt_denoising_summary
 ///    whose normals pass the cut-off <n_i, n_j> >= ρ (8.2)/(8.3) (or, with `shape_aware(true)`,
 ///    of all of them weighted by the sigmoid w^sig(a, b) of (1.13), §1.5.1), binary eigenvalue
 ///    optimization with τ, the update ñ = D n + T~ n (8.6)/(8.7), normalized;
-/// 2. classification into corners, edges and flat points from the covariance (8.8) of the
-///    neighbors with similar filtered normals (one ρ for (8.3) and (8.9); eigenvalues divided by
-///    ε² against `nvt_feature_threshold`, see the manual);
-/// 3. position updates by restricted quadrics: corners (8.11), edges (8.13), flat points along
+/// 2. classification into corners, edges and flat points. By default
+///    (`Nvt_features::tangent_planes`, beyond the thesis) from the neighbors whose filtered
+///    tangent planes pass within `nvt_plane_band` σ̂ of the point: the BEO with τ of their
+///    normals' tensor (8.1), so that a point on an edge or a corner, which lies on the planes of
+///    two or three faces, is found even when every normal stays on its face. With
+///    `Nvt_features::covariance` the thesis's: the covariance (8.8) of the neighbors with similar
+///    filtered normals (one ρ for (8.3) and (8.9); eigenvalues divided by ε² against
+///    `nvt_feature_threshold`, see the manual);
+/// 3. position updates by restricted quadrics: corners (8.11), edges (8.13) (from the voters'
+///    planes with `tangent_planes`, from all neighbors' with `covariance`), flat points along
 ///    their normal (8.16) with α and the weights (8.17); a move is taken only if the point stays
 ///    within ν of its input position (8.12)/(8.14)/(8.16).
+///
+/// τ and ρ in stage 1: every voter of (8.3) is within arccos ρ of n_i, and the normals are unit,
+/// so λ1 >= n_i^T T_i n_i >= ρ² and λ2 + λ3 <= 1 - ρ². The BEO's edge branch needs
+/// τ <= 1 - ρ², its corner branch τ <= (1 - ρ²)/2: at the defaults (ρ = 0.95, 1 - ρ² = 0.0975,
+/// τ = 0.3) neither can fire, and stage 1 is a windowed mode seeker that keeps each normal on its
+/// face; the features are then stage 2's. With a lower ρ (e.g. ρ = 0, all neighbors within 90°)
+/// the branches fire at edges and corners (the tests build a case for each).
 /// The neighborhoods are queried again at the start of every iteration (the points move).
 ///
 /// \tparam ConcurrencyTag `CGAL::Sequential_tag` or `CGAL::Parallel_tag`
 /// \param points the input; positions (and normals, when a normal map is there) are replaced
 /// \param np `point_map`; `normal_map` (input normals, replaced by the filtered ones; without
-///        one, PCA normals with k = 16 oriented by MST are estimated and nothing is written
-///        back); `number_of_iterations` (I, 20); `nvt_tau` (τ, 0.3); `nvt_automatic_tau` (false;
+///        one, normals with k = 16 oriented by MST are estimated and nothing is written
+///        back; `nvt_initial_normals`, `Nvt_initial_normals::robust` by default, says which);
+///        `nvt_features` (`Nvt_features::tangent_planes`; `covariance` for the thesis's stage 2);
+///        `nvt_plane_band` (2, in σ̂: the root of the median mean squared residual of the input's
+///        16-neighbor planes, as in `estimate_robust_normals()`); `number_of_iterations` (I, 20); `nvt_tau` (τ, 0.3); `nvt_automatic_tau` (false;
 ///        true chooses τ from the tensors' eigenvalues at the input normals, see
 ///        `internal::automatic_tau()`, and excludes `nvt_tau`); `nvt_automatic_rho` (false; true
 ///        sets ρ to the cosine of 1.6 median angles between neighbors' input normals, see
@@ -157,7 +213,7 @@ struct Nvt_denoising_summary
 ///         points, all at one place, non-finite coordinates or zero input normals;
 ///         `std::invalid_argument` for a parameter out of range: τ not in (0, 1),
 ///         ρ not in [-1, 1], ε, ν or D not positive and finite, α not in (0, 1], I = 0, a
-///         bandwidth negative or not finite,
+///         bandwidth negative or not finite, `nvt_plane_band` not positive and finite,
 ///         `nvt_feature_threshold` not in (0, 1), and with `shape_aware` a not in [0, 1) or b < 1.
 ///
 /// The point count never changes.
@@ -205,7 +261,9 @@ Nvt_denoising_summary nvt_denoise_point_set(PointRange& points, const NamedParam
   }
   if(!has_normals) {
     summary.estimated_normals = true;
-    const std::vector<Vector_3> estimated = internal::oriented_pca_normals(input, defaults::pca_k);
+    const std::vector<Vector_3> estimated = o.initial_normals == Nvt_initial_normals::robust
+                                              ? internal::oriented_robust_normals(input, defaults::pca_k)
+                                              : internal::oriented_pca_normals(input, defaults::pca_k);
     for(std::size_t i = 0; i < n; ++i)
       normals[i] = internal::normalized3(internal::to_vec3(estimated[i]));
   }
@@ -233,6 +291,14 @@ Nvt_denoising_summary nvt_denoise_point_set(PointRange& points, const NamedParam
   internal::require(nu > 0. && std::isfinite(nu), "nvt_nu", "positive and finite", nu);
   summary.epsilon = epsilon;
   summary.nu = nu;
+  summary.features = o.features;
+  // The band of the tangent planes, from the noise of the input positions.
+  if(o.features == Nvt_features::tangent_planes) {
+    if(!search)
+      search.emplace(input, defaults::bucket_size, Point_layout::as_given, ConcurrencyTag());
+    summary.noise = internal::plane_noise_scale<ConcurrencyTag>(*search, defaults::pca_k);
+  }
+  const double plane_band = o.plane_band * summary.noise;
 
   // Replaced by the automatic choices in the first iteration, if asked; a follows an automatic ρ
   // unless given.
@@ -302,8 +368,12 @@ Nvt_denoising_summary nvt_denoise_point_set(PointRange& points, const NamedParam
     else
       filter_normals(internal::Binary_vote{rho});
     summary.tau = tau;
-    // Stage 2 (8.8)-(8.10).
+    // Stage 2: (8.8)-(8.10), or the tangent planes through each point, which also choose the
+    // planes of its corner or edge quadric (`voters`, as offsets into the neighbor list).
+    const bool by_planes = o.features == Nvt_features::tangent_planes;
     internal::for_each_chunk<ConcurrencyTag>(n, [&](std::size_t begin, std::size_t end) {
+      if(by_planes)
+        return;
       for(std::size_t row = begin; row < end; ++row) {
         const std::size_t i = rows[row];
         const auto nbrs = neighborhoods.neighbors(i);
@@ -314,18 +384,33 @@ Nvt_denoising_summary nvt_denoise_point_set(PointRange& points, const NamedParam
     });
     // Stage 3 (8.11)-(8.17), each move bounded by ν from the input position.
     internal::for_each_chunk<ConcurrencyTag>(n, [&](std::size_t begin, std::size_t end) {
+      std::vector<std::size_t> voters;
       for(std::size_t row = begin; row < end; ++row) {
         const std::size_t i = rows[row];
         const auto nbrs = neighborhoods.neighbors(i);
         const auto offset_at = offset_of_neighbor(i, nbrs);
         const auto normal_at = [&](std::size_t j) { return filtered[nbrs.index(j)]; };
+        if(by_planes)
+          classes[i] = internal::classify_by_tangent_planes(filtered[i], nbrs.size(), offset_at, normal_at, plane_band,
+                                                            tau, voters);
+        // The corner (8.11) and edge (8.13) quadrics: over all neighbors' planes (the thesis's),
+        // or over the voters' and the point's own.
+        const auto feature_target = [&](std::size_t count, auto plane_offset, auto plane_normal) {
+          return classes[i].kind == Feature_label::corner
+                   ? internal::corner_target(count, plane_offset, plane_normal)
+                   : internal::edge_target(classes[i].edge_direction, count, plane_offset, plane_normal);
+        };
         std::optional<Vec3> target;
         switch(classes[i].kind) {
         case Feature_label::corner:
-          target = internal::corner_target(nbrs.size(), offset_at, normal_at);
-          break;
         case Feature_label::edge:
-          target = internal::edge_target(classes[i].edge_direction, nbrs.size(), offset_at, normal_at);
+          if(by_planes)
+            target = feature_target(
+              voters.size() + 1,
+              [&](std::size_t v) { return v == voters.size() ? Vec3{0., 0., 0.} : offset_at(voters[v]); },
+              [&](std::size_t v) { return v == voters.size() ? filtered[i] : normal_at(voters[v]); });
+          else
+            target = feature_target(nbrs.size(), offset_at, normal_at);
           break;
         case Feature_label::face: {
           // δ of (8.17): half the diameter of N_ε(p_i), taken as its farthest member's distance

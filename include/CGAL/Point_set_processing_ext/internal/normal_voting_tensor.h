@@ -191,7 +191,7 @@ struct Feature_class
 {
   Feature_label kind = Feature_label::face; ///< flat (face), edge or corner
   Vec3 edge_direction{};                ///< y_{i,1}: the eigenvector of μ1 (unit)
-  std::array<double, 3> normalized_eigenvalues{}; ///< μ_l / ε², decreasing
+  std::array<double, 3> normalized_eigenvalues{}; ///< μ_l / ε² (or, by tangent planes, λ_l), decreasing
 };
 
 /// Classifies p_i from the covariance (8.8) of itself and its metric neighbors N_ε(p_i)
@@ -244,6 +244,50 @@ Feature_class classify_point(const Vec3& normal, std::size_t count, OffsetAt off
     result.kind = Feature_label::edge;
   else
     result.kind = Feature_label::corner;
+  return result;
+}
+
+/// Stage 2 from the tangent planes through p_i (`Nvt_features::tangent_planes`, beyond the
+/// thesis): the voters are p_i itself and the metric neighbors whose filtered tangent plane
+/// passes within `band` of p_i, |<ñ_j, p_j - p_i>| <= band (`offset_at(j)` = p_j - p_i,
+/// `normal_at(j)` = ñ_j); their indices are written to `voters`. The tensor (8.1) of the voters'
+/// normals, with the BEO's rule and τ, gives the class: corner if λ3 >= τ, edge if λ2 >= τ > λ3,
+/// flat otherwise; the edge direction is the eigenvector of λ3.
+///
+/// Why: (8.8)-(8.10) looks for features among the neighbors whose normals agree with ñ_i. When
+/// the normals stay on their faces (robust initial normals), those neighbors all lie on p_i's
+/// face, every point is flat, and a noisy corner or edge point is only pulled onto one face. A
+/// point on an edge lies on the planes of both faces, and one beside it (a spacing or more
+/// away, more than the noise) on one only: the planes through the point say which points
+/// the quadrics (8.11)/(8.13) should move, and with which planes. For a dihedral edge the
+/// share of the second face's voters is λ2, so τ is the least share of voters on a second face
+/// (the binary cut-off (8.3) plays no part here and puts no bound on λ2).
+template <typename OffsetAt, typename NormalAt>
+Feature_class classify_by_tangent_planes(const Vec3& normal, std::size_t count, OffsetAt offset_at,
+                                         NormalAt normal_at, double band, double tau,
+                                         std::vector<std::size_t>& voters)
+{
+  voters.clear();
+  Eigen::Matrix3d tensor = Eigen::Vector3d(normal[0], normal[1], normal[2]) *
+                           Eigen::Vector3d(normal[0], normal[1], normal[2]).transpose();
+  for(std::size_t j = 0; j < count; ++j) {
+    const Vec3 n = normal_at(j);
+    if(!(std::abs(dot3(n, offset_at(j))) <= band))
+      continue;
+    const Eigen::Vector3d v(n[0], n[1], n[2]);
+    tensor.noalias() += v * v.transpose(); // (8.1) over the voters
+    voters.push_back(j);
+  }
+  tensor /= double(voters.size() + 1);
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver;
+  solver.computeDirect(tensor);
+  Feature_class result;
+  for(int l = 0; l < 3; ++l)
+    result.normalized_eigenvalues[l] = solver.eigenvalues()(2 - l);
+  const Eigen::Vector3d along = solver.eigenvectors().col(0);
+  result.edge_direction = {along.x(), along.y(), along.z()};
+  const auto& lambda = result.normalized_eigenvalues;
+  result.kind = lambda[2] >= tau ? Feature_label::corner : lambda[1] >= tau ? Feature_label::edge : Feature_label::face;
   return result;
 }
 
