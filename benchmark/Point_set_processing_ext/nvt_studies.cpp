@@ -270,9 +270,11 @@ Result ours(const Model& m, std::optional<double> tau, bool sigmoid, double* cho
             std::optional<double> rho = std::nullopt, bool automatic_rho = false, double* chosen_rho = nullptr)
 {
   Point_set set = with_normals(m.noisy, m.noisy_normals);
+  // The thesis's stage 2 (8.8)-(8.10): these studies reproduce its tables and figures.
   const auto np = psx::parameters::normal_map(set.normal_map())
                     .number_of_iterations(m.thesis.iterations)
-                    .shape_aware(sigmoid);
+                    .shape_aware(sigmoid)
+                    .nvt_features(psx::Nvt_features::covariance);
   const auto run = [&](auto with_rho) {
     return tau ? psx::nvt_denoise_point_set<CGAL::Parallel_tag>(set, with_rho.nvt_tau(*tau))
                : psx::nvt_denoise_point_set<CGAL::Parallel_tag>(set, with_rho.nvt_automatic_tau(true));
@@ -544,7 +546,9 @@ void sphere_figures(const std::filesystem::path& out, std::ostream& md)
     Point_set set;
     for(const Point& p : points)
       set.insert(p);
-    psx::nvt_denoise_point_set<CGAL::Parallel_tag>(set, np);
+    // The thesis's set-up (PCA initial normals, stage 2 of (8.8)-(8.10)), as in Figs. 8.6-8.9.
+    psx::nvt_denoise_point_set<CGAL::Parallel_tag>(
+      set, np.nvt_features(psx::Nvt_features::covariance).nvt_initial_normals(psx::Nvt_initial_normals::pca));
     return std::vector<Point>(set.points().begin(), set.points().end());
   };
   const Point center(0., 0., 0.);
@@ -555,7 +559,7 @@ void sphere_figures(const std::filesystem::path& out, std::ostream& md)
   fig87 << "sigma,e_v_noisy,e_v_denoised\n";
   for(double sigma : {0.13, 0.25, 0.35, 0.5}) {
     const auto noisy = noisy_sphere(sigma, 7);
-    const auto result = denoise(noisy, psx::parameters::default_values());
+    const auto result = denoise(noisy, psx::parameters::number_of_iterations(psx::defaults::nvt_iterations));
     const double before = psx::sphere_shrinkage_measure(noisy, center), after = psx::sphere_shrinkage_measure(result, center);
     md << "| " << sigma << " | " << format(before, 5) << " | " << format(after, 5) << " | " << format(psx_benchmark::rms_to_unit_sphere(noisy))
        << " | " << format(psx_benchmark::rms_to_unit_sphere(result)) << " |\n";
