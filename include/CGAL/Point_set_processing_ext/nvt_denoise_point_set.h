@@ -192,7 +192,8 @@ struct Nvt_denoising_summary
 ///        back; `nvt_initial_normals`, `Nvt_initial_normals::robust` by default, says which);
 ///        `nvt_features` (`Nvt_features::tangent_planes`; `covariance` for the thesis's stage 2);
 ///        `nvt_plane_band` (2, in σ̂: the root of the median mean squared residual of the input's
-///        16-neighbor planes, as in `estimate_robust_normals()`); `number_of_iterations` (I, 20); `nvt_tau` (τ, 0.3); `nvt_automatic_tau` (false;
+///        16-neighbor planes, as in `estimate_robust_normals()`); `number_of_iterations` (I, 20);
+///        `nvt_tau` (τ, 0.3); `nvt_automatic_tau` (false;
 ///        true chooses τ from the tensors' eigenvalues at the input normals, see
 ///        `internal::automatic_tau()`, and excludes `nvt_tau`); `nvt_automatic_rho` (false; true
 ///        sets ρ to the cosine of 1.6 median angles between neighbors' input normals, see
@@ -371,17 +372,17 @@ Nvt_denoising_summary nvt_denoise_point_set(PointRange& points, const NamedParam
     // Stage 2: (8.8)-(8.10), or the tangent planes through each point, which also choose the
     // planes of its corner or edge quadric (`voters`, as offsets into the neighbor list).
     const bool by_planes = o.features == Nvt_features::tangent_planes;
-    internal::for_each_chunk<ConcurrencyTag>(n, [&](std::size_t begin, std::size_t end) {
-      if(by_planes)
-        return;
-      for(std::size_t row = begin; row < end; ++row) {
-        const std::size_t i = rows[row];
-        const auto nbrs = neighborhoods.neighbors(i);
-        classes[i] = internal::classify_point(filtered[i], nbrs.size(), offset_of_neighbor(i, nbrs),
-                                              [&](std::size_t j) { return filtered[nbrs.index(j)]; }, rho,
-                                              o.feature_threshold, epsilon);
-      }
-    });
+    if(!by_planes) {
+      internal::for_each_chunk<ConcurrencyTag>(n, [&](std::size_t begin, std::size_t end) {
+        for(std::size_t row = begin; row < end; ++row) {
+          const std::size_t i = rows[row];
+          const auto nbrs = neighborhoods.neighbors(i);
+          classes[i] = internal::classify_point(filtered[i], nbrs.size(), offset_of_neighbor(i, nbrs),
+                                                [&](std::size_t j) { return filtered[nbrs.index(j)]; }, rho,
+                                                o.feature_threshold, epsilon);
+        }
+      });
+    }
     // Stage 3 (8.11)-(8.17), each move bounded by ν from the input position.
     internal::for_each_chunk<ConcurrencyTag>(n, [&](std::size_t begin, std::size_t end) {
       std::vector<std::size_t> voters;
