@@ -323,6 +323,8 @@ TEST_CASE("NVT denoising rejects bad input and leaves it untouched, also when ca
                     Contains("`nvt_normal_bandwidth`"));
   CHECK_THROWS_WITH(psx::nvt_denoise_point_set<CGAL::Sequential_tag>(set, np::normal_map(nm).nvt_distance_bandwidth(NAN)),
                     Contains("`nvt_distance_bandwidth`"));
+  CHECK_THROWS_WITH(psx::nvt_denoise_point_set<CGAL::Sequential_tag>(set, np::normal_map(nm).nvt_plane_band(0.)),
+                    Contains("`nvt_plane_band`"));
   Point_set few;
   few.insert(Point(0, 0, 0));
   few.insert(Point(1, 0, 0));
