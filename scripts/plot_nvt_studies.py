@@ -2,8 +2,8 @@
 """Plots the figures of `nvt_studies` (thesis Figs. 8.6, 8.7, 8.9a, 8.9b) from its CSV files.
 
 usage: /usr/bin/python3 scripts/plot_nvt_studies.py DIR     (DIR: the --out of nvt_studies)
-Writes figure_8_6.png, figure_8_7.png, figure_8_9b.png and, when its CSV is there, figure_8_9a.png
-into DIR.
+Writes figure_8_6.png, figure_8_7.png, figure_8_9b.png and, when their CSV files are there,
+figure_8_9a.png and raw_cube_edges.png (the raw-points study's cube) into DIR.
 """
 import csv
 import os
@@ -25,6 +25,7 @@ def main(directory):
     if os.path.exists(os.path.join(directory, "figure_8_7.csv")):
         sphere_figures(directory)
     convergence_figure(directory)
+    raw_cube_figure(directory)
 
 
 def sphere_figures(directory):
@@ -79,6 +80,32 @@ def convergence_figure(directory):
     plt.legend()
     plt.tight_layout()
     plt.savefig(os.path.join(directory, "figure_8_9a.png"), dpi=120)
+
+
+def raw_cube_figure(directory):
+    """The cube of the raw-points study seen from a corner, each point at its output position and
+    colored by its normal's angle to the nearer face through its clean point (one fixed scale)."""
+    path = os.path.join(directory, "cube_raw_edges.csv")
+    if not os.path.exists(path):
+        return
+    with open(path) as f:
+        rows = list(csv.DictReader(f))
+    panels = [("start", "noisy input, PCA normals"), ("bilateral", "CGAL bilateral (3 passes)"),
+              ("ours", "ours, defaults")]
+    fig = plt.figure(figsize=(12, 4.4))
+    for index, (tag, title) in enumerate(panels):
+        points = [r for r in rows if r["method"] == tag]
+        axes = fig.add_subplot(1, len(panels), index + 1, projection="3d")
+        dots = axes.scatter([float(r["x"]) for r in points], [float(r["y"]) for r in points],
+                            [float(r["z"]) for r in points], c=[float(r["normal_error"]) for r in points],
+                            cmap="viridis", vmin=0.0, vmax=30.0, s=4, depthshade=False)
+        axes.view_init(elev=28, azim=40)
+        axes.set_box_aspect((1, 1, 1))
+        axes.set_axis_off()
+        axes.set_title(title)
+    bar = fig.colorbar(dots, ax=fig.axes, shrink=0.7, pad=0.02)
+    bar.set_label("normal error, degrees (clipped at 30)")
+    plt.savefig(os.path.join(directory, "raw_cube_edges.png"), dpi=110, bbox_inches="tight")
 
 
 if __name__ == "__main__":

@@ -145,6 +145,19 @@ if(PSX_BUILD_TESTS)
                    --value "${ours}[0-9.]+ \\| [0-9.]+ \\| [0-9.]+ \\| ([0-9.]+)" < 5.2
                    -- $<TARGET_FILE:nvt_studies> --study table8.1 --model cube --data ${PSX_DATA_DIR}
                    --out ${CMAKE_CURRENT_BINARY_DIR}/study_nvt)
+  # The raw-points study on the cube (no input normals): the defaults keep more near-edge
+  # normals within 10 degrees than CGAL's bilateral smoothing from PCA normals and bring the
+  # near-edge points closer (measured 0.97 against 0.52, 0.35x against 0.52x; seeded).
+  set(raw_ours "cube \\| ours, defaults \\(robust start, tangent planes\\) \\| ")
+  set(raw_bilateral "cube \\| CGAL bilateral \\(PCA start, k 16, 3 passes\\) \\| ")
+  add_test(NAME study_nvt_raw_cube
+           COMMAND ${check} --text "Raw points: no input normals"
+                   --compare "${raw_bilateral}([0-9.]+)" < "${raw_ours}([0-9.]+)"
+                   --compare "${raw_ours}[0-9.]+ \\| ([0-9.]+)x" < "${raw_bilateral}[0-9.]+ \\| ([0-9.]+)x"
+                   --value "${raw_ours}([0-9.]+)" > 0.75
+                   --value "${raw_ours}[0-9.]+ \\| ([0-9.]+)x" < 0.6
+                   -- $<TARGET_FILE:nvt_studies> --study raw --model cube --data ${PSX_DATA_DIR}
+                   --out ${CMAKE_CURRENT_BINARY_DIR}/study_nvt_raw)
   # The grid on 20,000 random points: the one-ring holds 0.45 of the 8 nearest on the uniform
   # input and 0.24 on the torus (seeded inputs: the same every run); re-stabilization after
   # the small motion takes a few rounds, and is faster than a k-d tree rebuild.

@@ -1,6 +1,6 @@
 // Studies of the denoising chapter (thesis ch. 8), printed beside the thesis's numbers.
 //
-//   nvt_studies [--data DIR] [--out DIR] [--peers DIR] [--study table8.1|convergence|sphere|all] [--model NAME]
+//   nvt_studies [--data DIR] [--out DIR] [--peers DIR] [--study table8.1|raw|convergence|sphere|all] [--model NAME]
 //
 // table8.1: Table 8.1 on the thesis's models, each a mesh whose vertices are the points:
 //   - cube: the package's grid cube, 21 points per edge, two opposite sides coarser (1,842
@@ -27,6 +27,27 @@
 //   - D_v (8.19) on the advancing-front reconstruction of the output, relative to the bounding
 //     box diagonal, x 10^-3 as in the thesis's table;
 //   - mean and RMS distance to the clean surface relative to the diagonal, and the run time.
+// raw: the models of Table 8.1 with the same noisy points but without normals, as a scan comes.
+//   Methods: the noisy points with PCA normals (k 16, MST-oriented: the start of every method
+//   that needs normals) and with our robust normals; ours with the thesis's (τ, ρ, I) from the
+//   PCA normals and its stage 2 (`Nvt_features::covariance`, `Nvt_initial_normals::pca`); ours
+//   with the defaults (robust initial normals, tangent-plane features, τ 0.3, ρ 0.95, 20
+//   iterations), and with the defaults but the thesis's I; CGAL's bilateral smoothing and jet smoothing as in Table 8.1, bilateral from
+//   the PCA normals; MeshLab's RIMLS and APSS from the same PCA normals (Table 8.1's
+//   parameters) when `scripts/run_mls_peers OUT table8_1` has run on `<model>_raw_input.ply`.
+//   The reference's sharp edges are its edges of dihedral angle above 30 degrees, its corners
+//   the vertices on three of them or more; "near" is a clean point within 2 ℓ_a of a sharp
+//   edge. Columns: the share of near points whose output normal is within 10 degrees of the
+//   normal of a reference face through the clean point (the nearer one where several are);
+//   the mean distance to the clean surface of the near points and of all points, relative to
+//   the noisy input's; the mean angle of the normals of the other points against their face
+//   normals (also relative to the PCA normals'); the share of the reference's corners whose
+//   nearest output point is within 0.75 ℓ_a; MAD (8.20) of the mesh vertex normals and D_v as
+//   in Table 8.1. Methods without normals of their own (jet smoothing) are judged by the PCA
+//   normals (k 16) of their output. Then the same methods on two scans with known planes (the
+//   synthetic L-shaped building and CGAL's building.ply with its segment_index), judged
+//   against the planes. `cube_raw_edges.csv` holds the cube's points with their
+//   normals' error for the start, bilateral smoothing and ours, for scripts/plot_nvt_studies.py.
 // convergence: Figure 8.9a, MAD over the iterations on the cube (σ = 0.13 ℓ_a), ours against
 //   MeshLab's RIMLS applied as many times (scripts/run_rimls_passes).
 // sphere: Figure 8.7 (E_v of the denoised unit sphere for four noise levels in random
@@ -39,28 +60,34 @@
 #include <CGAL/Point_set_processing_ext/neighborhoods.h>
 #include <CGAL/Point_set_processing_ext/nvt_denoise_point_set.h>
 #include <CGAL/Point_set_processing_ext/quality_metrics.h>
+#include <CGAL/Point_set_processing_ext/estimate_robust_normals.h>
 #include <CGAL/Point_set_processing_ext/synthetic_point_sets.h>
+#include <CGAL/Point_set_processing_ext/synthetic_scans.h>
 
 #include <CGAL/Point_set_3.h>
 #include <CGAL/Point_set_3/IO.h>
 #include <CGAL/Polygon_mesh_processing/IO/polygon_mesh_io.h>
+#include <CGAL/Polygon_mesh_processing/detect_features.h>
 #include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
 #include <CGAL/Polygon_mesh_processing/triangulate_faces.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/bilateral_smooth_point_set.h>
 #include <CGAL/boost/graph/generators.h>
 #include <CGAL/jet_smooth_point_set.h>
+#include <CGAL/linear_least_squares_fitting_3.h>
 #include <CGAL/wlop_simplify_and_regularize_point_set.h>
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <functional>
 #include <iomanip>
 #include <iostream>
 #include <map>
+#include <memory>
 #include <optional>
 #include <random>
 #include <sstream>
@@ -291,11 +318,11 @@ Result ours(const Model& m, std::optional<double> tau, bool sigmoid, double* cho
   return r;
 }
 
-Result bilateral(const Model& m)
+Result bilateral(const std::vector<Point>& input, const std::vector<Vector>& normals)
 {
   std::vector<std::pair<Point, Vector>> points;
-  for(std::size_t i = 0; i < m.noisy.size(); ++i)
-    points.emplace_back(m.noisy[i], m.noisy_normals[i]);
+  for(std::size_t i = 0; i < input.size(); ++i)
+    points.emplace_back(input[i], normals[i]);
   for(int pass = 0; pass < 3; ++pass)
     CGAL::bilateral_smooth_point_set<CGAL::Parallel_tag>(
       points, 16,
@@ -310,10 +337,10 @@ Result bilateral(const Model& m)
   return r;
 }
 
-Result jet(const Model& m)
+Result jet(const std::vector<Point>& input)
 {
   Result r;
-  r.points = m.noisy;
+  r.points = input;
   CGAL::jet_smooth_point_set<CGAL::Parallel_tag>(r.points, 24);
   return r;
 }
@@ -341,11 +368,46 @@ Result mls(const Model& m)
   return r;
 }
 
+// MeshLab's ASCII PLY of points and normals, read line by line: a point its projection failed on
+// is written as "nan", which CGAL's reader refuses (APSS does so on a clutter point of the
+// synthetic scan).
+std::optional<Result> peer_with_nans(const std::filesystem::path& path)
+{
+  std::ifstream in(path);
+  std::string line;
+  std::size_t count = 0;
+  bool ascii = false;
+  while(std::getline(in, line) && line != "end_header") {
+    ascii = ascii || line.rfind("format ascii", 0) == 0;
+    if(line.rfind("element vertex ", 0) == 0)
+      count = std::stoul(line.substr(15));
+  }
+  if(!ascii)
+    return std::nullopt;
+  Result r;
+  for(std::size_t i = 0; i < count && std::getline(in, line); ++i) {
+    const char* c = line.c_str();
+    char* end = nullptr;
+    double v[6];
+    for(double& x : v) {
+      x = std::strtod(c, &end);
+      c = end;
+    }
+    r.points.emplace_back(v[0], v[1], v[2]);
+    r.normals.emplace_back(v[3], v[4], v[5]);
+  }
+  if(r.points.size() != count)
+    return std::nullopt;
+  return r;
+}
+
 std::optional<Result> peer(const std::filesystem::path& path)
 {
   Point_set set;
-  if(!std::filesystem::exists(path) || !CGAL::IO::read_point_set(path.string(), set))
+  if(!std::filesystem::exists(path))
     return std::nullopt;
+  if(!CGAL::IO::read_point_set(path.string(), set))
+    return peer_with_nans(path);
   Result r;
   r.points.assign(set.points().begin(), set.points().end());
   if(set.has_normal_map())
@@ -402,8 +464,8 @@ void table_8_1(const std::vector<Model>& models, const std::filesystem::path& ou
                             [&] { return ours(m, std::nullopt, false, &automatic_tau, std::nullopt, true, &automatic_rho); }));
     results.back().method += " (" + format(automatic_tau) + ", " + format(automatic_rho) + ")";
     results.push_back(timed("ours, sigmoid a = rho, b = 1", [&] { return ours(m, m.thesis.tau, true); }));
-    results.push_back(timed("CGAL bilateral (k 16, 3 passes)", [&] { return bilateral(m); }));
-    results.push_back(timed("CGAL jet smoothing (k 24)", [&] { return jet(m); }));
+    results.push_back(timed("CGAL bilateral (k 16, 3 passes)", [&] { return bilateral(m.noisy, m.noisy_normals); }));
+    results.push_back(timed("CGAL jet smoothing (k 24)", [&] { return jet(m.noisy); }));
     results.push_back(timed("CGAL WLOP", [&] { return wlop(m); }));
     results.push_back(timed("our MLS (automatic r)", [&] { return mls(m); }));
     if(peers)
@@ -439,6 +501,363 @@ void table_8_1(const std::vector<Model>& models, const std::filesystem::path& ou
     for(const Thesis_row& row : thesis_table_8_1)
       if(m.name == row.model)
         md << "| " << m.name << " | thesis: " << row.method << " | " << row.mad << " | | | " << row.d_v << " | | | |\n";
+  }
+  md << "\n";
+}
+
+// Where the reference is sharp: its edges of dihedral angle above 30 degrees, and its corners.
+struct Sharp_features
+{
+  std::vector<Kernel::Segment_3> edges;
+  std::vector<Point> corners; // vertices on three sharp edges or more
+};
+
+Sharp_features sharp_features(const Mesh& reference)
+{
+  Mesh mesh = reference;
+  auto is_sharp = mesh.add_property_map<Mesh::Edge_index, bool>("e:sharp", false).first;
+  PMP::detect_sharp_edges(mesh, 30., is_sharp);
+  Sharp_features f;
+  std::vector<int> degree(mesh.number_of_vertices(), 0);
+  for(auto e : mesh.edges())
+    if(is_sharp[e]) {
+      const auto a = mesh.vertex(e, 0), b = mesh.vertex(e, 1);
+      f.edges.emplace_back(mesh.point(a), mesh.point(b));
+      ++degree[a.idx()];
+      ++degree[b.idx()];
+    }
+  for(auto v : mesh.vertices())
+    if(degree[v.idx()] >= 3)
+      f.corners.push_back(mesh.point(v));
+  return f;
+}
+
+// The unoriented angle, in degrees, between two vectors (180 for a zero one).
+double unoriented_angle(const Vector& a, const Vector& b)
+{
+  const double la = std::sqrt(a.squared_length()), lb = std::sqrt(b.squared_length());
+  if(!(la > 0.) || !(lb > 0.))
+    return 180.;
+  return std::acos(std::min(1., std::abs(a * b) / (la * lb))) * 180. / M_PI;
+}
+
+// What the raw-points study measures a result against.
+struct Raw_truth
+{
+  std::vector<std::vector<Vector>> normals_through; // of the true faces through each clean point; none: not judged
+  std::vector<char> near;                           // within 2 ℓ_a of a sharp edge
+  std::vector<Point> corners;
+  std::function<double(std::size_t, const Point&)> distance; // of point i's output to the true surface
+  double near_noise = 0., all_noise = 0.;           // the noisy input's summed distances (judged points)
+};
+
+// Sums the noisy input's distances, once `distance`, `near` and `normals_through` are set.
+void add_noise_distances(Raw_truth& t, const std::vector<Point>& noisy)
+{
+  for(std::size_t i = 0; i < noisy.size(); ++i)
+    if(!t.normals_through[i].empty()) {
+      const double d = t.distance(i, noisy[i]);
+      t.all_noise += d;
+      if(t.near[i])
+        t.near_noise += d;
+    }
+}
+
+// The truth of a model of Table 8.1: its reference mesh.
+Raw_truth raw_truth(const Model& m)
+{
+  Raw_truth t;
+  const Sharp_features sharp = sharp_features(m.reference);
+  t.corners = sharp.corners;
+  using Primitive = CGAL::AABB_face_graph_triangle_primitive<Mesh>;
+  CGAL::AABB_tree<CGAL::AABB_traits<Kernel, Primitive>> tree(faces(m.reference).first, faces(m.reference).second,
+                                                              m.reference);
+  const double diagonal = psx::distances_to_surface(m.clean, m.reference).reference_diagonal;
+  const double on = 1e-7 * diagonal; // the clean points are the reference's vertices or on its faces
+  for(std::size_t i = 0; i < m.clean.size(); ++i) {
+    const Point& p = m.clean[i];
+    const Kernel::Iso_cuboid_3 box(p.x() - on, p.y() - on, p.z() - on, p.x() + on, p.y() + on, p.z() + on);
+    std::vector<Mesh::Face_index> through;
+    tree.all_intersected_primitives(box, std::back_inserter(through));
+    std::vector<Vector> normals;
+    for(auto f : through)
+      normals.push_back(PMP::compute_face_normal(f, m.reference));
+    t.normals_through.push_back(normals);
+    bool near = false;
+    for(const auto& e : sharp.edges)
+      near = near || CGAL::squared_distance(p, e) <= 4. * m.spacing * m.spacing;
+    t.near.push_back(near);
+  }
+  const auto surface = std::make_shared<psx::internal::Face_tree<Mesh>>(m.reference);
+  t.distance = [surface](std::size_t, const Point& p) { return surface->distance(p); };
+  add_noise_distances(t, m.noisy);
+  return t;
+}
+
+// The truth of a scan whose points carry the index of their plane (-1: clutter, not judged):
+// near is a labelled point within 2 ℓ_a of a point of another plane.
+Raw_truth plane_truth(const std::vector<Point>& noisy, const std::vector<int>& plane,
+                      const std::vector<std::pair<Vector, double>>& planes, const std::vector<Point>& corners,
+                      double spacing)
+{
+  Raw_truth t;
+  t.corners = corners;
+  const psx::Kd_tree_search<Kernel> search(noisy);
+  const psx::Neighborhoods neighborhoods =
+    psx::compute_neighborhoods<CGAL::Parallel_tag>(search, psx::Neighborhood::radius(2. * spacing));
+  for(std::size_t i = 0; i < noisy.size(); ++i) {
+    bool near = false;
+    if(plane[i] >= 0) {
+      t.normals_through.push_back({planes[std::size_t(plane[i])].first});
+      for(std::uint32_t j : neighborhoods.neighbors(i))
+        near = near || (plane[j] >= 0 && plane[j] != plane[i]);
+    } else
+      t.normals_through.emplace_back();
+    t.near.push_back(near);
+  }
+  t.distance = [plane, planes](std::size_t i, const Point& p) {
+    const auto& [n, d] = planes[std::size_t(plane[i])];
+    return std::abs(n * (p - CGAL::ORIGIN) - d);
+  };
+  add_noise_distances(t, noisy);
+  return t;
+}
+
+// The angle of a normal to the nearest normal of the true faces through clean point i.
+double angle_to_faces(const Raw_truth& t, std::size_t i, const Vector& normal)
+{
+  double best = 180.;
+  for(const Vector& n : t.normals_through[i])
+    best = std::min(best, unoriented_angle(normal, n));
+  return best;
+}
+
+struct Raw_figures
+{
+  double near_within_10 = 0., near_distance = 0., all_distance = 0., far_angle = 0., corners_within = 0.;
+};
+
+Raw_figures raw_figures(const Raw_truth& t, double spacing, const std::vector<Point>& points,
+                        const std::vector<Vector>& normals)
+{
+  Raw_figures f;
+  std::size_t nb_near = 0, nb_far = 0;
+  double near_distance = 0., all_distance = 0.;
+  for(std::size_t i = 0; i < points.size(); ++i) {
+    if(t.normals_through[i].empty())
+      continue;
+    const double d = t.distance(i, points[i]);
+    all_distance += d;
+    if(t.near[i]) {
+      ++nb_near;
+      near_distance += d;
+      f.near_within_10 += angle_to_faces(t, i, normals[i]) <= 10.;
+    } else {
+      ++nb_far;
+      f.far_angle += angle_to_faces(t, i, normals[i]);
+    }
+  }
+  f.near_within_10 /= double(std::max<std::size_t>(nb_near, 1));
+  f.near_distance = near_distance / t.near_noise;
+  f.all_distance = all_distance / t.all_noise;
+  f.far_angle /= double(std::max<std::size_t>(nb_far, 1));
+  for(const Point& c : t.corners) {
+    double nearest = HUGE_VAL;
+    for(const Point& p : points)
+      nearest = std::min(nearest, CGAL::squared_distance(c, p));
+    f.corners_within += std::sqrt(nearest) <= 0.75 * spacing;
+  }
+  f.corners_within /= double(std::max<std::size_t>(t.corners.size(), 1));
+  return f;
+}
+
+// Ours from the raw points: `start` as the initial normals (what the function estimates itself
+// without a normal map, given here to read the filtered normals back).
+template <typename NamedParameters>
+Result ours_from(const std::vector<Point>& noisy, const std::vector<Vector>& start, const NamedParameters& np)
+{
+  Point_set set = with_normals(noisy, start);
+  psx::nvt_denoise_point_set<CGAL::Parallel_tag>(set, np.normal_map(set.normal_map()));
+  Result r;
+  r.points.assign(set.points().begin(), set.points().end());
+  r.normals.assign(set.normals().begin(), set.normals().end());
+  return r;
+}
+
+// Every method of the raw-points study on `noisy`, each with normals (jet smoothing: PCA normals
+// of its output). Writes `<name>_raw_input.ply` (the points with their PCA normals) for MeshLab,
+// whose results are read from `<name>_raw_<peer>.ply` in `peers`.
+std::vector<Result> raw_results(const std::string& name, const std::vector<Point>& noisy, const Thesis_parameters& thesis,
+                                const std::filesystem::path& out, const std::optional<std::string>& peers)
+{
+  const auto start = std::chrono::steady_clock::now();
+  const std::vector<Vector> pca = psx::internal::oriented_pca_normals(noisy, psx::defaults::pca_k);
+  const double pca_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const auto robust_start = std::chrono::steady_clock::now();
+  const std::vector<Vector> robust = psx::internal::oriented_robust_normals(noisy, psx::defaults::pca_k);
+  const double robust_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - robust_start).count();
+  Point_set raw_input = with_normals(noisy, pca);
+  CGAL::IO::write_point_set((out / (name + "_raw_input.ply")).string(), raw_input, CGAL::parameters::stream_precision(17));
+
+  std::vector<Result> results;
+  results.push_back({"noisy input, PCA normals (k 16)", noisy, pca, pca_seconds});
+  results.push_back({"noisy input, robust normals (k 16)", noisy, robust, robust_seconds});
+  const std::string params =
+    "(" + format(thesis.tau) + ", " + format(thesis.rho) + ", " + std::to_string(thesis.iterations) + ")";
+  results.push_back(timed("ours " + params + ", PCA start, stage 2 (8.8)", [&] {
+    return ours_from(noisy, pca,
+                     psx::parameters::number_of_iterations(thesis.iterations)
+                       .nvt_tau(thesis.tau)
+                       .nvt_rho(thesis.rho)
+                       .nvt_features(psx::Nvt_features::covariance));
+  }));
+  results.back().seconds += pca_seconds;
+  results.push_back(timed("ours, defaults (robust start, tangent planes)",
+                          [&] { return ours_from(noisy, robust, psx::parameters::default_values()); }));
+  results.back().seconds += robust_seconds;
+  if(thesis.iterations != long(psx::defaults::nvt_iterations)) {
+    results.push_back(timed("ours, defaults with I = " + std::to_string(thesis.iterations), [&] {
+      return ours_from(noisy, robust, psx::parameters::number_of_iterations(thesis.iterations));
+    }));
+    results.back().seconds += robust_seconds;
+  }
+  results.push_back(timed("CGAL bilateral (PCA start, k 16, 3 passes)", [&] { return bilateral(noisy, pca); }));
+  results.back().seconds += pca_seconds;
+  results.push_back(timed("CGAL jet smoothing (k 24)", [&] { return jet(noisy); }));
+  if(peers)
+    for(const std::string peer_name : {"apss", "rimls"})
+      if(auto r = peer(std::filesystem::path(*peers) / (name + "_raw_" + peer_name + ".ply"))) {
+        r->method = (peer_name == "apss" ? "APSS" : "RIMLS") + std::string(" (MeshLab, PCA start)");
+        results.push_back(std::move(*r));
+      }
+  for(Result& r : results)
+    if(r.keeps_order && r.points.size() == noisy.size() && r.normals.size() != r.points.size()) {
+      r.normals = psx::internal::oriented_pca_normals(r.points, psx::defaults::pca_k);
+      r.method += " [PCA normals of the output]";
+    }
+  return results;
+}
+
+// One row per result; MAD (8.20) and D_v where there is a reference mesh.
+void raw_rows(const std::string& name, const std::vector<Result>& results, const Raw_truth& truth, double spacing,
+              const Model* model, std::ostream& md)
+{
+  double pca_far_angle = 0.;
+  for(const Result& r : results) {
+    if(!r.keeps_order || r.points.size() != truth.near.size())
+      continue;
+    const Raw_figures f = raw_figures(truth, spacing, r.points, r.normals);
+    if(&r == &results.front())
+      pca_far_angle = f.far_angle;
+    std::string mad = "-", d_v = "-";
+    if(model) {
+      const double diagonal = psx::distances_to_surface(model->clean, model->reference).reference_diagonal;
+      mad = format(psx::mean_angular_deviation(vertex_normals(r.points, model->triangles), model->clean_normals));
+      d_v = format(1e3 * psx::vertex_distance_error(r.points, psx::advancing_front_triangles(r.points), model->reference) /
+                   diagonal);
+    }
+    md << "| " << name << " | " << r.method << " | " << format(f.near_within_10, 2) << " | " << format(f.near_distance, 2)
+       << "x | " << format(f.all_distance, 2) << "x | " << format(f.far_angle) << " / "
+       << format(f.far_angle / pca_far_angle, 2) << "x | " << (truth.corners.empty() ? "-" : format(f.corners_within, 2))
+       << " | " << mad << " | " << d_v << " | " << (r.seconds > 0. ? format(r.seconds, 2) : "-") << " |\n";
+  }
+}
+
+const char* const raw_table_head =
+  "| model | method | near: within 10° | near distance | all distance | far angle (° / x PCA) | corners | MAD | "
+  "D_v x 1e-3 | seconds |\n|---|---|---|---|---|---|---|---|---|---|\n";
+
+void raw_points_table(const std::vector<Model>& models, const std::filesystem::path& out,
+                      const std::optional<std::string>& peers, std::ostream& md)
+{
+  md << "## Raw points: no input normals\n\n"
+     << "The noisy points of Table 8.1 without their mesh normals. Near: within 2 ℓ_a of a sharp edge of the "
+        "reference (dihedral angle above 30°). Within 10°: near points whose normal is within 10° of a face through "
+        "the clean point. Distances: mean distance to the clean surface relative to the noisy input's. Far angle: "
+        "mean angle of the other points' normals to their face (° and relative to PCA's). Corners: share within "
+        "0.75 ℓ_a of an output point. The issue's floors for the default: within 10° >= 0.75, near <= 0.6x, all "
+        "<= 0.5x, far angle <= 0.7x PCA's, corners >= 0.9, each better than CGAL bilateral. See the head of "
+        "nvt_studies.cpp for every setting.\n\n"
+     << raw_table_head;
+  std::ofstream edges(out / "cube_raw_edges.csv");
+  edges << "method,x,y,z,normal_error\n" << std::setprecision(7);
+  for(const Model& m : models) {
+    const Raw_truth truth = raw_truth(m);
+    std::cerr << "nvt_studies: raw " << m.name << ", " << std::count(truth.near.begin(), truth.near.end(), 1)
+              << " points near a sharp edge, " << truth.corners.size() << " corners\n";
+    const std::vector<Result> results = raw_results(m.name, m.noisy, m.thesis, out, peers);
+    raw_rows(m.name, results, truth, m.spacing, &m, md);
+    if(m.name == "cube")
+      for(const Result& r : results) {
+        const std::string tag = &r == &results[0]                       ? "start"
+                                : r.method.rfind("ours, defaults (", 0) == 0 ? "ours"
+                                : r.method.rfind("CGAL bilateral", 0) == 0   ? "bilateral"
+                                                                             : "";
+        if(!tag.empty())
+          for(std::size_t i = 0; i < r.points.size(); ++i)
+            edges << tag << "," << r.points[i].x() << "," << r.points[i].y() << "," << r.points[i].z() << ","
+                  << angle_to_faces(truth, i, r.normals[i]) << "\n";
+      }
+  }
+  md << "\n";
+}
+
+// The same methods on two scans with known planes: the package's synthetic L-shaped building and
+// CGAL's scanned building (its `segment_index`, planes fitted to their points).
+void raw_scans_table(const std::string& data, const std::string& only, const std::filesystem::path& out,
+                     const std::optional<std::string>& peers, std::ostream& md)
+{
+  const bool with_l_building = only.empty() || only == "l_building", with_building = only.empty() || only == "building";
+  if(!with_l_building && !with_building)
+    return;
+  md << "## Raw scans with known planes\n\n"
+     << "l_building: `generate_l_building_scan(0.1, 0.3, 3, 0.03, 5)` (8 planes, 12 corners, density 3:1, noise 0.3 "
+        "spacings, 3 % clutter); building: CGAL's data/points_3/building.ply, its `segment_index` planes fitted by "
+        "least squares to their points (no corners given). Points of no plane are not judged. Near: a labelled "
+        "point within 2 ℓ_a of a point of another plane. Distances: to the point's plane. Columns as above; ours "
+        "(τ, ρ, I) is the thesis's stage 2 from PCA normals with the defaults' parameters.\n\n"
+     << raw_table_head;
+  const Thesis_parameters parameters{psx::defaults::nvt_tau, psx::defaults::nvt_rho, long(psx::defaults::nvt_iterations)};
+  if(with_l_building) {
+    const auto scan = psx::generate_l_building_scan(0.1, 0.3, 3., 0.03, 5);
+    const double spacing = psx::compute_mean_spacing<CGAL::Parallel_tag>(psx::Kd_tree_search<Kernel>(scan.points), 6);
+    const Raw_truth truth = plane_truth(scan.points, scan.plane, scan.planes, scan.corners, spacing);
+    raw_rows("l_building", raw_results("l_building", scan.points, parameters, out, peers), truth, spacing, nullptr, md);
+  }
+  if(with_building) {
+    Point_set building;
+    if(CGAL::IO::read_point_set(data + "/points_3/building.ply", building) &&
+       building.property_map<int>("segment_index").second) {
+      const auto index = building.property_map<int>("segment_index").first;
+      std::vector<Point> points(building.points().begin(), building.points().end());
+      std::vector<int> plane;
+      int nb_planes = 0;
+      for(auto it = building.begin(); it != building.end(); ++it) {
+        plane.push_back(index[*it]);
+        nb_planes = std::max(nb_planes, index[*it] + 1);
+      }
+      std::vector<std::pair<Vector, double>> planes;
+      for(int k = 0; k < nb_planes; ++k) {
+        std::vector<Point> members;
+        for(std::size_t i = 0; i < points.size(); ++i)
+          if(plane[i] == k)
+            members.push_back(points[i]);
+        if(members.size() < 3) { // no plane to judge against: its points are not judged
+          std::replace(plane.begin(), plane.end(), k, -1);
+          planes.emplace_back(Vector(0., 0., 1.), 0.);
+          continue;
+        }
+        Kernel::Plane_3 fit;
+        CGAL::linear_least_squares_fitting_3(members.begin(), members.end(), fit, CGAL::Dimension_tag<0>());
+        Vector n = fit.orthogonal_vector();
+        n = n / std::sqrt(n.squared_length());
+        planes.emplace_back(n, n * (fit.point() - CGAL::ORIGIN));
+      }
+      const double spacing = psx::compute_mean_spacing<CGAL::Parallel_tag>(psx::Kd_tree_search<Kernel>(points), 6);
+      const Raw_truth truth = plane_truth(points, plane, planes, {}, spacing);
+      raw_rows("building", raw_results("building", points, parameters, out, peers), truth, spacing, nullptr, md);
+    } else
+      std::cerr << "nvt_studies: no building.ply with segment_index under " << data << "/points_3: skipped\n";
   }
   md << "\n";
 }
@@ -609,21 +1028,27 @@ int main(int argc, char** argv)
     else if(a == "--model" && i + 1 < argc)
       only = argv[++i];
     else {
-      std::cerr << "usage: nvt_studies [--data DIR] [--out DIR] [--peers DIR] [--study table8.1|convergence|sphere|all] "
-                   "[--model cube|fandisk|octahedron]\n";
+      std::cerr << "usage: nvt_studies [--data DIR] [--out DIR] [--peers DIR] [--study table8.1|raw|convergence|sphere|all] "
+                   "[--model cube|fandisk|octahedron|l_building|building]\n";
       return 2;
     }
   }
   std::filesystem::create_directories(out);
   std::ostringstream md;
   md << "# Denoising studies (thesis ch. 8)\n\n";
-  if(study == "table8.1" || study == "all") {
+  if(study == "table8.1" || study == "raw" || study == "all") {
     std::vector<Model> models = table_models(data);
     if(!only.empty())
       models.erase(std::remove_if(models.begin(), models.end(), [&](const Model& m) { return m.name != only; }),
                    models.end());
-    table_8_1(models, out, peers, md);
-    tau_sweep(models, md);
+    if(study != "raw") {
+      table_8_1(models, out, peers, md);
+      tau_sweep(models, md);
+    }
+    if(study != "table8.1") {
+      raw_points_table(models, out, peers, md);
+      raw_scans_table(data, only, out, peers, md);
+    }
   }
   if(study == "convergence" || study == "all")
     convergence_figure(out, peers, md);

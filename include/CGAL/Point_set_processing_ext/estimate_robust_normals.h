@@ -145,20 +145,27 @@ inline double noise_scale(std::vector<double>& residuals, const std::vector<doub
 }
 
 // σ̂ of the points of `search` with planes of k neighbors, as `estimate_robust_normals()` finds it:
-// the noise scale the denoising's tangent planes are compared with.
+// the noise scale the denoising's tangent planes are compared with. A median needs no more than
+// a sample: the planes of at most `sample` points, spread evenly over the spatial order.
 template <typename ConcurrencyTag, typename NeighborSearch>
-double plane_noise_scale(const NeighborSearch& search, unsigned int k)
+double plane_noise_scale(const NeighborSearch& search, unsigned int k, std::size_t sample)
 {
   const std::size_t n = search.size();
-  std::vector<double> residuals(n, 0.), nearest(n, 0.);
-  for_each_neighborhood<ConcurrencyTag>(search, Neighborhood::k_nearest(k),
-                                        [&](std::size_t i, const std::vector<Neighbor>& neighbors) {
-                                          residuals[i] = local_plane(neighbors.size(), [&](std::size_t j) {
-                                                           return offset(search, i, neighbors[j].index);
-                                                         }).residual;
-                                          if(!neighbors.empty())
-                                            nearest[i] = std::sqrt(neighbors.front().squared_distance);
-                                        });
+  const std::size_t m = (std::min)(n, (std::max)(sample, std::size_t(1)));
+  const auto& order = search.spatial_order();
+  std::vector<double> residuals(m, 0.), nearest(m, 0.);
+  for_each_chunk<ConcurrencyTag>(m, [&](std::size_t begin, std::size_t end) {
+    std::vector<Neighbor> neighbors;
+    for(std::size_t j = begin; j < end; ++j) {
+      const std::size_t s = j * n / m; // j n < 2^15 2^32: no overflow
+      const std::size_t i = std::size_t(order[s]);
+      search.k_nearest_in_spatial_order(s, k, neighbors);
+      residuals[j] =
+        local_plane(neighbors.size(), [&](std::size_t t) { return offset(search, i, neighbors[t].index); }).residual;
+      if(!neighbors.empty())
+        nearest[j] = std::sqrt(neighbors.front().squared_distance);
+    }
+  });
   return noise_scale(residuals, nearest, defaults::robust_normal_noise_floor);
 }
 

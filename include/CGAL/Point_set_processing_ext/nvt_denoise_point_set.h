@@ -192,7 +192,8 @@ struct Nvt_denoising_summary
 ///        back; `nvt_initial_normals`, `Nvt_initial_normals::robust` by default, says which);
 ///        `nvt_features` (`Nvt_features::tangent_planes`; `covariance` for the thesis's stage 2);
 ///        `nvt_plane_band` (2, in σ̂: the root of the median mean squared residual of the input's
-///        16-neighbor planes, as in `estimate_robust_normals()`); `number_of_iterations` (I, 20);
+///        16-neighbor planes, as in `estimate_robust_normals()`, over at most
+///        `defaults::nvt_noise_sample` points); `number_of_iterations` (I, 20);
 ///        `nvt_tau` (τ, 0.3); `nvt_automatic_tau` (false;
 ///        true chooses τ from the tensors' eigenvalues at the input normals, see
 ///        `internal::automatic_tau()`, and excludes `nvt_tau`); `nvt_automatic_rho` (false; true
@@ -297,7 +298,7 @@ Nvt_denoising_summary nvt_denoise_point_set(PointRange& points, const NamedParam
   if(o.features == Nvt_features::tangent_planes) {
     if(!search)
       search.emplace(input, defaults::bucket_size, Point_layout::as_given, ConcurrencyTag());
-    summary.noise = internal::plane_noise_scale<ConcurrencyTag>(*search, defaults::pca_k);
+    summary.noise = internal::plane_noise_scale<ConcurrencyTag>(*search, defaults::pca_k, defaults::nvt_noise_sample);
   }
   const double plane_band = o.plane_band * summary.noise;
 
