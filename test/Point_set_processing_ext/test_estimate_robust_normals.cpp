@@ -133,6 +133,29 @@ TEST_CASE("Robust normals of a noisy sphere are at least as accurate as PCA's", 
   CHECK(robust_mad <= pca_mad);
 }
 
+TEST_CASE("The noise scale of the tangent-plane features: a sample's median is the whole set's within 2 %",
+          "[robust_normals][nvt]")
+{
+  // σ̂ of nvt_denoise_point_set() is the median plane residual of at most
+  // defaults::nvt_noise_sample points; on a noisy sphere of 20,000 points, 2,000 spread over the
+  // spatial order give the median of all 20,000 within 2 % (about 4 standard errors of a median
+  // of 2,000), and a sample larger than the set is the whole set.
+  auto sphere = psx::generate_sphere(20000, 1., 9);
+  const double noise = 0.3 * psx::add_gaussian_noise(sphere, 0.3, psx::Noise_direction::along_normal, 9);
+  const psx::Kd_tree_search<Kernel> search(sphere.points);
+  const double all = psx::internal::plane_noise_scale<CGAL::Sequential_tag>(search, 16, 20000);
+  const double sampled = psx::internal::plane_noise_scale<CGAL::Parallel_tag>(search, 16, 2000);
+  INFO("sigma of all points " << all << ", of 2,000 " << sampled << "; the noise's standard deviation " << noise);
+  CHECK(all > 0.);
+  CHECK(std::abs(sampled - all) < 0.02 * all);
+  CHECK(psx::internal::plane_noise_scale<CGAL::Sequential_tag>(search, 16, 1u << 20) == all);
+  // A plane fitted to 17 points takes up 3 of their degrees of freedom: the mean squared
+  // residual of Gaussian noise has a median of roughly 13.3 / 17 of its variance (χ² with 14
+  // degrees), so σ̂ is close to 0.89 times the noise's standard deviation (measured 0.89).
+  CHECK(all > 0.8 * noise);
+  CHECK(all < 1.0 * noise);
+}
+
 TEST_CASE("Robust normals: exact on a clean plane, the same with one thread or two, orthogonal to a line",
           "[robust_normals]")
 {

@@ -140,9 +140,9 @@ constexpr double nvt_distance_bandwidth = 4.;
 /// edge line), 2 keeps to the edge lines' noise.
 constexpr double nvt_plane_band = 2.;
 /// `Nvt_features::tangent_planes`: σ̂ is the median plane residual of at most this many points,
-/// spread evenly over the spatial order (all points below it). A median of 32,768 values is a
-/// quantile estimate with a relative standard error of a few 10^-3 (see the Speed section of the
-/// manual for the figure measured on 10^6 points); the full pass cost a quarter of an iteration.
+/// spread evenly over the spatial order (all points below it). On the 10^6 points of
+/// `nvt_benchmark` the sample's σ̂ is the full one's within 0.08 % (the manual's Speed section);
+/// the full pass cost a quarter of an iteration.
 constexpr std::size_t nvt_noise_sample = 32768;
 
 // --- variational shape approximation (ch. 5) ------------------------------------------------------

@@ -157,7 +157,7 @@ double plane_noise_scale(const NeighborSearch& search, unsigned int k, std::size
   for_each_chunk<ConcurrencyTag>(m, [&](std::size_t begin, std::size_t end) {
     std::vector<Neighbor> neighbors;
     for(std::size_t j = begin; j < end; ++j) {
-      const std::size_t s = j * n / m; // j n < 2^15 2^32: no overflow
+      const std::size_t s = j * n / m; // j < m <= n: exact below 2^32 points
       const std::size_t i = std::size_t(order[s]);
       search.k_nearest_in_spatial_order(s, k, neighbors);
       residuals[j] =
