@@ -6,7 +6,8 @@
 // Input: N points (default 10^6) on a unit sphere with their exact normals, Gaussian noise of
 // 0.3 mean spacings along the normal, random order. Ours runs one iteration with its defaults
 // (ε = 2 ℓ_a, found from the 6 nearest neighbors inside the timing; the tangent-plane features,
-// whose band σ̂ is one more pass of 16-neighbor planes, also inside), once with the thesis's
+// whose band σ̂ comes from the 16-neighbor planes of at most `defaults::nvt_noise_sample`
+// points, also inside), once with the thesis's
 // stage 2 (`Nvt_features::covariance`), and once from the positions alone, the robust initial
 // normals and their MST orientation inside the timing (what a raw scan costs). Bilateral
 // smoothing runs once with k = 16 and its default sharpness angle. Each contender copies the

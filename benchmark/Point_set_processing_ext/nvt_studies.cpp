@@ -121,6 +121,7 @@ struct Model
   std::vector<Vector> noisy_normals, clean_normals, face_normals;
   Thesis_parameters thesis;
   double spacing = 0.;             // ℓ_a
+  double diagonal = 0.;            // of the reference's bounding box
 };
 
 // The mean face normals at the vertices of `points` with the connectivity `triangles`.
@@ -193,6 +194,7 @@ void add_noise(Model& m, double sigma_in_spacing, unsigned seed)
   }
   const psx::Kd_tree_search<Kernel> search(m.clean);
   m.spacing = psx::compute_mean_spacing<CGAL::Parallel_tag>(search, 6);
+  m.diagonal = psx::distances_to_surface(m.clean, m.reference).reference_diagonal;
   std::mt19937_64 random(seed);
   std::normal_distribution<double> gauss(0., sigma_in_spacing * m.spacing);
   m.noisy.clear();
@@ -474,7 +476,7 @@ void table_8_1(const std::vector<Model>& models, const std::filesystem::path& ou
           r->method = name == "apss" ? "APSS (MeshLab)" : "RIMLS (MeshLab)";
           results.push_back(std::move(*r));
         }
-    const double diagonal = psx::distances_to_surface(m.clean, m.reference).reference_diagonal;
+    const double diagonal = m.diagonal;
     // Before/after renderings: the noisy input and our result, colored by the distance to the
     // clean surface (relative to the diagonal), for scripts/plot_point_values.py.
     const psx::internal::Face_tree<Mesh> surface(m.reference);
@@ -572,8 +574,7 @@ Raw_truth raw_truth(const Model& m)
   using Primitive = CGAL::AABB_face_graph_triangle_primitive<Mesh>;
   CGAL::AABB_tree<CGAL::AABB_traits<Kernel, Primitive>> tree(faces(m.reference).first, faces(m.reference).second,
                                                               m.reference);
-  const double diagonal = psx::distances_to_surface(m.clean, m.reference).reference_diagonal;
-  const double on = 1e-7 * diagonal; // the clean points are the reference's vertices or on its faces
+  const double on = 1e-7 * m.diagonal; // the clean points are the reference's vertices or on its faces
   for(std::size_t i = 0; i < m.clean.size(); ++i) {
     const Point& p = m.clean[i];
     const Kernel::Iso_cuboid_3 box(p.x() - on, p.y() - on, p.z() - on, p.x() + on, p.y() + on, p.z() + on);
@@ -690,18 +691,25 @@ Result ours_from(const std::vector<Point>& noisy, const std::vector<Vector>& sta
 std::vector<Result> raw_results(const std::string& name, const std::vector<Point>& noisy, const Thesis_parameters& thesis,
                                 const std::filesystem::path& out, const std::optional<std::string>& peers)
 {
-  const auto start = std::chrono::steady_clock::now();
-  const std::vector<Vector> pca = psx::internal::oriented_pca_normals(noisy, psx::defaults::pca_k);
-  const double pca_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  const auto robust_start = std::chrono::steady_clock::now();
-  const std::vector<Vector> robust = psx::internal::oriented_robust_normals(noisy, psx::defaults::pca_k);
-  const double robust_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - robust_start).count();
+  const auto start_from = [&](auto estimate) {
+    Result r;
+    r.points = noisy;
+    r.normals = estimate(noisy, psx::defaults::pca_k);
+    return r;
+  };
+  std::vector<Result> results;
+  results.push_back(timed("noisy input, PCA normals (k 16)", [&] {
+    return start_from([](const auto& points, unsigned int k) { return psx::internal::oriented_pca_normals(points, k); });
+  }));
+  results.push_back(timed("noisy input, robust normals (k 16)", [&] {
+    return start_from([](const auto& points, unsigned int k) { return psx::internal::oriented_robust_normals(points, k); });
+  }));
+  // Copies: `results` grows below.
+  const std::vector<Vector> pca = results[0].normals, robust = results[1].normals;
+  const double pca_seconds = results[0].seconds, robust_seconds = results[1].seconds;
   Point_set raw_input = with_normals(noisy, pca);
   CGAL::IO::write_point_set((out / (name + "_raw_input.ply")).string(), raw_input, CGAL::parameters::stream_precision(17));
 
-  std::vector<Result> results;
-  results.push_back({"noisy input, PCA normals (k 16)", noisy, pca, pca_seconds});
-  results.push_back({"noisy input, robust normals (k 16)", noisy, robust, robust_seconds});
   const std::string params =
     "(" + format(thesis.tau) + ", " + format(thesis.rho) + ", " + std::to_string(thesis.iterations) + ")";
   results.push_back(timed("ours " + params + ", PCA start, stage 2 (8.8)", [&] {
@@ -751,10 +759,9 @@ void raw_rows(const std::string& name, const std::vector<Result>& results, const
       pca_far_angle = f.far_angle;
     std::string mad = "-", d_v = "-";
     if(model) {
-      const double diagonal = psx::distances_to_surface(model->clean, model->reference).reference_diagonal;
       mad = format(psx::mean_angular_deviation(vertex_normals(r.points, model->triangles), model->clean_normals));
       d_v = format(1e3 * psx::vertex_distance_error(r.points, psx::advancing_front_triangles(r.points), model->reference) /
-                   diagonal);
+                   model->diagonal);
     }
     md << "| " << name << " | " << r.method << " | " << format(f.near_within_10, 2) << " | " << format(f.near_distance, 2)
        << "x | " << format(f.all_distance, 2) << "x | " << format(f.far_angle) << " / "
