@@ -6,11 +6,11 @@
 #include <CGAL/Point_set_processing_ext/estimate_pca_normals.h>
 #include <CGAL/Point_set_processing_ext/estimate_robust_normals.h>
 #include <CGAL/Point_set_processing_ext/mesh_vertex_normals.h>
+#include <CGAL/Point_set_processing_ext/orient_normals.h>
 
 #include <CGAL/Polygon_mesh_processing/IO/polygon_mesh_io.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/jet_estimate_normals.h>
-#include <CGAL/mst_orient_normals.h>
 
 #include <algorithm>
 #include <iomanip>
@@ -30,7 +30,7 @@ Normal_estimation default_normal_estimation()
   return how;
 }
 
-std::size_t estimate_normals(Point_set& points, const Normal_estimation& how)
+Orientation_summary estimate_normals(Point_set& points, const Normal_estimation& how)
 {
   if(!points.has_normal_map())
     points.add_normal_map();
@@ -48,20 +48,24 @@ std::size_t estimate_normals(Point_set& points, const Normal_estimation& how)
     psx::estimate_robust_normals<CGAL::Parallel_tag>(points, how.k, normals.callback(progress_bar("robust normals")));
   else
     CGAL::jet_estimate_normals<CGAL::Parallel_tag>(points, how.k, CGAL::parameters::normal_map(points.normal_map()));
-  if(!how.orient)
-    return 0;
-  // mst_orient_normals moves the points it cannot orient to the end of the range: remember the
-  // input order and restore it, so that every output keeps the input's order.
-  auto input_index = points.add_property_map<std::size_t>("psx_input_index", 0).first;
-  std::size_t i = 0;
-  for(auto it = points.begin(); it != points.end(); ++it)
-    input_index[*it] = i++;
-  const auto unoriented = CGAL::mst_orient_normals(
-    points, how.k, CGAL::parameters::point_map(points.point_map()).normal_map(points.normal_map()));
-  const std::size_t nb_unoriented = std::size_t(std::distance(unoriented, points.end()));
-  std::sort(points.begin(), points.end(), [&](auto a, auto b) { return input_index[a] < input_index[b]; });
-  points.remove_property_map(input_index);
-  return nb_unoriented;
+  if(how.orientation == "none")
+    return {"not oriented", 0};
+  const auto method =
+    how.orientation == "mst" ? psx::Normal_orientation::cgal_mst : psx::Normal_orientation::every_component;
+  const psx::Normal_orientation_report report = psx::orient_normals<CGAL::Parallel_tag>(
+    points, how.k, normals.normal_orientation(method).callback(progress_bar("orientation")));
+  Orientation_summary summary;
+  summary.unoriented = report.unoriented_points.size();
+  const std::size_t components = report.number_of_components;
+  summary.text = std::to_string(components) + (components == 1 ? " component, " : " components, ") +
+                 (summary.unoriented == 0 ? std::string("all oriented") : std::to_string(summary.unoriented) + " not oriented");
+  return summary;
+}
+
+std::string orientation_name(const Normal_estimation& how)
+{
+  return how.orientation == "mst" ? "CGAL's MST orientation"
+         : how.orientation == "none" ? "no orientation" : "every component oriented";
 }
 
 void ensure_normals(Point_set& points, const std::string& for_what, const Normal_estimation& how)
@@ -69,10 +73,10 @@ void ensure_normals(Point_set& points, const std::string& for_what, const Normal
   if(points.has_normal_map())
     return;
   std::cerr << "psx: the input has no normals: estimating them for " << for_what << " (" << how.method
-            << ", k = " << how.k << ", MST orientation)\n";
-  const std::size_t unoriented = estimate_normals(points, how);
-  if(unoriented > 0)
-    std::cerr << "psx: warning: " << unoriented << " normals could not be oriented\n";
+            << ", k = " << how.k << ", " << orientation_name(how) << ")\n";
+  const Orientation_summary summary = estimate_normals(points, how);
+  if(summary.unoriented > 0)
+    std::cerr << "psx: warning: " << summary.unoriented << " normals could not be oriented\n";
 }
 
 std::vector<Vector> mesh_vertex_normals(const std::string& path, std::size_t expected)

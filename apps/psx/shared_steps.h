@@ -5,6 +5,7 @@
 
 #include "cli.h"
 
+#include <CGAL/Point_set_processing_ext/orient_normals.h>
 #include <CGAL/Point_set_processing_ext/shape_aware_neighborhoods.h>
 
 #include <cstddef>
@@ -14,22 +15,34 @@
 namespace psx_cli {
 
 /// How `estimate_normals` works: PCA or the robust estimator through the package's layer (on the
-/// exact k-d tree or the neighborhood grid of ch. 3) or CGAL's jet fit; MST orientation or none.
+/// exact k-d tree or the neighborhood grid of ch. 3) or CGAL's jet fit; then `orient_normals()`
+/// on every component, CGAL's MST, or no orientation.
 struct Normal_estimation
 {
-  std::string method = "pca"; ///< pca, robust or jet
-  unsigned k;                 ///< neighbors of the fit and of the MST
-  bool orient = true;         ///< MST orientation (CGAL's mst_orient_normals)
-  std::string backend = "kd"; ///< kd or grid (not jet)
+  std::string method = "pca";          ///< pca, robust or jet
+  unsigned k;                          ///< neighbors of the fit and of the orientation
+  std::string orientation = "components"; ///< components, mst (CGAL's mst_orient_normals) or none
+  std::string backend = "kd";          ///< kd or grid (not jet)
 };
 
-/// The default estimation: PCA with k = defaults::pca_k, MST-oriented, on the k-d tree.
+/// The default estimation: PCA with k = defaults::pca_k, every component oriented, on the k-d tree.
 Normal_estimation default_normal_estimation();
 
+/// What the orientation did, in a sentence for stderr and the pipeline's report ("4 components,
+/// all oriented"), and the number of normals left unoriented.
+struct Orientation_summary
+{
+  std::string text;
+  std::size_t unoriented = 0;
+};
+
 /// Estimates the normals into the point set's normal map (added if absent), keeping the points'
-/// order. Returns the number of normals MST could not orient. `psx normals`, the one command
-/// that lets the user choose, refuses the grid with jet before reading its input.
-std::size_t estimate_normals(Point_set& points, const Normal_estimation& how);
+/// order, and orients them as `how` says. `psx normals`, the one command that lets the user
+/// choose, refuses the grid with jet before reading its input.
+Orientation_summary estimate_normals(Point_set& points, const Normal_estimation& how);
+
+/// How `how` orients, in words ("every component oriented", "CGAL's MST orientation", ...).
+std::string orientation_name(const Normal_estimation& how);
 
 /// Makes sure the points have normals: the input's if it has them, else the estimation `how`
 /// (by default the default estimation), said on stderr with what they are `for_what` ("the

@@ -14,9 +14,10 @@ psx_add_executable(grid_benchmark grid_benchmark.cpp)
 psx_add_executable(grid_studies grid_studies.cpp)
 psx_add_executable(scaling_benchmark scaling_benchmark.cpp)
 psx_add_executable(polyfit_solvers polyfit_solvers.cpp)
+psx_add_executable(orientation_benchmark orientation_benchmark.cpp)
 foreach(program neighborhood_benchmark shape_aware_tables kd_tree_query_cost density_weight_studies
         density_benchmark mls_benchmark mls_studies nvt_benchmark nvt_studies vsa_studies vsa_benchmark
-        grid_benchmark grid_studies scaling_benchmark polyfit_solvers)
+        grid_benchmark grid_studies scaling_benchmark polyfit_solvers orientation_benchmark)
   target_link_libraries(${program} PRIVATE psx_studies)
 endforeach()
 # PCL is the MLS reference of the benchmark only (libpcl-dev); without it the benchmark compares
@@ -95,6 +96,12 @@ if(PSX_BUILD_TESTS)
            COMMAND ${check} --text "cube_clean \\| 0\\.29[0-9]+ \\| 0\\.09[0-9]+ \\| mu_2rad \\| 1 "
                    -- $<TARGET_FILE:mls_studies> --study features --data ${PSX_DATA_DIR}
                    --out ${CMAKE_CURRENT_BINARY_DIR}/study_mls)
+  # The floors of CGAL's samples hold at any size; the time ratio is bounded loosely (above).
+  add_test(NAME benchmark_orientation_smoke
+           COMMAND ${check} --json ours_agreement >= 0.999 --json oni.ours >= 0.95 --json hippo1.ours >= 0.99
+                   --json hippo2.ours >= 0.99 --json kitten.ours >= 0.99 --json hippo1.components == 4
+                   --json vs_cgal_mst_1_thread < 1.5
+                   -- $<TARGET_FILE:orientation_benchmark> --points 20000 --data ${PSX_DATA_DIR} --json)
   add_test(NAME benchmark_nvt_smoke
            COMMAND ${check} --json vs_bilateral_1_thread < 1.5 -- $<TARGET_FILE:nvt_benchmark> --points 20000 --json)
   # Table 5.1 on few samples: our reconstruction of the octahedron is the octahedron.

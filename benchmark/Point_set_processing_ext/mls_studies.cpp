@@ -20,6 +20,7 @@
 #include <CGAL/Point_set_processing_ext/feature_labeling.h>
 #include <CGAL/Point_set_processing_ext/mls_feature_measures.h>
 #include <CGAL/Point_set_processing_ext/mls_projection.h>
+#include <CGAL/Point_set_processing_ext/orient_normals.h>
 #include <CGAL/Point_set_processing_ext/quality_metrics.h>
 #include <CGAL/Point_set_processing_ext/synthetic_point_sets.h>
 

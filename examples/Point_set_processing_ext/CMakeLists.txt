@@ -7,6 +7,7 @@ set(psx_examples
   synthetic_point_sets_example
   estimate_pca_normals_example
   estimate_robust_normals_example
+  orient_normals_example
   mesh_vertex_normals_example
   density_weights_example
   mls_projection_example

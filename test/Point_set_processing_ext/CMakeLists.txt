@@ -10,6 +10,7 @@ psx_add_executable(psx_tests
   test_synthetic_point_sets.cpp
   test_estimate_pca_normals.cpp
   test_estimate_robust_normals.cpp
+  test_orient_normals.cpp
   test_mesh_vertex_normals.cpp
   test_directional_density.cpp
   test_mls_projection.cpp

@@ -8,6 +8,7 @@
 #include <CGAL/Point_set_processing_ext/mls_feature_measures.h>
 #include <CGAL/Point_set_processing_ext/mls_projection.h>
 #include <CGAL/Point_set_processing_ext/nvt_denoise_point_set.h>
+#include <CGAL/Point_set_processing_ext/orient_normals.h>
 #include <CGAL/Point_set_processing_ext/shape_aware_neighborhoods.h>
 #include <CGAL/Point_set_processing_ext/synthetic_point_sets.h>
 
@@ -104,6 +105,24 @@ TEMPLATE_TEST_CASE("cancelling estimate_pca_normals leaves the normals untouched
   CHECK_FALSE(done);
   CHECK(*cancel.refused);
   CHECK(Snapshot(points) == before);
+}
+
+TEMPLATE_TEST_CASE("cancelling orient_normals leaves the normals untouched", "[cancellation][orient_normals]",
+                   CGAL::Sequential_tag, CGAL::Parallel_tag)
+{
+  for(const double at : {0.2, 0.6, 0.85, 1.}) { // in the queries, the normals of the votes, the edges, at the end
+    Point_set points = noisy_cube();
+    for(std::size_t i = 0; i < points.size(); i += 3)
+      points.normal(Point_set::Index(i)) = -points.normal(Point_set::Index(i));
+    const Snapshot before(points);
+    const Canceller cancel{at};
+    const auto report = psx::orient_normals<TestType>(
+      points, 10, psx::parameters::normal_map(points.normal_map()).callback(cancel.callback()));
+    INFO(tag_name<TestType>() << ", cancelled at " << at);
+    CHECK_FALSE(report.complete);
+    CHECK(*cancel.refused);
+    CHECK(Snapshot(points) == before);
+  }
 }
 
 TEMPLATE_TEST_CASE("cancelling select_shape_aware_neighborhood_sizes returns an empty result",

@@ -105,13 +105,12 @@ void normals_stage(Pipeline_run& run)
 {
   Normal_estimation how = default_normal_estimation();
   how.k = run.settings.k;
-  run.report.run("normals", "PCA, k = " + std::to_string(how.k) + ", MST orientation", [&] {
+  run.report.run("normals", "PCA, k = " + std::to_string(how.k) + ", " + orientation_name(how), [&] {
     if(run.points.has_normal_map())
       run.points.remove_normal_map();
-    const std::size_t unoriented = estimate_normals(run.points, how);
-    std::string metrics = std::to_string(unoriented) + " not oriented";
+    std::string metrics = estimate_normals(run.points, how).text;
     if(run.has_truth) {
-      // The error up to orientation, and the normals MST turned inward counted apart.
+      // The error up to orientation, and the normals turned inward counted apart.
       const std::vector<double> degrees = psx::angular_deviations(run.points.normals(), run.true_normals);
       auto error = run.points.add_property_map<double>("normal_error", 0.).first;
       double sum = 0., worst = 0.;

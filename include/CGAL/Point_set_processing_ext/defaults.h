@@ -33,8 +33,9 @@ constexpr double relaxation_epsilon = machine_epsilon;
 
 // --- normals ---------------------------------------------------------------------------------------
 
-/// k of the PCA normals (then MST-oriented) estimated where an algorithm or `psx` needs normals
-/// and the input has none; CGAL's examples of `pca_estimate_normals` use the same 16.
+/// k of the PCA normals (then oriented by `orient_normals()`) estimated where an algorithm or
+/// `psx` needs normals and the input has none; CGAL's examples of `pca_estimate_normals` use the
+/// same 16.
 constexpr unsigned int pca_k = 16;
 
 // The factors of `estimate_robust_normals()`, chosen on the noisy cube of its test (three noise

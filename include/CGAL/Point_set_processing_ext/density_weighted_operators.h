@@ -49,14 +49,6 @@ struct Principal_curvatures
 /// \cond SKIP_IN_MANUAL
 namespace internal {
 
-// Unit vector orthogonal to the unit vector n.
-inline std::array<double, 3> any_orthogonal(const std::array<double, 3>& n)
-{
-  const std::array<double, 3> axis = std::abs(n[0]) < 0.6 ? std::array<double, 3>{1., 0., 0.}
-                                                          : std::array<double, 3>{0., 1., 0.};
-  return normalized3(cross3(n, axis));
-}
-
 // Taubin's shape operator (6.16) at one point and its principal curvatures: the per-point
 // kernel. `normal` must be unit (or zero: no result).
 template <typename OffsetAt>

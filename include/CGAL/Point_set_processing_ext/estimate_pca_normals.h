@@ -12,9 +12,7 @@
 #include <CGAL/Point_set_processing_ext/internal/named_parameters.h>
 #include <CGAL/Point_set_processing_ext/internal/weighted_covariance.h>
 
-#include <CGAL/Point_set_3.h>
 #include <CGAL/boost/graph/named_params_helper.h>
-#include <CGAL/mst_orient_normals.h>
 
 #include <array>
 #include <cmath>
@@ -87,7 +85,7 @@ void put_normals(PointRange& points, const NamedParameters& np, const std::vecto
 ///        [0, 1]; returning false cancels, and then no normal is written).
 ///
 /// Degenerate neighborhoods (all k points at one spot) get the zero vector. Normals come out
-/// with arbitrary signs: orient them, e.g. with `CGAL::mst_orient_normals()`.
+/// with arbitrary signs: orient them with `orient_normals()`.
 /// \returns false if cancelled (the normals are then unchanged).
 /// \throws std::invalid_argument if `k < 2`; `Invalid_input_data` (a `std::invalid_argument`) if
 ///         the range is empty, a coordinate is not finite or a `Point_set_3` has no normal map.
@@ -135,45 +133,6 @@ bool estimate_pca_normals(PointRange& points, const NeighborSearch& search, unsi
   internal::put_normals(points, np, normals);
   return true;
 }
-
-/// \cond SKIP_IN_MANUAL
-namespace internal {
-
-// Normals from `estimate(set, k)` (an estimator writing the normal map of a Point_set_3 with k
-// neighbors) oriented by CGAL's MST (Hoppe et al.), in input order: what the package's
-// algorithms use when the input has no normals. mst_orient_normals() reorders the range it works
-// on, so it runs on a copy that remembers each point's index; normals it cannot orient keep the
-// estimator's sign.
-template <typename Point_3, typename Estimate>
-std::vector<typename CGAL::Kernel_traits<Point_3>::Kernel::Vector_3> mst_oriented_normals(const std::vector<Point_3>& points,
-                                                                                         unsigned int k, Estimate estimate)
-{
-  using Vector_3 = typename CGAL::Kernel_traits<Point_3>::Kernel::Vector_3;
-  CGAL::Point_set_3<Point_3, Vector_3> set;
-  set.add_normal_map();
-  auto index = set.template add_property_map<std::size_t>("psx_index", 0).first;
-  for(std::size_t i = 0; i < points.size(); ++i)
-    index[*set.insert(points[i])] = i;
-  estimate(set, k);
-  CGAL::mst_orient_normals(set, k, CGAL::parameters::point_map(set.point_map()).normal_map(set.normal_map()));
-  std::vector<Vector_3> normals(points.size());
-  for(auto it = set.begin(); it != set.end(); ++it)
-    normals[index[*it]] = set.normal(*it);
-  return normals;
-}
-
-// PCA normals (k neighbors), MST-oriented, in input order.
-template <typename Point_3>
-std::vector<typename CGAL::Kernel_traits<Point_3>::Kernel::Vector_3> oriented_pca_normals(const std::vector<Point_3>& points,
-                                                                                         unsigned int k)
-{
-  return mst_oriented_normals(points, k, [](auto& set, unsigned int nb_neighbors) {
-    estimate_pca_normals<CGAL::Parallel_tag>(set, nb_neighbors, parameters::normal_map(set.normal_map()));
-  });
-}
-
-} // namespace internal
-/// \endcond
 
 } // namespace Point_set_processing_ext
 } // namespace CGAL

@@ -17,6 +17,7 @@
 #include <CGAL/Point_set_processing_ext/internal/validation.h>
 #include <CGAL/Point_set_processing_ext/internal/weighted_covariance.h>
 #include <CGAL/Point_set_processing_ext/neighborhoods.h>
+#include <CGAL/Point_set_processing_ext/orient_normals.h>
 
 #include <CGAL/boost/graph/named_params_helper.h>
 
@@ -300,12 +301,12 @@ bool estimate_robust_normals(PointRange& points, const NeighborSearch& search, u
 /// \cond SKIP_IN_MANUAL
 namespace internal {
 
-// Robust normals (k neighbors), MST-oriented, in input order.
+// Robust normals (k neighbors), oriented, in input order.
 template <typename Point_3>
 std::vector<typename CGAL::Kernel_traits<Point_3>::Kernel::Vector_3> oriented_robust_normals(const std::vector<Point_3>& points,
                                                                                             unsigned int k)
 {
-  return mst_oriented_normals(points, k, [](auto& set, unsigned int nb_neighbors) {
+  return oriented_normals(points, k, [](auto& set, unsigned int nb_neighbors) {
     estimate_robust_normals<CGAL::Parallel_tag>(set, nb_neighbors, parameters::normal_map(set.normal_map()));
   });
 }

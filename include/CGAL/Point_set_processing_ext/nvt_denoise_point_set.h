@@ -12,6 +12,7 @@
 #include <CGAL/Point_set_processing_ext/Kd_tree_search.h>
 #include <CGAL/Point_set_processing_ext/estimate_pca_normals.h>
 #include <CGAL/Point_set_processing_ext/estimate_robust_normals.h>
+#include <CGAL/Point_set_processing_ext/orient_normals.h>
 #include <CGAL/Point_set_processing_ext/internal/named_parameters.h>
 #include <CGAL/Point_set_processing_ext/internal/normal_voting_tensor.h>
 #include <CGAL/Point_set_processing_ext/internal/parallel_chunks.h>
@@ -33,7 +34,7 @@ namespace Point_set_processing_ext {
 
 /// \ingroup PkgPointSetProcessingExtDenoising
 /// The normals `nvt_denoise_point_set()` starts from when the input has none
-/// (`nvt_initial_normals`). Both use k = `defaults::pca_k` and CGAL's MST orientation.
+/// (`nvt_initial_normals`). Both use k = `defaults::pca_k`, oriented by `orient_normals()`.
 enum class Nvt_initial_normals
 {
   robust, ///< `estimate_robust_normals()`: each point's normal stays on its face at sharp edges
@@ -188,8 +189,8 @@ struct Nvt_denoising_summary
 /// \tparam ConcurrencyTag `CGAL::Sequential_tag` or `CGAL::Parallel_tag`
 /// \param points the input; positions (and normals, when a normal map is there) are replaced
 /// \param np `point_map`; `normal_map` (input normals, replaced by the filtered ones; without
-///        one, normals with k = 16 oriented by MST are estimated and nothing is written
-///        back; `nvt_initial_normals`, `Nvt_initial_normals::robust` by default, says which);
+///        one, normals with k = 16 oriented by `orient_normals()` are estimated and nothing is
+///        written back; `nvt_initial_normals`, `Nvt_initial_normals::robust` by default, says which);
 ///        `nvt_features` (`Nvt_features::tangent_planes`; `covariance` for the thesis's stage 2);
 ///        `nvt_plane_band` (2, in σ̂: the root of the median mean squared residual of the input's
 ///        16-neighbor planes, as in `estimate_robust_normals()`, over at most

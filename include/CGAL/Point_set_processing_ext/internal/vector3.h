@@ -37,6 +37,13 @@ inline Vec3 normalized3(const Vec3& a)
   return {a[0] / length, a[1] / length, a[2] / length};
 }
 
+// Unit vector orthogonal to the unit vector n (the axis least aligned with n, crossed with it).
+inline Vec3 any_orthogonal(const Vec3& n)
+{
+  const Vec3 axis = std::abs(n[0]) < 0.6 ? Vec3{1., 0., 0.} : Vec3{0., 1., 0.};
+  return normalized3(cross3(n, axis));
+}
+
 /// The coordinates of a CGAL point or vector as a `Vec3` of doubles.
 template <typename Point_or_vector>
 Vec3 to_vec3(const Point_or_vector& p)
