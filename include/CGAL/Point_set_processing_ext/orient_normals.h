@@ -139,6 +139,7 @@ class Signed_regions
 public:
   explicit Signed_regions(std::size_t n) : m_parent(n), m_sign(n, 1) { std::iota(m_parent.begin(), m_parent.end(), 0u); }
   bool is_root(std::uint32_t i) const { return m_parent[i] == i; }
+  std::size_t size() const { return m_parent.size(); }
   // The root of i and the sign of i relative to it (path compressed).
   std::pair<std::uint32_t, int> find(std::uint32_t i)
   {
@@ -169,6 +170,17 @@ private:
   std::vector<std::uint32_t> m_parent;
   std::vector<signed char> m_sign;
 };
+
+// The component index of every element of `regions`, components numbered in order of their
+// smallest element; returns the number of components.
+inline std::size_t component_indices(Signed_regions& regions, std::vector<std::uint32_t>& component)
+{
+  std::unordered_map<std::uint32_t, std::uint32_t> index_of_root;
+  component.assign(regions.size(), 0);
+  for(std::size_t i = 0; i < component.size(); ++i)
+    component[i] = index_of_root.emplace(regions.find(std::uint32_t(i)).first, std::uint32_t(index_of_root.size())).first->second;
+  return index_of_root.size();
+}
 
 // An edge of the symmetric k-NN graph and its vote (mirrored_normal_agreement of the
 // orientation normals of its ends); `confident` joins its ends before the regions vote.
@@ -324,18 +336,12 @@ bool orient_every_component(const NeighborSearch& search, const std::vector<Vec3
 
   // Each component's outward side: its extreme points in 26 directions u vote n . u (an outward
   // normal at the extreme point of a closed surface in direction u is u).
-  std::vector<std::uint32_t> root_of(n);
   sign.assign(n, 1);
-  std::unordered_map<std::uint32_t, std::uint32_t> component_of_root;
-  component.assign(n, 0);
-  for(std::size_t i = 0; i < n; ++i) {
-    const auto [root, s] = regions.find(std::uint32_t(i));
-    root_of[i] = root;
-    sign[i] = s;
-    component[i] = component_of_root.emplace(root, std::uint32_t(component_of_root.size())).first->second;
-  }
+  for(std::size_t i = 0; i < n; ++i)
+    sign[i] = regions.find(std::uint32_t(i)).second;
+  const std::size_t number_of_components = component_indices(regions, component);
   const auto directions = extreme_point_directions();
-  std::vector<std::array<std::pair<double, std::uint32_t>, 26>> extreme(component_of_root.size());
+  std::vector<std::array<std::pair<double, std::uint32_t>, 26>> extreme(number_of_components);
   for(auto& per_direction : extreme)
     per_direction.fill({-std::numeric_limits<double>::infinity(), 0});
   for(std::size_t i = 0; i < n; ++i) {
@@ -376,11 +382,7 @@ void k_nearest_components(const NeighborSearch& search, unsigned int k, std::vec
       if(a != b)
         regions.attach((std::max)(a, b), (std::min)(a, b), 1);
     }
-  std::unordered_map<std::uint32_t, std::uint32_t> component_of_root;
-  component.assign(n, 0);
-  for(std::size_t i = 0; i < n; ++i)
-    component[i] = component_of_root.emplace(regions.find(std::uint32_t(i)).first, std::uint32_t(component_of_root.size()))
-                     .first->second;
+  component_indices(regions, component);
 }
 
 inline void fill_component_report(const std::vector<std::uint32_t>& component, Normal_orientation_report& report)
