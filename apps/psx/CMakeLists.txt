@@ -1,5 +1,5 @@
 psx_add_executable(psx main.cpp cli.cpp shared_steps.cpp
-  commands/normals.cpp commands/neighborhoods.cpp commands/density.cpp commands/mls.cpp
+  commands/normals.cpp commands/neighborhoods.cpp commands/density.cpp commands/curvature.cpp commands/mls.cpp
   commands/features.cpp commands/denoise.cpp commands/compare.cpp commands/vsa.cpp commands/grid.cpp
   pipeline/pipeline.cpp pipeline/stages.cpp pipeline/report.cpp pipeline/figures.cpp)
 target_link_libraries(psx PRIVATE psx_studies)
@@ -52,7 +52,7 @@ if(PSX_BUILD_TESTS)
            "-DARGS=grid-study;--sets;0" -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit_code.cmake)
   # Value tests (check_psx.py): each case runs psx on an input with a known answer and checks
   # what it printed and wrote against that answer or a stated floor.
-  foreach(case normals neighborhoods density mls features denoise compare vsa vsa_bounded_list vsa_building
+  foreach(case normals neighborhoods density curvature mls features denoise compare vsa vsa_bounded_list vsa_building
                grid_study grid_bench help)
     add_test(NAME psx_check_${case}
              COMMAND ${PSX_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_psx.py ${case} --psx $<TARGET_FILE:psx>

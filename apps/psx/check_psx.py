@@ -206,6 +206,75 @@ def case_density():
           % (split["uniform"], split["rbf"]))
 
 
+def random_sphere(n, radius, seed):
+    """n points uniform on a sphere (random directions), and their outward normals."""
+    directions = np.random.default_rng(seed).normal(size=(n, 3))
+    normals = directions / np.linalg.norm(directions, axis=1)[:, None]
+    return radius * normals, normals
+
+
+def random_torus(n, major, minor, seed):
+    """n points uniform by area on the torus around z (rejection on the tube angle v), their
+    outward normals and principal curvatures (k1 >= k2, positive bending away from the normal)."""
+    rng = np.random.default_rng(seed)
+    u, v = rng.uniform(0, 2 * math.pi, size=(2, 4 * n))
+    keep = rng.uniform(0, major + minor, size=4 * n) <= major + minor * np.cos(v)
+    u, v = u[keep][:n], v[keep][:n]
+    ring = major + minor * np.cos(v)
+    xyz = np.column_stack([ring * np.cos(u), ring * np.sin(u), minor * np.sin(v)])
+    normals = np.column_stack([np.cos(v) * np.cos(u), np.cos(v) * np.sin(u), np.sin(v)])
+    across, along = np.full(n, 1.0 / minor), np.cos(v) / ring
+    return xyz, normals, np.maximum(across, along), np.minimum(across, along)
+
+
+def case_curvature():
+    """Principal curvatures: on a random 5,000-point sphere of radius 2 with exact normals the
+    default fit gives the true 1/2 at every point, where Taubin's shape operator overstates
+    max_curvature (the issue measured a median of 0.698 with σ^RBF); on a random torus the fit
+    is within 1.5x the error of CGAL's Monge fit (the library's test holds the finer floors)."""
+    xyz, truth = random_sphere(5000, 2.0, 3)
+    write_xyz(work("random_sphere2.xyz"), xyz, truth)
+    out = work("random_sphere2_fit.ply")
+    summary = psx_json("curvature", work("random_sphere2.xyz"), out)
+    _, properties = read(out)
+    k1, k2 = properties["max_curvature"], properties["min_curvature"]
+    check(len(k1) == 5000 and summary["points"] == 5000, "every point written, once")
+    check(np.all(k1 >= k2), "max_curvature >= min_curvature at every point")
+    worst = float(np.max(np.abs(np.concatenate([k1, k2]) - 0.5)))
+    check(worst < 1e-6, "fit: every curvature within 1e-6 of 1/2 (worst %.2g)" % worst)
+    check(abs(summary["median_max_curvature"] - 0.5) < 1e-6, "the printed median %.6f is 1/2"
+          % summary["median_max_curvature"])
+    low, high = summary["max_curvature_range"]
+    check(abs(low - np.min(k1)) <= 1e-5 and abs(high - np.max(k1)) <= 1e-5,
+          "the printed range [%g, %g] is the written max_curvature's" % (low, high))
+    taubin = psx_json("curvature", work("random_sphere2.xyz"), work("random_sphere2_taubin.ply"),
+                      "--method", "taubin", "--weights", "rbf")
+    check(taubin["median_max_curvature"] > 0.6, "taubin (rbf): median max_curvature %.3f overstates 1/2 by > 20 %%"
+          % taubin["median_max_curvature"])
+    # Inward normals flip every sign.
+    write_xyz(work("random_sphere2_inward.xyz"), xyz, -truth)
+    inward = psx_json("curvature", work("random_sphere2_inward.xyz"), work("random_sphere2_inward.ply"))
+    check(abs(inward["median_max_curvature"] + 0.5) < 1e-6, "inward normals: median max_curvature %.6f is -1/2"
+          % inward["median_max_curvature"])
+
+    xyz, normals, true_k1, true_k2 = random_torus(12000, 1.0, 0.4, 5)
+    write_xyz(work("torus.xyz"), xyz, normals)
+    errors = {}
+    for method in ("fit", "monge", "taubin"):
+        out = work("torus_%s.ply" % method)
+        psx("curvature", work("torus.xyz"), out, "--method", method)
+        _, properties = read(out)
+        errors[method] = float(np.mean(np.abs(properties["max_curvature"] - true_k1)
+                                       + np.abs(properties["min_curvature"] - true_k2))) / 2 / 2.5
+        print("torus, %s: mean error %.3f %% of 1/r" % (method, 100 * errors[method]))
+    check(errors["fit"] <= 1.5 * errors["monge"], "torus: fit's error %.3f %% <= 1.5x Monge's %.3f %%"
+          % (100 * errors["fit"], 100 * errors["monge"]))
+    check(errors["taubin"] > 5 * errors["fit"], "torus: Taubin's error %.2f %% is > 5x the fit's"
+          % (100 * errors["taubin"]))
+    psx("curvature", work("torus.xyz"), work("bad.ply"), "--method", "taubin", "--fit", "through-point", expect=2)
+    psx("curvature", work("torus.xyz"), work("bad.ply"), "--k", 1, expect=2)
+
+
 def case_mls():
     """MLS on a noisy unit sphere: the projected points lie nearer the sphere than the input."""
     rng = np.random.default_rng(7)
@@ -391,7 +460,7 @@ def case_help():
     psx --help as it prints; unknown options and missing values are usage errors (2)."""
     overview = psx("--help")
     commands = [line.split()[0] for line in overview.splitlines()[1:] if line.startswith("  ") and line[2] != " "]
-    check(len(commands) == 11, "psx --help lists 11 commands (%d)" % len(commands))
+    check(len(commands) == 12, "psx --help lists 12 commands (%d)" % len(commands))
     for command in commands:
         text = psx(command, "--help")
         check(text.startswith("usage: psx " + command), "psx %s --help starts with its usage" % command)

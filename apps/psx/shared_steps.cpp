@@ -179,4 +179,22 @@ Mls_choice mls_choice(const Arguments& args)
   return choice;
 }
 
+const std::map<std::string, psx::Density_weight>& density_weight_kinds()
+{
+  static const std::map<std::string, psx::Density_weight> kinds{{"uniform", psx::Density_weight::uniform},
+                                                                {"tau", psx::Density_weight::uniform},
+                                                                {"cov", psx::Density_weight::cov},
+                                                                {"arc", psx::Density_weight::arc},
+                                                                {"rbf", psx::Density_weight::rbf}};
+  return kinds;
+}
+
+std::string density_weight_name(psx::Density_weight kind)
+{
+  for(const auto& [name, k] : density_weight_kinds())
+    if(k == kind && name != "tau")
+      return name;
+  return "";
+}
+
 } // namespace psx_cli

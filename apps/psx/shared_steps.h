@@ -5,10 +5,12 @@
 
 #include "cli.h"
 
+#include <CGAL/Point_set_processing_ext/directional_density_weights.h>
 #include <CGAL/Point_set_processing_ext/orient_normals.h>
 #include <CGAL/Point_set_processing_ext/shape_aware_neighborhoods.h>
 
 #include <cstddef>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -80,6 +82,13 @@ struct Mls_choice
   int degree = 0;
 };
 Mls_choice mls_choice(const Arguments& args);
+
+/// The directional density weights by their names on the command line (`density`,
+/// `curvature`). "tau" is the thesis's name for σ ≡ 1, which turns (6.18) into Taubin's ω^Tau
+/// (6.17): the same weights as "uniform".
+const std::map<std::string, CGAL::Point_set_processing_ext::Density_weight>& density_weight_kinds();
+/// The name of `kind` on the command line (not "tau").
+std::string density_weight_name(CGAL::Point_set_processing_ext::Density_weight kind);
 
 } // namespace psx_cli
 

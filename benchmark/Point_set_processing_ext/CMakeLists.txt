@@ -79,10 +79,11 @@ if(PSX_BUILD_TESTS)
            COMMAND ${check} --text "Table B.2" --pairs "\\*\\*([0-9.]+)\\*\\* / [0-9.]+ \\[([0-9.]+)," 0.002 40
                    -- $<TARGET_FILE:shape_aware_tables> --data ${PSX_DATA_DIR} --models fandisk
                    --out ${CMAKE_CURRENT_BINARY_DIR}/study)
-  # The density weights take less time than CGAL's jet normals (0.39x measured); the floor of
-  # the density issue is 1x.
+  # The density weights and the curvature fit take less time than CGAL's jet normals (the
+  # floors, 0.5x, are for 10^6 points, in the manual); at 20,000 points, 1x.
   add_test(NAME benchmark_density_smoke
-           COMMAND ${check} --json vs_jet_1_thread < 1 -- $<TARGET_FILE:density_benchmark> --points 20000 --json)
+           COMMAND ${check} --json vs_jet_1_thread < 1 --json fit_vs_jet_1_thread < 1
+                   -- $<TARGET_FILE:density_benchmark> --points 20000 --json)
   # Table 6.3 on 3 thinned cylinders: the default reciprocal RBF weights give smaller normal
   # errors than uniform PCA (the thesis: RBF beats PCA in 85.5 % of 1,000 experiments).
   add_test(NAME study_density_weights_smoke

@@ -17,9 +17,10 @@
 //   500 Gaussian points), N experiments, points in [0.2, 0.8]^2, with σ_ij and with ω_ij of
 //   (6.17)/(6.18) as printed.
 // - Curvature accuracy (beyond the thesis): sphere, cylinder and torus with known principal
-//   curvatures, uniform and thinned (density growing with x), κ1 and κ2 from Taubin's shape
-//   operator with ω^Tau and ω^RBF and from CGAL's Monge_via_jet_fitting (degree 2) on the same
-//   relaxed 12 nearest neighborhoods plus the point itself.
+//   curvatures, uniform and thinned (density growing with x), exact and PCA normals; κ1 and κ2
+//   from Taubin's shape operator with ω^Tau and ω^RBF, from the fit of the second fundamental
+//   form (both fits) and from CGAL's Monge_via_jet_fitting (degree 2), all on the same relaxed
+//   12 nearest neighborhoods.
 // - Table 6.2 and Figures 6.7-6.9: range of the maximum principal curvature max{κ1, κ2} = κ1
 //   with ω^Tau and ω^RBF on CGAL's fandisk (DIR/meshes/fandisk.off, with --data) and other CGAL
 //   models, the cube with two sparse sides, the Gaussian bump and the noisy octahedron; with
@@ -29,7 +30,6 @@
 
 #include <CGAL/Point_set_processing_ext/mesh_vertex_normals.h>
 
-#include <CGAL/Monge_via_jet_fitting.h>
 #include <CGAL/Polygon_mesh_processing/IO/polygon_mesh_io.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/jet_estimate_normals.h>
@@ -382,54 +382,72 @@ std::vector<Shape_with_curvatures> curvature_shapes(std::uint64_t seed)
   return shapes;
 }
 
-void curvature_study(std::uint64_t seed)
+// One row per shape and normals: mean errors of κ1 and κ2 of each estimator, on the relaxed k
+// nearest neighborhoods.
+void curvature_rows(const std::vector<Shape_with_curvatures>& shapes, std::size_t k, const std::string& label)
 {
-  using Monge_fitting = CGAL::Monge_via_jet_fitting<Kernel>;
-  std::cout << "Curvature accuracy: mean |kappa - true| / max(|kappa1|, |kappa2|) of the true curvatures, in %; "
-               "relaxed 12 nearest (+ the point for Monge)\n\n"
-            << "| shape | points | Tau k1 | Tau k2 | RBF k1 | RBF k2 | CGAL Monge k1 | CGAL Monge k2 |\n"
-            << "|---|---|---|---|---|---|---|---|\n";
-  for(const Shape_with_curvatures& shape : curvature_shapes(seed)) {
+  for(const Shape_with_curvatures& shape : shapes) {
     const auto& set = shape.points;
     const psx::Kd_tree_search<Kernel> search(set.points);
-    std::vector<std::array<double, 3>> normals;
-    for(const auto& n : set.normals)
-      normals.push_back({n.x(), n.y(), n.z()});
-    std::vector<Statistics> error(6);
-    auto add_error = [&](std::size_t method, std::size_t i, double k1, double k2) {
-      const auto& truth = shape.curvatures[i];
-      const double scale = std::max(std::abs(truth[0]), std::abs(truth[1]));
-      error[2 * method].add(100. * std::abs(k1 - truth[0]) / scale);
-      error[2 * method + 1].add(100. * std::abs(k2 - truth[1]) / scale);
+    auto weights_of = [&](psx::Density_weight kind) {
+      return psx::compute_directional_density_weights<CGAL::Parallel_tag>(
+        search, psx::parameters::density_weight(kind).neighborhood(psx::Neighborhood::relaxed_k_nearest(k)));
     };
-    const psx::Density_weight kinds[2] = {psx::Density_weight::uniform, psx::Density_weight::rbf};
-    psx::Directional_density_weights last;
-    for(std::size_t m = 0; m < 2; ++m) {
-      last = psx::compute_directional_density_weights<CGAL::Parallel_tag>(search, psx::parameters::density_weight(kinds[m]));
-      const auto curvatures = psx::estimate_principal_curvatures<CGAL::Parallel_tag>(search, last, normals);
-      for(std::size_t i = 0; i < set.size(); ++i)
-        if(shape.measured[i])
-          add_error(m, i, curvatures[i].k1, curvatures[i].k2);
-    }
+    const auto uniform = weights_of(psx::Density_weight::uniform), rbf = weights_of(psx::Density_weight::rbf);
+    std::vector<std::array<double, 3>> exact, pca;
     for(std::size_t i = 0; i < set.size(); ++i) {
-      if(!shape.measured[i])
-        continue;
-      std::vector<Kernel::Point_3> local{set.points[i]};
-      const auto neighbors = last.neighborhoods.neighbors(i);
-      for(std::size_t j = 0; j < neighbors.size(); ++j)
-        local.push_back(set.points[neighbors.index(j)]);
-      Monge_fitting fitting;
-      auto monge = fitting(local.begin(), local.end(), 2, 2);
-      monge.comply_wrt_given_normal(set.normals[i]);
-      // Monge's z axis is the normal, so a surface bending away from it has negative k: the
-      // opposite of Taubin's sign.
-      add_error(2, i, -monge.principal_curvatures(1), -monge.principal_curvatures(0));
+      const auto& n = set.normals[i];
+      exact.push_back({n.x(), n.y(), n.z()});
+      const auto& f = uniform.frames[i].normal;
+      const double side = f[0] * n.x() + f[1] * n.y() + f[2] * n.z() < 0. ? -1. : 1.;
+      pca.push_back({side * f[0], side * f[1], side * f[2]});
     }
-    std::cout << "| " << shape.name << " | " << set.size() << std::fixed << std::setprecision(2);
-    for(const Statistics& e : error)
-      std::cout << " | " << e.mean();
-    std::cout << " |\n";
+    for(const bool with_exact : {true, false}) {
+      const auto& normals = with_exact ? exact : pca;
+      const std::vector<std::vector<psx::Principal_curvatures>> estimates{
+        psx::estimate_principal_curvatures<CGAL::Parallel_tag>(search, uniform, normals),
+        psx::estimate_principal_curvatures<CGAL::Parallel_tag>(search, rbf, normals),
+        psx::fit_principal_curvatures<CGAL::Parallel_tag>(search, uniform, normals, psx::Curvature_fit::noise_tolerant),
+        psx::fit_principal_curvatures<CGAL::Parallel_tag>(search, rbf, normals, psx::Curvature_fit::noise_tolerant),
+        psx::fit_principal_curvatures<CGAL::Parallel_tag>(search, uniform, normals, psx::Curvature_fit::through_point),
+        psx::estimate_monge_principal_curvatures<CGAL::Parallel_tag>(search, uniform, normals)};
+      std::cout << "| " << shape.name << label << " | " << k << " | " << (with_exact ? "exact" : "PCA") << std::fixed
+                << std::setprecision(3);
+      for(const auto& estimate : estimates) {
+        Statistics error[2];
+        for(std::size_t i = 0; i < set.size(); ++i) {
+          if(!shape.measured[i])
+            continue;
+          const auto& truth = shape.curvatures[i];
+          const double scale = std::max(std::abs(truth[0]), std::abs(truth[1]));
+          error[0].add(100. * std::abs(estimate[i].k1 - truth[0]) / scale);
+          error[1].add(100. * std::abs(estimate[i].k2 - truth[1]) / scale);
+        }
+        std::cout << " | " << error[0].mean() << " / " << error[1].mean();
+      }
+      std::cout << " |\n";
+    }
   }
+}
+
+void curvature_study(std::uint64_t seed)
+{
+  std::cout << "Curvature accuracy: mean |kappa - true| / max(|kappa1|, |kappa2|) of the true curvatures, in %, "
+               "kappa1 / kappa2; relaxed k nearest (+ the point for Monge); normals exact, or the PCA normal of the "
+               "same neighborhood turned outward. Noisy: Gaussian noise of 0.1 mean spacings along the normal, the "
+               "truth of the clean point\n\n"
+            << "| shape | k | normals | Tau | RBF | fit | fit, RBF weights | fit through point | CGAL Monge |\n"
+            << "|---|---|---|---|---|---|---|---|---|\n";
+  const std::vector<Shape_with_curvatures> shapes = curvature_shapes(seed);
+  curvature_rows(shapes, 12, "");
+  std::vector<Shape_with_curvatures> noisy;
+  for(const Shape_with_curvatures& shape : shapes)
+    if(shape.name.find("thinned") == std::string::npos) {
+      noisy.push_back(shape);
+      psx::add_gaussian_noise(noisy.back().points, 0.1, psx::Noise_direction::along_normal, seed);
+    }
+  for(const std::size_t k : {12, 30})
+    curvature_rows(noisy, k, ", noisy");
   std::cout << "\n";
 }
 

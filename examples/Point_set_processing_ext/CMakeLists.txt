@@ -10,6 +10,7 @@ set(psx_examples
   orient_normals_example
   mesh_vertex_normals_example
   density_weights_example
+  principal_curvatures_example
   mls_projection_example
   mls_feature_measures_example
   nvt_denoise_point_set_example

@@ -3,6 +3,7 @@
 #include <CGAL/Point_set_processing_ext/directional_density_weights.h>
 #include <CGAL/Point_set_processing_ext/synthetic_point_sets.h>
 
+#include <CGAL/Monge_via_jet_fitting.h>
 #include <CGAL/Point_set_3.h>
 #include <CGAL/pca_estimate_normals.h>
 
@@ -11,6 +12,7 @@
 #include <array>
 #include <cmath>
 #include <random>
+#include <string>
 #include <vector>
 
 namespace psx = CGAL::Point_set_processing_ext;
@@ -237,6 +239,213 @@ TEST_CASE("the shape operator of a regular ring of neighbors on a sphere gives 1
   CHECK(std::abs(c.d2[1]) == Approx(1.).epsilon(1e-6));
 }
 
+// A shape with its analytic principal curvatures (κ1 >= κ2, positive where the surface bends
+// away from the outward normal) and the points away from its boundary.
+struct Curved_sample
+{
+  std::string name;
+  psx::Synthetic_point_set<Kernel> set;
+  std::vector<std::array<double, 2>> curvatures;
+  std::vector<bool> measured;
+};
+
+std::vector<Curved_sample> curved_samples()
+{
+  std::vector<Curved_sample> samples;
+  auto add = [&](const std::string& name, const psx::Synthetic_point_set<Kernel>& set, auto truth, auto inside) {
+    for(const bool thinned : {false, true}) {
+      Curved_sample sample{name + (thinned ? ", thinned" : ""), thinned ? psx::thin_along_x(set, 5) : set, {}, {}};
+      for(const Point& p : sample.set.points) {
+        sample.curvatures.push_back(truth(p));
+        sample.measured.push_back(inside(p));
+      }
+      samples.push_back(std::move(sample));
+    }
+  };
+  add("sphere R = 1", psx::generate_sphere(6000, 1., 3), [](const Point&) { return std::array<double, 2>{1., 1.}; },
+      [](const Point&) { return true; });
+  const double spacing = 2. * pi / 100.; // square cells on the circles of 100 points
+  add("cylinder r = 1", psx::generate_cylinder(60, 100, spacing, 1.), [](const Point&) { return std::array<double, 2>{1., 0.}; },
+      [=](const Point& p) { return p.z() > 3. * spacing && p.z() < 56. * spacing; });
+  const double R = 1., r = 0.4;
+  add("torus R = 1, r = 0.4", psx::generate_torus(12000, R, r, 3),
+      [=](const Point& p) {
+        const double cos_v = (std::hypot(p.x(), p.y()) - R) / r;
+        const double across = 1. / r, along = cos_v / (R + r * cos_v);
+        return std::array<double, 2>{std::max(across, along), std::min(across, along)};
+      },
+      [](const Point&) { return true; });
+  return samples;
+}
+
+// Mean |κ1 - true| and |κ2 - true| over the measured points, in % of the larger true |κ|.
+std::array<double, 2> mean_errors(const Curved_sample& sample, const std::vector<psx::Principal_curvatures>& estimate)
+{
+  std::array<double, 2> sum{0., 0.};
+  std::size_t count = 0;
+  for(std::size_t i = 0; i < sample.set.size(); ++i) {
+    if(!sample.measured[i])
+      continue;
+    const auto& truth = sample.curvatures[i];
+    const double scale = std::max(std::abs(truth[0]), std::abs(truth[1]));
+    sum[0] += 100. * std::abs(estimate[i].k1 - truth[0]) / scale; // NaN fails every comparison below
+    sum[1] += 100. * std::abs(estimate[i].k2 - truth[1]) / scale;
+    ++count;
+  }
+  return {sum[0] / double(count), sum[1] / double(count)};
+}
+
+TEST_CASE("the fit of the second fundamental form gives 1/R exactly on a randomly sampled sphere",
+          "[density][curvature]")
+{
+  const double radius = 2.;
+  const auto sphere = psx::generate_sphere(5000, radius, 11);
+  const psx::Kd_tree_search<Kernel> search(sphere.points);
+  std::vector<std::array<double, 3>> normals, inward;
+  for(const auto& n : sphere.normals) {
+    normals.push_back({n.x(), n.y(), n.z()});
+    inward.push_back({-n.x(), -n.y(), -n.z()});
+  }
+  for(psx::Density_weight kind : {psx::Density_weight::uniform, psx::Density_weight::rbf}) {
+    const auto w = psx::compute_directional_density_weights<CGAL::Parallel_tag>(
+      search, psx::parameters::density_weight(kind).neighborhood(psx::Neighborhood::relaxed_k_nearest(12)));
+    for(psx::Curvature_fit fit : {psx::Curvature_fit::noise_tolerant, psx::Curvature_fit::through_point}) {
+      // Every chord of a sphere gives h / |e|² = -1/(2R): the rows are exact, so is II, up to
+      // the rounding of the 6 x 6 solve.
+      const auto outward = psx::fit_principal_curvatures<CGAL::Parallel_tag>(search, w, normals, fit);
+      const auto flipped = psx::fit_principal_curvatures<CGAL::Parallel_tag>(search, w, inward, fit);
+      double worst = 0., worst_flipped = 0.;
+      for(std::size_t i = 0; i < outward.size(); ++i) {
+        worst = std::max({worst, std::abs(outward[i].k1 - 1. / radius), std::abs(outward[i].k2 - 1. / radius)});
+        worst_flipped = std::max(worst_flipped, std::abs(flipped[i].k1 + 1. / radius));
+      }
+      CHECK(worst < 1e-9);
+      CHECK(worst_flipped < 1e-9);
+      // The frame normal (PCA of the neighborhood, sign arbitrary): the tilt term absorbs its
+      // error; measured 0.011 % mean, so 0.1 %.
+      const auto unsigned_normals = psx::fit_principal_curvatures<CGAL::Parallel_tag>(search, w, {}, fit);
+      double mean_abs = 0.;
+      for(const auto& c : unsigned_normals)
+        mean_abs += std::abs(std::abs(c.k1) - 1. / radius) / double(unsigned_normals.size());
+      CHECK(mean_abs < 1e-3 / radius);
+    }
+  }
+}
+
+TEST_CASE("the fit of II is at least as accurate as CGAL's Monge jet fit on random and thinned samples",
+          "[density][curvature]")
+{
+  // The floors of the curvature issue: mean error <= 1.5x Monge's on the same neighborhoods and
+  // normals, and <= 1 % of the largest curvature with exact normals. Measured worst: 0.97 %
+  // (κ2 of the thinned torus, noise_tolerant), Monge 1.09 % there.
+  for(const Curved_sample& sample : curved_samples()) {
+    INFO(sample.name);
+    const psx::Kd_tree_search<Kernel> search(sample.set.points);
+    const auto w = psx::compute_directional_density_weights<CGAL::Parallel_tag>(
+      search, psx::parameters::density_weight(psx::Density_weight::uniform).neighborhood(psx::Neighborhood::relaxed_k_nearest(12)));
+    std::vector<std::array<double, 3>> exact, pca;
+    for(std::size_t i = 0; i < sample.set.size(); ++i) {
+      const auto& n = sample.set.normals[i];
+      exact.push_back({n.x(), n.y(), n.z()});
+      const auto& f = w.frames[i].normal; // the PCA normal of the neighborhood, turned outward
+      const double side = f[0] * n.x() + f[1] * n.y() + f[2] * n.z() < 0. ? -1. : 1.;
+      pca.push_back({side * f[0], side * f[1], side * f[2]});
+    }
+    for(const bool with_exact : {true, false}) {
+      INFO((with_exact ? "exact normals" : "PCA normals"));
+      const auto& normals = with_exact ? exact : pca;
+      const auto monge = mean_errors(sample, psx::estimate_monge_principal_curvatures<CGAL::Parallel_tag>(search, w, normals));
+      for(psx::Curvature_fit fit : {psx::Curvature_fit::noise_tolerant, psx::Curvature_fit::through_point}) {
+        INFO("fit " << int(fit));
+        const auto ours = mean_errors(sample, psx::fit_principal_curvatures<CGAL::Parallel_tag>(search, w, normals, fit));
+        for(int c = 0; c < 2; ++c) {
+          INFO("kappa" << c + 1 << ": ours " << ours[c] << " %, Monge " << monge[c] << " %");
+          // Monge's error is 0.05 % or more on every sample (the cylinder's κ2): a floor of
+          // 0.02 % keeps the ratio meaningful where both are nearly exact.
+          CHECK(ours[c] <= 1.5 * std::max(monge[c], 0.02));
+          if(with_exact)
+            CHECK(ours[c] <= 1.);
+        }
+      }
+    }
+  }
+}
+
+TEST_CASE("Monge curvatures on the weights' neighborhoods are CGAL's Monge_via_jet_fitting, signed as Taubin's",
+          "[density][curvature]")
+{
+  const auto torus = psx::generate_torus(3000, 1., 0.4, 8);
+  const psx::Kd_tree_search<Kernel> search(torus.points);
+  const auto w = psx::compute_directional_density_weights<CGAL::Sequential_tag>(search);
+  std::vector<std::array<double, 3>> normals;
+  for(const auto& n : torus.normals)
+    normals.push_back({n.x(), n.y(), n.z()});
+  const auto sequential = psx::estimate_monge_principal_curvatures<CGAL::Sequential_tag>(search, w, normals);
+  const auto parallel = psx::estimate_monge_principal_curvatures<CGAL::Parallel_tag>(search, w, normals);
+  double mean_error = 0.;
+  std::size_t nb_checked = 0;
+  for(std::size_t i = 0; i < torus.size(); i += 97) {
+    std::vector<Point> local{torus.points[i]};
+    const auto neighbors = w.neighborhoods.neighbors(i);
+    for(std::size_t j = 0; j < neighbors.size(); ++j)
+      local.push_back(torus.points[neighbors.index(j)]);
+    CGAL::Monge_via_jet_fitting<Kernel> fitting;
+    auto monge = fitting(local.begin(), local.end(), 2, 2);
+    monge.comply_wrt_given_normal(torus.normals[i]);
+    CHECK(sequential[i].k1 == -monge.principal_curvatures(1));
+    CHECK(sequential[i].k2 == -monge.principal_curvatures(0));
+    CHECK(parallel[i].k1 == sequential[i].k1);
+    // Across the tube, 1/r = 2.5, is the larger curvature everywhere on this torus; a jet fit
+    // to 13 of its 3,000 points is off by up to 11 % (measured).
+    CHECK(sequential[i].k1 == Approx(2.5).epsilon(0.2));
+    mean_error += std::abs(sequential[i].k1 - 2.5) / 2.5;
+    ++nb_checked;
+  }
+  CHECK(mean_error / double(nb_checked) < 0.05); // measured 2.7 %
+  CHECK_THROWS_WITH(psx::estimate_monge_principal_curvatures<CGAL::Sequential_tag>(search, w, normals, 1),
+                    Catch::Contains("degree"));
+  CHECK_THROWS_WITH(psx::estimate_monge_principal_curvatures<CGAL::Sequential_tag>(search, w, {{0., 0., 1.}}),
+                    Catch::Contains("normals"));
+}
+
+TEST_CASE("the fit of II on degenerate neighborhoods gives NaN, documented, and no crash", "[density][curvature][degenerate]")
+{
+  const std::vector<double> sigma(12, 1.);
+  auto fit = [&](const Offsets& offsets, const std::array<double, 3>& normal, psx::Curvature_fit how) {
+    return psx::internal::second_fundamental_form_fit(normal, offsets.size(), [&](std::size_t j) { return offsets[j]; },
+                                                      sigma.data(), how);
+  };
+  for(psx::Curvature_fit how : {psx::Curvature_fit::noise_tolerant, psx::Curvature_fit::through_point}) {
+    // Neighbors on one line through the point: the directions t are ±u, II(t, t) fixes one entry.
+    Offsets line;
+    for(int j = 1; j <= 12; ++j)
+      line.push_back({0.1 * (j % 2 == 0 ? j : -j), 0., -0.001 * j * j});
+    CHECK(std::isnan(fit(line, {0., 0., 1.}, how).k1));
+    // Too few neighbors for the unknowns (4 < 5).
+    const Offsets few{{0.1, 0., 0.}, {0., 0.1, 0.}, {-0.1, 0., 0.}, {0., -0.1, 0.}};
+    CHECK(std::isnan(fit(few, {0., 0., 1.}, how).k2));
+    // No normal.
+    CHECK(std::isnan(fit(regular_polygon(12, 0.1), {0., 0., 0.}, how).k1));
+    // Flat: zero curvature, on two rings (one ring at one distance cannot tell the point's
+    // offset h0 from the mean curvature; the next check).
+    Offsets rings = regular_polygon(6, 0.1);
+    for(const auto& e : regular_polygon(6, 0.17, 0.5))
+      rings.push_back(e);
+    const auto flat = fit(rings, {0., 0., 1.}, how);
+    CHECK(std::abs(flat.k1) < 1e-12);
+    CHECK(std::abs(flat.k2) < 1e-12);
+  }
+  CHECK(std::isnan(fit(regular_polygon(12, 0.1), {0., 0., 1.}, psx::Curvature_fit::noise_tolerant).k1));
+  CHECK(fit(regular_polygon(12, 0.1), {0., 0., 1.}, psx::Curvature_fit::through_point).k1 == Approx(0.).margin(1e-12));
+  const std::vector<Point> points{Point(0, 0, 0), Point(1, 0, 0), Point(0, 1, 0), Point(1, 1, 0)};
+  const psx::Kd_tree_search<Kernel> search(points);
+  const auto w = psx::compute_directional_density_weights<CGAL::Sequential_tag>(search);
+  for(const auto& c : psx::fit_principal_curvatures<CGAL::Sequential_tag>(search, w))
+    CHECK(std::isnan(c.k1)); // three neighbors each
+  for(const auto& c : psx::estimate_monge_principal_curvatures<CGAL::Sequential_tag>(search, w))
+    CHECK(std::isnan(c.k1)); // four points, fewer than the six coefficients of a quadric
+}
+
 TEST_CASE("the Laplacian vanishes inside a regular grid for every weight", "[density][laplacian]")
 {
   std::vector<Point> grid;
@@ -289,6 +498,8 @@ TEST_CASE("bad input to the density operators throws, naming the parameter", "[d
   const auto w = psx::compute_directional_density_weights<CGAL::Sequential_tag>(search);
   CHECK_THROWS_WITH(psx::estimate_principal_curvatures<CGAL::Sequential_tag>(search, w, {{0., 0., 1.}}),
                     Catch::Contains("normals"));
+  CHECK_THROWS_WITH(psx::fit_principal_curvatures<CGAL::Sequential_tag>(search, w, {{0., 0., 1.}}),
+                    Catch::Contains("normals"));
   CHECK_THROWS_WITH(psx::compute_directional_density_weights<CGAL::Sequential_tag>(std::vector<Point>{}),
                     Catch::Contains("points"));
 }
@@ -302,6 +513,10 @@ TEST_CASE("Weighted operators refuse weights computed on another search", "[dens
   const auto foreign = psx::compute_directional_density_weights<CGAL::Sequential_tag>(other_search);
   // Fewer points than the search: reading them would run past the lists.
   CHECK_THROWS_WITH(psx::estimate_principal_curvatures<CGAL::Sequential_tag>(search, foreign),
+                    Catch::Matchers::Contains("`weights`"));
+  CHECK_THROWS_WITH(psx::fit_principal_curvatures<CGAL::Sequential_tag>(search, foreign),
+                    Catch::Matchers::Contains("`weights`"));
+  CHECK_THROWS_WITH(psx::estimate_monge_principal_curvatures<CGAL::Sequential_tag>(search, foreign),
                     Catch::Matchers::Contains("`weights`"));
   CHECK_THROWS_WITH(psx::estimate_weighted_pca_normals<CGAL::Sequential_tag>(search, foreign),
                     Catch::Matchers::Contains("`weights`"));

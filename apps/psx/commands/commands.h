@@ -13,6 +13,7 @@ namespace psx_cli {
 Command normals_command();
 Command neighborhoods_command();
 Command density_command();
+Command curvature_command();
 Command mls_command();
 Command features_command();
 Command denoise_command();
@@ -25,9 +26,9 @@ Command grid_bench_command();
 /// Every command, in the order of `psx --help`.
 inline std::vector<Command> all_commands()
 {
-  return {normals_command(),  neighborhoods_command(), density_command(),    mls_command(),
-          features_command(), denoise_command(),       compare_command(),    vsa_command(),
-          pipeline_command(), grid_study_command(),    grid_bench_command()};
+  return {normals_command(),  neighborhoods_command(), density_command(),  curvature_command(),
+          mls_command(),      features_command(),      denoise_command(),  compare_command(),
+          vsa_command(),      pipeline_command(),      grid_study_command(), grid_bench_command()};
 }
 
 } // namespace psx_cli

@@ -12,32 +12,12 @@
 #include <cmath>
 #include <iostream>
 #include <limits>
-#include <map>
 
 namespace psx_cli {
 
 namespace {
 
 namespace psx = CGAL::Point_set_processing_ext;
-
-// σ ≡ 1 turns (6.18) into Taubin's ω^Tau (6.17): "tau" is the thesis's name for that column.
-const std::map<std::string, psx::Density_weight>& weight_kinds()
-{
-  static const std::map<std::string, psx::Density_weight> kinds{{"uniform", psx::Density_weight::uniform},
-                                                                {"tau", psx::Density_weight::uniform},
-                                                                {"cov", psx::Density_weight::cov},
-                                                                {"arc", psx::Density_weight::arc},
-                                                                {"rbf", psx::Density_weight::rbf}};
-  return kinds;
-}
-
-std::string weight_name(psx::Density_weight kind)
-{
-  for(const auto& [name, k] : weight_kinds())
-    if(k == kind && name != "tau")
-      return name;
-  return "";
-}
 
 int run_density(const Arguments& args)
 {
@@ -51,7 +31,7 @@ int run_density(const Arguments& args)
   progress("density weights (" + kind_name + ", relaxed " + std::to_string(k) + " nearest)");
   const auto search = psx::make_kd_tree_search<CGAL::Parallel_tag>(points);
   const auto weights = psx::compute_directional_density_weights<CGAL::Parallel_tag>(
-    search, psx::parameters::density_weight(weight_kinds().at(kind_name))
+    search, psx::parameters::density_weight(density_weight_kinds().at(kind_name))
               .neighborhood(psx::Neighborhood::relaxed_k_nearest(k))
               .callback(progress_bar("weights")));
   std::vector<std::array<double, 3>> input_normals;
@@ -117,7 +97,7 @@ Command density_command()
           2,
           "Directional density weights (thesis ch. 6) on relaxed k-nearest neighborhoods, the principal "
           "curvatures of Taubin's shape operator they weight, and weighted PCA normals.",
-          {{"weights", "uniform|tau|cov|arc|rbf", weight_name(psx::defaults::density_weight), "the weights σ (tau: Taubin's, the same as uniform)"},
+          {{"weights", "uniform|tau|cov|arc|rbf", density_weight_name(psx::defaults::density_weight), "the weights σ (tau: Taubin's, the same as uniform)"},
            {"k", "K", std::to_string(psx::defaults::density_k),
             "k of the relaxed neighborhoods (1.7)"},
            flag("json", "print the summary as JSON")},
