@@ -317,6 +317,21 @@ def case_features():
     _, properties = read(work("cube30_dist.ply"))
     check("mu_dist" in properties and "mu_2rad" not in properties and "mu_2rad_mean" not in one,
           "--measure dist writes mu_dist alone")
+    # 1 % of uniform outliers: the automatic radius (the 0.9 quantile) stays, the thesis's
+    # maximum (--radius-quantile 1) grows with the loneliest outlier; the report counts them.
+    outliers = np.random.default_rng(4).uniform(-0.5, 0.5, size=(len(xyz) // 100, 3))
+    write_xyz(work("cube30_outliers.xyz"), np.vstack([xyz, outliers]))
+    dirty = psx_json("features", work("cube30_outliers.xyz"), work("cube30_outliers.ply"), "--measure", "dist")
+    check(dirty["radius"] <= 1.15 * summary["radius"], "outliers: radius %.4f within 1.15x of the clean cube's %.4f"
+          % (dirty["radius"], summary["radius"]))
+    check(dirty["fewer_than_min_neighbors"] >= len(outliers) // 2,
+          "%d points reported with fewer than M neighbors (%d outliers)" % (dirty["fewer_than_min_neighbors"], len(outliers)))
+    thesis = psx_json("features", work("cube30_outliers.xyz"), work("cube30_outliers_thesis.ply"), "--measure", "dist",
+                      "--radius-quantile", 1)
+    check(thesis["radius"] > 1.5 * summary["radius"] and thesis["fewer_than_min_neighbors"] == 0,
+          "--radius-quantile 1 (the thesis's rule): radius %.4f, every point with M neighbors" % thesis["radius"])
+    psx("features", work("cube30.xyz"), work("bad.ply"), "--radius-quantile", 0, expect=2)
+    psx("features", work("cube30.xyz"), work("bad.ply"), "--radius", 0.1, "--radius-quantile", 0.5, expect=2)
 
 
 def case_denoise():

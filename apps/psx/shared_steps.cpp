@@ -148,12 +148,14 @@ Sizes_summary add_shape_aware_sizes(Point_set& points, const Arguments& args)
   return summary;
 }
 
-std::vector<Option> mls_options()
+std::vector<Option> mls_options(double default_quantile)
 {
   return {{"radius", "R", "", "support radius r of θ (4.3), instead of the automatic one"},
           flag("auto", "the automatic radius of §7.3 (the default when --radius is not given)"),
           {"min-neighbors", "M", std::to_string(psx::defaults::mls_min_neighbors),
-           "M of §7.3: neighbors every point gets within the automatic radius"},
+           "M of §7.3: neighbors of weight >= 0.1 within each point's radius r_i"},
+          {"radius-quantile", "Q", default_text(default_quantile),
+           "the automatic radius is this quantile of the r_i (1: their maximum, §7.3); points above keep their own"},
           {"degree", "D", std::to_string(psx::defaults::mls_degree),
            "total degree of the local polynomial (4.4), 0 to " + std::to_string(psx::defaults::mls_max_degree)}};
 }
@@ -172,6 +174,11 @@ Mls_choice mls_choice(const Arguments& args)
   choice.min_neighbors = args.count("min-neighbors");
   if(choice.min_neighbors < 1)
     throw Failure(usage_error, "--min-neighbors must be >= 1");
+  choice.radius_quantile = args.number("radius-quantile");
+  if(!(choice.radius_quantile > 0. && choice.radius_quantile <= 1.))
+    throw Failure(usage_error, "--radius-quantile must be in (0, 1]");
+  if(args.has("radius") && args.has("radius-quantile"))
+    throw Failure(usage_error, "--radius-quantile applies to the automatic radius only");
   const unsigned degree = args.count("degree");
   if(degree > psx::defaults::mls_max_degree)
     throw Failure(usage_error, "--degree must be in [0, " + std::to_string(psx::defaults::mls_max_degree) + "]");

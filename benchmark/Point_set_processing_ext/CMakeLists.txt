@@ -94,7 +94,7 @@ if(PSX_BUILD_TESTS)
            COMMAND ${check} --json vs_jet_1_thread < 1 -- $<TARGET_FILE:mls_benchmark> --points 20000 --json)
   # §7.3's automatic radius on the clean cube (0.29..) and μ^2rad ranking its edges first.
   add_test(NAME study_mls_features
-           COMMAND ${check} --text "cube_clean \\| 0\\.29[0-9]+ \\| 0\\.09[0-9]+ \\| mu_2rad \\| 1 "
+           COMMAND ${check} --text "cube_clean \\| §7.3 \\| 0\\.29[0-9]+ \\| 0\\.09[0-9]+ \\| mu_2rad \\| 1 "
                    -- $<TARGET_FILE:mls_studies> --study features --data ${PSX_DATA_DIR}
                    --out ${CMAKE_CURRENT_BINARY_DIR}/study_mls)
   # The floors of CGAL's samples hold at any size; the time ratio is bounded loosely (above).

@@ -1,7 +1,7 @@
 // Studies of the MLS chapter (thesis Table 1.2) and of MLS feature detection (ch. 7), printed
 // next to the thesis's numbers where it has them.
 //
-//   mls_studies [--data DIR] [--out DIR] [--peers DIR] [--study table1.2|features|all]
+//   mls_studies [--data DIR] [--out DIR] [--peers DIR] [--study table1.2|features|radius|all]
 //
 // table1.2: plain and shape-aware MLS (ours), CGAL's jet_smooth_point_set and, when
 //   `scripts/run_mls_peers OUT` has left `<model>_rimls.ply` / `<model>_apss.ply` in --peers,
@@ -14,6 +14,9 @@
 //   cube, the noisy cube (σ = 0.1), fandisk and a scanned model (kitten): ROC AUC and precision
 //   at the true feature count against ground-truth labels where they exist, and one
 //   `<model>_features.xyz` per model for scripts/plot_point_values.py (Figs. 7.3-7.6).
+// radius (not in all: minutes): the automatic radius of §7.3 (the maximum) against the 0.9
+//   quantile on CGAL's scanned building, a cube with outliers, a noisy sphere and the noisy
+//   models of Table 1.2.
 #include <CGAL/Point_set_processing_ext/density_weighted_operators.h>
 #include <CGAL/Point_set_processing_ext/directional_density_weights.h>
 #include <CGAL/Point_set_processing_ext/estimate_pca_normals.h>
@@ -35,6 +38,7 @@
 #include <CGAL/jet_smooth_point_set.h>
 #include <CGAL/mst_orient_normals.h>
 
+#include <chrono>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
@@ -42,6 +46,7 @@
 #include <iomanip>
 #include <iostream>
 #include <optional>
+#include <random>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -216,18 +221,27 @@ void features_study(const std::vector<Model>& models, const std::filesystem::pat
         "nearest neighbors (uniform ω^Tau (6.17)). AUC: ROC area against the labels (edges and corners, or "
         "fandisk's vertices on edges sharper than 40°); P@n: precision among the n highest, n = number of true "
         "feature points; width: mean distance to the nearest true feature point of the points with normalized "
-        "measure >= 0.5, relative to the radius r.\n\n"
-     << "| model | r | r2 | measure | AUC | P@n | width / r |\n|---|---|---|---|---|---|---|\n";
+        "measure >= 0.5, relative to the radius r. Radius rules: §7.3, the largest radius giving every point "
+        "M = 30 neighbors of weight >= 0.1 (mls_radius_quantile(1)); 0.9 quantile, the default: the 0.9 "
+        "quantile of the points' radii; fixed: given.\n\n"
+     << "| model | rule | r | r2 | measure | AUC | P@n | width / r |\n|---|---|---|---|---|---|---|---|\n";
   md << std::setprecision(4);
+  struct Radius_rule
+  {
+    std::string name;
+    double quantile, r1, r2; // r1 > 0: fixed radii
+  };
   for(const Model& model : models) {
-    std::vector<std::pair<double, double>> radii{{0., 0.}}; // automatic
+    std::vector<Radius_rule> rules{{"§7.3", 1., 0., 0.}, {"0.9 quantile", psx::defaults::mls_feature_radius_quantile, 0., 0.}};
     if(model.name == "cube_noisy_features")
-      radii.push_back({0.3, 0.15}); // the thesis's radii for its noisy cube
-    for(const auto& [r1, r2] : radii) {
+      rules.push_back({"fixed (thesis)", 1., 0.3, 0.15}); // the thesis's radii for its noisy cube
+    for(const Radius_rule& rule : rules) {
+      const double r1 = rule.r1;
       const psx::Mls_feature_measures m =
         r1 > 0. ? psx::compute_mls_feature_measures<CGAL::Parallel_tag>(
-                    model.points, psx::parameters::neighbor_radius(r1).mls_second_radius(r2))
-                : psx::compute_mls_feature_measures<CGAL::Parallel_tag>(model.points);
+                    model.points, psx::parameters::neighbor_radius(r1).mls_second_radius(rule.r2))
+                : psx::compute_mls_feature_measures<CGAL::Parallel_tag>(model.points,
+                                                                         psx::parameters::mls_radius_quantile(rule.quantile));
       const psx::Kd_tree_search<Kernel> search(model.points);
       const auto weights = psx::compute_directional_density_weights<CGAL::Parallel_tag>(
         search, psx::parameters::density_weight(psx::Density_weight::uniform));
@@ -254,7 +268,8 @@ void features_study(const std::vector<Model>& models, const std::filesystem::pat
       }
       const std::size_t nb_features = std::size_t(std::count(model.is_feature.begin(), model.is_feature.end(), true));
       for(const auto& [name, values] : measures) {
-        md << "| " << model.name << " | " << m.radius << " | " << m.second_radius << " | " << name << " | ";
+        md << "| " << model.name << " | " << rule.name << " | " << m.radius << " | " << m.second_radius << " | " << name
+           << " | ";
         if(model.is_feature.empty()) {
           md << "- | - | - |\n";
           continue;
@@ -269,7 +284,7 @@ void features_study(const std::vector<Model>& models, const std::filesystem::pat
         md << psx::roc_auc(values, model.is_feature) << " | " << psx::precision_at(values, model.is_feature, nb_features)
            << " | " << (strong ? width / double(strong) / m.radius : 0.) << " |\n";
       }
-      if(r1 == 0.) { // the figure data, for the automatic radius
+      if(rule.name == "§7.3") { // the figure data, for the thesis's automatic radius
         std::ofstream xyz(out / (model.name + "_features.xyz"));
         xyz << "# x y z";
         for(const auto& measure : measures)
@@ -318,6 +333,101 @@ void two_planes_figure(const std::filesystem::path& out, std::ostream& md)
   md << "\n";
 }
 
+// The automatic radius on scans: §7.3's maximum (quantile 1) against the 0.9 quantile, on CGAL's
+// scanned building (radius against the median distance to the 30th neighbor, feature measures
+// timed on one thread), a grid cube with 1 % uniform outliers, a noisy sphere and the noisy
+// models of Table 1.2.
+void radius_study(const std::vector<Model>& table_models, const std::string& data, std::ostream& md)
+{
+  const double quantiles[2] = {1., psx::defaults::mls_feature_radius_quantile};
+  md << "## The automatic radius: the maximum of §7.3 (q = 1) and the 0.9 quantile\n\n"
+     << "| input | measure | q = 1 | q = 0.9 |\n|---|---|---|---|\n" << std::setprecision(4);
+  Point_set building;
+  if(CGAL::IO::read_point_set(data + "/points_3/building.ply", building)) {
+    const std::vector<Point> points = points_of(building);
+    const psx::Kd_tree_search<Kernel> search(points);
+    const psx::Neighborhoods nearest =
+      psx::compute_neighborhoods<CGAL::Parallel_tag>(search, psx::Neighborhood::k_nearest(30));
+    std::vector<double> thirtieth;
+    for(std::size_t i = 0; i < points.size(); ++i) {
+      const auto neighbors = nearest.neighbors(i);
+      thirtieth.push_back(std::sqrt(CGAL::to_double(CGAL::squared_distance(points[i], points[neighbors.index(neighbors.size() - 1)]))));
+    }
+    const double median = psx::internal::quantile_of(thirtieth, 0.5);
+    double ratio[2], seconds[2];
+    for(int q = 0; q < 2; ++q) {
+      const auto start = std::chrono::steady_clock::now();
+      const auto m = psx::compute_mls_feature_measures<CGAL::Sequential_tag>(points, psx::parameters::mls_radius_quantile(quantiles[q]));
+      seconds[q] = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      ratio[q] = m.radius / median;
+    }
+    md << "| building (" << points.size() << " points) | r / median distance to the 30th neighbor (" << median << ") | "
+       << ratio[0] << " | " << ratio[1] << " |\n"
+       << "| building | feature measures, one thread [s] | " << seconds[0] << " | " << seconds[1] << " |\n";
+  } else
+    std::cerr << "mls_studies: no building under " << data << "/points_3: skipped\n";
+
+  const auto cube = psx::generate_cube(21);
+  std::vector<Point> with_outliers = cube.points;
+  for(const Point& p : psx::uniform_outliers(cube.points, cube.size() / 100, 3))
+    with_outliers.push_back(p);
+  std::vector<bool> is_feature;
+  for(const psx::Feature_label label : cube.labels)
+    is_feature.push_back(label != psx::Feature_label::face);
+  double ratio[2], auc_dist[2], auc_2rad[2];
+  for(int q = 0; q < 2; ++q) {
+    const auto np = psx::parameters::mls_radius_quantile(quantiles[q]);
+    const auto clean = psx::compute_mls_feature_measures<CGAL::Parallel_tag>(cube.points, np);
+    const auto dirty = psx::compute_mls_feature_measures<CGAL::Parallel_tag>(with_outliers, np);
+    auto on_cube = [&](const std::vector<double>& v) { return std::vector<double>(v.begin(), v.begin() + std::ptrdiff_t(cube.size())); };
+    ratio[q] = dirty.radius / clean.radius;
+    auc_dist[q] = psx::roc_auc(on_cube(dirty.normalized.distance), is_feature);
+    auc_2rad[q] = psx::roc_auc(on_cube(dirty.normalized.two_radii), is_feature);
+  }
+  md << "| grid cube + 1 % uniform outliers | r / the clean cube's | " << ratio[0] << " | " << ratio[1] << " |\n"
+     << "| grid cube + 1 % uniform outliers | ROC AUC of mu_dist, mu_2rad on the cube's points | " << auc_dist[0] << ", "
+     << auc_2rad[0] << " | " << auc_dist[1] << ", " << auc_2rad[1] << " |\n";
+
+  const auto sphere = psx::generate_sphere(20000, 1., 5);
+  std::mt19937_64 noise_random(3);
+  std::normal_distribution<double> radial(0., 0.01);
+  std::vector<Point> noisy;
+  for(const Point& p : sphere.points)
+    noisy.push_back(CGAL::ORIGIN + (p - CGAL::ORIGIN) * (1. + radial(noise_random)));
+  auto rms_off_sphere = [](const std::vector<Point>& points) {
+    double sum = 0.;
+    for(const Point& p : points)
+      sum += std::pow(std::sqrt(CGAL::to_double((p - CGAL::ORIGIN).squared_length())) - 1., 2);
+    return std::sqrt(sum / double(points.size()));
+  };
+  double reduction[2];
+  for(int q = 0; q < 2; ++q) {
+    std::vector<Point> projected = noisy;
+    psx::mls_project_point_set<CGAL::Parallel_tag>(projected, psx::parameters::mls_radius_quantile(quantiles[q]));
+    reduction[q] = rms_off_sphere(noisy) / rms_off_sphere(projected);
+  }
+  md << "| unit sphere, 20,000 points, radial noise 1 % | MLS projection: RMS error of the input / of the output | "
+     << reduction[0] << " | " << reduction[1] << " |\n" << std::scientific << std::setprecision(3);
+
+  for(const Model& model : table_models) {
+    if(model.name == "cube_clean")
+      continue;
+    double plain[2], aware[2];
+    for(int q = 0; q < 2; ++q) {
+      Point_set a = to_point_set(model), b = to_point_set(model);
+      psx::mls_project_point_set<CGAL::Parallel_tag>(a, psx::parameters::mls_radius_quantile(quantiles[q]));
+      psx::mls_project_point_set<CGAL::Parallel_tag>(
+        b, psx::parameters::mls_radius_quantile(quantiles[q]).normal_map(b.normal_map()).shape_aware(true));
+      plain[q] = distances_to(model.clean, points_of(a)).mean;
+      aware[q] = distances_to(model.clean, points_of(b)).mean;
+    }
+    md << "| " << model.name << " (Table 1.2; input " << distances_to(model.clean, model.points).mean
+       << ") | mean distance to the clean surface / diagonal: MLS, shape-aware MLS | " << plain[0] << ", " << aware[0]
+       << " | " << plain[1] << ", " << aware[1] << " |\n";
+  }
+  md << std::defaultfloat << "\n";
+}
+
 } // namespace
 
 int main(int argc, char** argv)
@@ -335,21 +445,23 @@ int main(int argc, char** argv)
     else if(a == "--study" && i + 1 < argc)
       study = argv[++i];
     else {
-      std::cerr << "usage: mls_studies [--data DIR] [--out DIR] [--peers DIR] [--study table1.2|features|all]\n";
+      std::cerr << "usage: mls_studies [--data DIR] [--out DIR] [--peers DIR] [--study table1.2|features|radius|all]\n";
       return 2;
     }
   }
   std::filesystem::create_directories(out);
   std::ostringstream md;
   md << "# MLS studies (thesis Table 1.2, ch. 7)\n\n";
-  if(study == "table1.2" || study == "all") {
-    std::vector<Model> models{cube_model("cube_clean", 0., false), cube_model("cube_noisy", 0.26 / 20., true)};
+  std::vector<Model> table_models;
+  if(study == "table1.2" || study == "radius" || study == "all") {
+    table_models = {cube_model("cube_clean", 0., false), cube_model("cube_noisy", 0.26 / 20., true)};
     if(auto fandisk = fandisk_model(data, 0.26))
-      models.push_back(std::move(*fandisk));
+      table_models.push_back(std::move(*fandisk));
     else
       std::cerr << "mls_studies: no fandisk under " << data << "/meshes: skipped\n";
-    table_1_2(models, out, peers, md);
   }
+  if(study == "table1.2" || study == "all")
+    table_1_2(table_models, out, peers, md);
   if(study == "table1.2" || study == "all")
     two_planes_figure(out, md);
   if(study == "features" || study == "all") {
@@ -365,6 +477,8 @@ int main(int argc, char** argv)
     }
     features_study(models, out, md);
   }
+  if(study == "radius") // not in "all": the thesis's radius on the building takes minutes
+    radius_study(table_models, data, md);
   std::cout << md.str();
   std::ofstream(std::filesystem::path(out) / "mls_studies.md") << md.str();
   return 0;

@@ -18,7 +18,8 @@ int main()
   for(const psx::Feature_label label : cube.labels)
     is_feature.push_back(label != psx::Feature_label::face);
 
-  // Automatic radius (§7.3), r2 = r/3, degree 2; both cores.
+  // Automatic radius r (the 0.9 quantile of the points' radii of §7.3; mls_radius_quantile(1)
+  // gives the thesis's maximum, which one outlier can blow up), r2 = r/3, degree 2; both cores.
   const psx::Mls_feature_measures measures = psx::compute_mls_feature_measures<CGAL::Parallel_tag>(cube.points);
   std::cout << "r = " << measures.radius << ", r2 = " << measures.second_radius << "\n";
   const double auc[4] = {psx::roc_auc(measures.normalized.two_radii, is_feature),

@@ -22,7 +22,10 @@ int main()
   const auto dodecahedron = psx::generate_regular_polyhedron(psx::Regular_polyhedron::dodecahedron, 0.05);
   const auto blue_noise = psx::poisson_disk_sample_rectangle(500., 500., 10.); // Fig. 6.6
   const auto torus = psx::generate_torus(5000, 1., 0.4); // known curvatures 1/r and cos v/(R + r cos v)
+  // A scan's outliers: 1 % of the torus's count, uniform in its bounding box.
+  const auto outliers = psx::uniform_outliers(torus.points, torus.size() / 100);
   std::cout << "thinned cylinder: " << cylinder.size() << " points; dodecahedron: " << dodecahedron.size()
-            << "; Poisson disk: " << blue_noise.size() << "; torus: " << torus.size() << "\n";
-  return corners == 8 ? 0 : 1;
+            << "; Poisson disk: " << blue_noise.size() << "; torus: " << torus.size() << " and " << outliers.size()
+            << " outliers\n";
+  return corners == 8 && outliers.size() == 50 ? 0 : 1;
 }

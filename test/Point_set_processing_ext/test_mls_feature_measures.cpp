@@ -79,8 +79,11 @@ TEST_CASE("MLS feature measures rank the cube's edges and corners above its face
 {
   const auto cube = psx::generate_cube(21); // 2,402 points (§7.3.1 had 2,306)
   const std::vector<bool> positive = feature_labels(cube);
-  const psx::Mls_feature_measures measures = psx::compute_mls_feature_measures<CGAL::Parallel_tag>(cube.points);
+  // The thesis's rule (the largest radius of §7.3, quantile 1) gives the thesis's radius.
+  const psx::Mls_feature_measures measures =
+    psx::compute_mls_feature_measures<CGAL::Parallel_tag>(cube.points, psx::parameters::mls_radius_quantile(1.));
   CHECK(measures.radius == Approx(0.2991).epsilon(1e-3)); // thesis: r = 0.3
+  CHECK(measures.fewer_than_min_neighbors.empty());
   CHECK(measures.second_radius == Approx(measures.radius / 3.));
   CHECK(measures.not_projected == 0);
   const double auc_2rad = psx::roc_auc(measures.normalized.two_radii, positive);
@@ -121,6 +124,37 @@ TEST_CASE("MLS feature measures rank the cube's edges and corners above its face
   const auto flat = psx::compute_mls_feature_measures<CGAL::Sequential_tag>(plane);
   CHECK(*std::max_element(flat.raw.distance.begin(), flat.raw.distance.end()) < 1e-12);
   CHECK(*std::max_element(flat.raw.two_radii.begin(), flat.raw.two_radii.end()) < 1e-12);
+}
+
+TEST_CASE("MLS feature measures with the automatic radius keep ranking a cube's features among 1 % outliers",
+          "[features]")
+{
+  const auto cube = psx::generate_cube(21);
+  std::vector<Point> points = cube.points;
+  for(const Point& p : psx::uniform_outliers(cube.points, cube.size() / 100, 3))
+    points.push_back(p);
+  const auto clean = psx::compute_mls_feature_measures<CGAL::Parallel_tag>(cube.points);
+  const auto dirty = psx::compute_mls_feature_measures<CGAL::Parallel_tag>(points);
+  CHECK(dirty.radius <= 1.15 * clean.radius); // the quantile ignores the outliers (measured 1.0x)
+  // The default is defaults::mls_feature_radius_quantile, 0.9.
+  const auto explicit_default =
+    psx::compute_mls_feature_measures<CGAL::Parallel_tag>(points, psx::parameters::mls_radius_quantile(0.9));
+  CHECK(explicit_default.radius == dirty.radius);
+  for(std::size_t i = 0; i < points.size(); ++i) // NaN where an outlier could not be projected
+    CHECK((explicit_default.raw.distance[i] == dirty.raw.distance[i] ||
+           (std::isnan(explicit_default.raw.distance[i]) && std::isnan(dirty.raw.distance[i]))));
+  const std::vector<bool> positive = feature_labels(cube);
+  auto on_cube = [&](const std::vector<double>& measure) {
+    return std::vector<double>(measure.begin(), measure.begin() + std::ptrdiff_t(cube.size()));
+  };
+  // The issue's floor 0.9; measured 1.0 for both (the thesis's rule: 0.99 and 0.96).
+  CHECK(psx::roc_auc(on_cube(dirty.normalized.distance), positive) >= 0.9);
+  CHECK(psx::roc_auc(on_cube(dirty.normalized.two_radii), positive) >= 0.9);
+  // The report names the points short of M neighbors: outliers, and points within r of the
+  // cube's edges (part of their neighborhood is missing), never a face point farther inside.
+  CHECK(!dirty.fewer_than_min_neighbors.empty());
+  for(const std::size_t i : dirty.fewer_than_min_neighbors)
+    CHECK((i >= cube.size() || distance_to_cube_edge(cube.points[i]) < dirty.radius));
 }
 
 TEST_CASE("MLS feature measures: parameters and cancellation", "[features]")

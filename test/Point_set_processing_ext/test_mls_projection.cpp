@@ -7,6 +7,7 @@
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 
@@ -235,9 +236,11 @@ TEST_CASE("Automatic radius: every point gets M neighbors with theta >= 0.1, and
   CHECK(r > 0.25);
   CHECK(r < 0.35);
   // Per-point radii: each sample gets its own (at most the global one), and a query point the
-  // radius of its nearest sample.
-  const psx::Mls_surface<Kernel> global(cube.points), per_point(cube.points, psx::parameters::mls_per_point_radius(true));
+  // radius of its nearest sample. The thesis's global radius is the largest (quantile 1).
+  const psx::Mls_surface<Kernel> global(cube.points, psx::parameters::mls_radius_quantile(1.)),
+    per_point(cube.points, psx::parameters::mls_per_point_radius(true));
   CHECK(global.radius() == r);
+  CHECK(global.samples_beyond_radius().empty());
   for(std::size_t i = 0; i < cube.size(); i += 101)
     CHECK(per_point.radius(i) == radii[i]);
   const std::size_t face_center = std::size_t(std::min_element(radii.begin(), radii.end()) - radii.begin());
@@ -245,6 +248,71 @@ TEST_CASE("Automatic radius: every point gets M neighbors with theta >= 0.1, and
   CHECK(radii[face_center] < r);
   const auto near_center = per_point.project(cube.points[face_center]);
   CHECK(near_center.chart.radius() == radii[face_center]);
+}
+
+TEST_CASE("The automatic radius is a quantile of the samples' radii, the samples above it keep their own",
+          "[mls]")
+{
+  auto cube = psx::generate_cube(21);
+  const psx::Kd_tree_search<Kernel> search(cube.points);
+  const std::vector<double> radii = psx::mls_support_radii<CGAL::Sequential_tag>(search, 30);
+  for(const double q : {0.5, 0.9, 0.99}) {
+    const psx::Mls_surface<Kernel> surface(cube.points, psx::parameters::mls_radius_quantile(q));
+    const double r = surface.radius();
+    // The q-quantile: at least a fraction q of the radii are <= r, and fewer are < r.
+    const auto at_most = std::size_t(std::count_if(radii.begin(), radii.end(), [&](double x) { return x <= r; }));
+    const auto below = std::size_t(std::count_if(radii.begin(), radii.end(), [&](double x) { return x < r; }));
+    CHECK(double(at_most) >= q * double(radii.size()));
+    CHECK(double(below) < q * double(radii.size()));
+    std::vector<std::size_t> beyond;
+    for(std::size_t i = 0; i < radii.size(); ++i) {
+      if(radii[i] > r)
+        beyond.push_back(i);
+      CHECK(surface.radius(i) == std::max(r, radii[i])); // every sample keeps its M neighbors
+    }
+    CHECK(surface.samples_beyond_radius() == beyond);
+  }
+  // The projection's default is the thesis's rule, quantile 1: the largest radius.
+  const psx::Mls_surface<Kernel> by_default(cube.points), thesis(cube.points, psx::parameters::mls_radius_quantile(1.));
+  CHECK(by_default.radius() == thesis.radius());
+  CHECK(by_default.radius() == *std::max_element(radii.begin(), radii.end()));
+  // With 0.9 on the grid cube: the face points' radius; the points near the edges (fewer
+  // neighbors on one side) keep their larger own radius.
+  const psx::Mls_surface<Kernel> robust(cube.points, psx::parameters::mls_radius_quantile(0.9));
+  CHECK(robust.radius() < by_default.radius());
+  CHECK(!robust.samples_beyond_radius().empty());
+  for(const std::size_t i : robust.samples_beyond_radius()) {
+    std::array<double, 3> a{std::abs(cube.points[i].x()), std::abs(cube.points[i].y()), std::abs(cube.points[i].z())};
+    std::sort(a.begin(), a.end());
+    CHECK(0.5 - a[1] < robust.radius()); // distance to the nearest edge
+  }
+  Point_set points = to_point_set(cube.points);
+  const auto summary = psx::mls_project_point_set<CGAL::Sequential_tag>(points, psx::parameters::mls_radius_quantile(0.9));
+  CHECK(summary.radius == robust.radius());
+  CHECK(summary.own_radius == robust.samples_beyond_radius().size());
+  CHECK(summary.too_few_neighbors == 0);
+  // A parameter out of (0, 1] is refused, naming it.
+  for(const double bad : {0., -0.5, 1.5, std::nan("")})
+    CHECK_THROWS_WITH(psx::Mls_surface<Kernel>(cube.points, psx::parameters::mls_radius_quantile(bad)),
+                      Catch::Contains("mls_radius_quantile"));
+}
+
+TEST_CASE("One percent of outliers leave the 0.9-quantile radius of a cube as it was, the thesis's rule grows 2.5x",
+          "[mls]")
+{
+  auto cube = psx::generate_cube(21);
+  std::vector<Point> with_outliers = cube.points;
+  for(const Point& p : psx::uniform_outliers(cube.points, cube.size() / 100, 3)) // 24, in the cube's box
+    with_outliers.push_back(p);
+  const auto robust = psx::parameters::mls_radius_quantile(0.9);
+  const psx::Mls_surface<Kernel> clean(cube.points, robust), dirty(with_outliers, robust);
+  CHECK(dirty.radius() <= 1.15 * clean.radius()); // the issue's floor; measured 1.0
+  const psx::Mls_surface<Kernel> clean_thesis(cube.points), dirty_thesis(with_outliers);
+  CHECK(dirty_thesis.radius() > 2. * clean_thesis.radius()); // measured 2.51x
+  // The outliers are reported: beyond the radius, with their own.
+  const auto& beyond = dirty.samples_beyond_radius();
+  const auto outliers_beyond = std::count_if(beyond.begin(), beyond.end(), [&](std::size_t i) { return i >= cube.size(); });
+  CHECK(outliers_beyond >= 12); // measured 16 of 24; the others lie within r of a face
 }
 
 TEST_CASE("Per-point radii smooth a noisy sphere too", "[mls]")

@@ -117,6 +117,30 @@ TEST_CASE("thinning of the cylinder keeps about 55 % (thesis: 1,093 of 2,000)", 
   REQUIRE(double(positive) > 0.65 * double(thinned.size()));
 }
 
+TEST_CASE("uniform outliers: as many as asked, inside the bounding box, the same for the same seed", "[synthetic]")
+{
+  const auto torus = psx::generate_torus(2000, 1., 0.4, 2);
+  const auto outliers = psx::uniform_outliers(torus.points, 500, 7);
+  REQUIRE(outliers.size() == 500);
+  const CGAL::Bbox_3 box = CGAL::bbox_3(torus.points.begin(), torus.points.end());
+  double mean_z = 0.;
+  for(const auto& p : outliers) {
+    CHECK(box.xmin() <= p.x());
+    CHECK(p.x() <= box.xmax());
+    CHECK(box.ymin() <= p.y());
+    CHECK(p.y() <= box.ymax());
+    CHECK(box.zmin() <= p.z());
+    CHECK(p.z() <= box.zmax());
+    mean_z += p.z() / 500.;
+  }
+  // Uniform in z over [-0.4, 0.4]: the mean is 0 within 4 standard errors (0.8 / sqrt(12 * 500)).
+  CHECK(std::abs(mean_z) < 4. * 0.8 / std::sqrt(12. * 500.));
+  CHECK(psx::uniform_outliers(torus.points, 500, 7) == outliers);
+  CHECK(psx::uniform_outliers(torus.points, 500, 8) != outliers);
+  CHECK(psx::uniform_outliers(torus.points, 0).empty());
+  CHECK_THROWS_WITH(psx::uniform_outliers(std::vector<Point>{}, 3), Catch::Contains("points"));
+}
+
 TEST_CASE("unit square samplings match the thesis's counts", "[synthetic]")
 {
   const auto grid = psx::generate_unit_square(psx::Square_sampling::grid, 22);

@@ -7,6 +7,7 @@
 #include <CGAL/Point_set_processing_ext/mls_feature_measures.h>
 
 #include <cmath>
+#include <iostream>
 
 namespace psx_cli {
 
@@ -23,6 +24,7 @@ int run_features(const Arguments& args)
   progress("MLS feature measures, degree " + std::to_string(mls.degree));
   const auto np = psx::parameters::degree_fitting(mls.degree)
                     .mls_min_neighbors(std::size_t(mls.min_neighbors))
+                    .mls_radius_quantile(mls.radius_quantile)
                     .callback(progress_bar("features"));
   const psx::Mls_feature_measures measures =
     mls.automatic ? psx::compute_mls_feature_measures<CGAL::Parallel_tag>(points, np)
@@ -34,7 +36,11 @@ int run_features(const Arguments& args)
   json.add("points", points.size())
     .add("radius", measures.radius)
     .add("second_radius", measures.second_radius)
-    .add("not_projected", measures.not_projected);
+    .add("not_projected", measures.not_projected)
+    .add("fewer_than_min_neighbors", measures.fewer_than_min_neighbors.size());
+  if(!measures.fewer_than_min_neighbors.empty())
+    std::cerr << "psx: " << measures.fewer_than_min_neighbors.size() << " points have fewer than "
+              << mls.min_neighbors << " neighbors of weight >= 0.1 within r (the sparsest, above the radius quantile)\n";
   std::string written = "properties";
   for(std::size_t m = 0; m < names.size(); ++m) {
     if(measure != "all" && measure != names[m])
@@ -62,7 +68,7 @@ int run_features(const Arguments& args)
 Command features_command()
 {
   std::vector<Option> options{{"measure", "2rad|double|dist|func|all", "all", "which measures of ch. 7"}};
-  for(const Option& o : mls_options())
+  for(const Option& o : mls_options(psx::defaults::mls_feature_radius_quantile))
     options.push_back(o);
   options.push_back(flag("json", "print the summary as JSON"));
   return {"features",

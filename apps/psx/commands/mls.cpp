@@ -25,6 +25,7 @@ int run_mls(const Arguments& args)
   auto mls_normals = points.add_property_map<Vector>("psx_mls_normal", Vector(0., 0., 0.)).first;
   const auto np = psx::parameters::degree_fitting(mls.degree)
                     .mls_min_neighbors(std::size_t(mls.min_neighbors))
+                    .mls_radius_quantile(mls.radius_quantile)
                     .shape_aware(shape_aware)
                     .sigmoid_a(a)
                     .sigmoid_b(b)
@@ -50,6 +51,7 @@ int run_mls(const Arguments& args)
                              .add("radius", summary.radius)
                              .add("not_converged", summary.not_converged)
                              .add("too_few_neighbors", summary.too_few_neighbors)
+                             .add("own_radius", summary.own_radius)
                              .add("mean_displacement", summary.mean_displacement)
                              .str();
   print_result(args, args.operand(1), "projected points, nx ny nz of the local polynomials", json);
@@ -60,7 +62,7 @@ int run_mls(const Arguments& args)
 
 Command mls_command()
 {
-  std::vector<Option> options = mls_options();
+  std::vector<Option> options = mls_options(psx::defaults::mls_radius_quantile);
   options.push_back({"sigmoid-a", "A", default_text(psx::defaults::sigmoid_a),
                      "shape-aware weights (§1.5.2) with this sigmoid shift a (off unless -a or -b is given)"});
   options.push_back({"sigmoid-b", "B", default_text(psx::defaults::sigmoid_b), "their sigmoid steepness b"});

@@ -174,7 +174,7 @@ void denoise_stage(Pipeline_run& run)
 
 void features_stage(Pipeline_run& run)
 {
-  run.report.run("features", "MLS feature measures (ch. 7), automatic radius, degree 2", [&] {
+  run.report.run("features", "MLS feature measures (ch. 7), automatic radius (the 0.9 quantile of §7.3's), degree 2", [&] {
     const psx::Mls_feature_measures features = psx::compute_mls_feature_measures<CGAL::Parallel_tag>(
       run.points, psx::parameters::callback(progress_bar("features")));
     const std::vector<std::pair<std::string, const std::vector<double>*>> measures{
@@ -189,7 +189,9 @@ void features_stage(Pipeline_run& run)
         is_feature.push_back(label[*it] != int(psx::Feature_label::face));
     }
     std::string metrics = "r " + fixed(features.radius, 4) + ", r2 " + fixed(features.second_radius, 4) + ", " +
-                          std::to_string(features.not_projected) + " not projected" +
+                          std::to_string(features.not_projected) + " not projected, " +
+                          std::to_string(features.fewer_than_min_neighbors.size()) + " with fewer than " +
+                          std::to_string(psx::defaults::mls_min_neighbors) + " neighbors within r" +
                           (run.has_truth ? "; ROC AUC against the true edges and corners:" : "");
     for(const auto& [name, values] : measures) {
       auto property = run.points.add_property_map<double>(name, 0.).first;

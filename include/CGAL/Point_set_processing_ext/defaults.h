@@ -95,6 +95,15 @@ constexpr unsigned int mls_max_degree = 4;
 constexpr std::size_t mls_min_neighbors = 30;
 /// The weight θ a neighbor must reach to count among the M of §7.3.
 constexpr double mls_min_weight = 0.1;
+/// The MLS projection's automatic radius: the largest of the samples' radii of §7.3 (quantile 1,
+/// the thesis's rule). Its smoothing of noisy smooth surfaces rests on that maximum; on scans
+/// with outliers or sparse parts, `mls_radius_quantile(0.9)` (the feature measures' default)
+/// keeps the radius from blowing up. See the MLS manual.
+constexpr double mls_radius_quantile = 1.;
+/// The feature measures' automatic radius r1: the 0.9 quantile of the samples' radii of §7.3, not
+/// their maximum, so that the sparsest sample or one outlier does not set it for all (on CGAL's
+/// scanned building the maximum is 8x the median, the 0.9 quantile 1.27x).
+constexpr double mls_feature_radius_quantile = 0.9;
 /// Step one stops when the foot point q moves less than this times r in one iteration.
 constexpr double mls_tolerance = 1e-10;
 /// Step one gives up after this many iterations (the last iterate is used, and reported).

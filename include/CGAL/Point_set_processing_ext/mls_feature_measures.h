@@ -40,6 +40,10 @@ struct Mls_feature_measures
   double second_radius = 0.; ///< r2
   std::size_t not_projected = 0; ///< points with NaN measures
   bool completed = true;  ///< false if the callback cancelled (then all vectors are empty)
+  /// Points (by index, increasing) with fewer than `mls_min_neighbors` neighbors of weight
+  /// θ >= 0.1 within the automatic radius: those above its quantile (see `Mls_surface`). Their
+  /// measures are computed with the same r1 and r2 as the others', on fewer neighbors.
+  std::vector<std::size_t> fewer_than_min_neighbors;
 };
 
 /// \ingroup PkgPointSetProcessingExtFeatures
@@ -68,8 +72,9 @@ inline std::vector<double> normalize_measure(const std::vector<double>& measure)
 ///
 /// \tparam ConcurrencyTag `CGAL::Sequential_tag` or `CGAL::Parallel_tag`
 /// \param points the input, not modified
-/// \param np `point_map`, `neighbor_radius` (r1; default: the automatic radius of §7.3 with
-///        `mls_min_neighbors`, 30), `mls_second_radius` (r2; default r1/3 as in §7.3),
+/// \param np `point_map`, `neighbor_radius` (r1; default: the automatic radius of `Mls_surface`,
+///        the `mls_radius_quantile` (0.9) quantile of the radii of §7.3 with `mls_min_neighbors`
+///        (30); 1 gives the thesis's maximum), `mls_second_radius` (r2; default r1/3 as in §7.3),
 ///        `degree_fitting` (m, default 2; §7.3 used 3), `mls_tolerance`, `number_of_iterations`
 ///        (as `Mls_surface`), `callback` (progress over both passes; false cancels).
 /// \throws std::invalid_argument for bad parameters (as `Mls_surface`; `mls_second_radius` must be
@@ -87,7 +92,7 @@ Mls_feature_measures compute_mls_feature_measures(const PointRange& points,
   using NP_helper = CGAL::Point_set_processing_3_np_helper<PointRange, NamedParameters>;
   using Kernel = typename NP_helper::Geom_traits;
   using Point_3 = typename Kernel::Point_3;
-  const internal::Mls_options options = internal::mls_options(np);
+  const internal::Mls_options options = internal::mls_options(np, defaults::mls_feature_radius_quantile);
   internal::require(!options.per_point_radius, "mls_per_point_radius", "false for the feature measures", "true");
   internal::require(!options.shape_aware, "shape_aware", "false for the feature measures", "true");
   const std::function<bool(double)> callback =
@@ -98,7 +103,7 @@ Mls_feature_measures compute_mls_feature_measures(const PointRange& points,
     return [&callback, offset](double fraction) { return callback(offset + 0.5 * fraction); };
   };
 
-  const Mls_surface<Kernel> surface(points, np, ConcurrencyTag());
+  const Mls_surface<Kernel> surface(points, np, ConcurrencyTag(), options);
   const double r1 = surface.radius();
   const double r2 = double(internal::parameter_or(np, internal_np::mls_second_radius, defaults::mls_second_radius_ratio * r1));
   // Samples all at one place give the automatic radius 0: none can be projected, and every
@@ -108,6 +113,7 @@ Mls_feature_measures compute_mls_feature_measures(const PointRange& points,
 
   Mls_feature_measures result;
   result.radius = r1;
+  result.fewer_than_min_neighbors = surface.samples_beyond_radius();
   result.second_radius = r2;
   const std::size_t n = surface.size();
   const double nan = std::numeric_limits<double>::quiet_NaN();

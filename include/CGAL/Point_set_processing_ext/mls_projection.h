@@ -185,6 +185,7 @@ struct Mls_options
 {
   std::optional<double> radius; // absent: automatic (§7.3)
   std::size_t min_neighbors = defaults::mls_min_neighbors;
+  double radius_quantile = defaults::mls_radius_quantile;
   bool per_point_radius = false;
   bool shape_aware = false;
   double sigmoid_a = defaults::sigmoid_a;
@@ -193,7 +194,7 @@ struct Mls_options
 };
 
 template <typename NamedParameters>
-Mls_options mls_options(const NamedParameters& np)
+Mls_options mls_options(const NamedParameters& np, double default_radius_quantile = defaults::mls_radius_quantile)
 {
   Mls_options o;
   if(has_parameter(np, CGAL::internal_np::neighbor_radius)) {
@@ -202,6 +203,8 @@ Mls_options mls_options(const NamedParameters& np)
   }
   o.min_neighbors = std::size_t(parameter_or(np, internal_np::mls_min_neighbors, defaults::mls_min_neighbors));
   require(o.min_neighbors >= 1, "mls_min_neighbors", ">= 1", o.min_neighbors);
+  o.radius_quantile = double(parameter_or(np, internal_np::mls_radius_quantile, default_radius_quantile));
+  require(o.radius_quantile > 0. && o.radius_quantile <= 1., "mls_radius_quantile", "in (0, 1]", o.radius_quantile);
   o.per_point_radius = bool(parameter_or(np, internal_np::mls_per_point_radius, false));
   require(!(o.per_point_radius && o.radius), "mls_per_point_radius", "false when neighbor_radius is given", "true");
   o.shape_aware = bool(parameter_or(np, internal_np::shape_aware, false));
@@ -219,6 +222,16 @@ Mls_options mls_options(const NamedParameters& np)
   return o;
 }
 
+// The q-quantile of `values`: the smallest value at least a fraction q of them do not exceed
+// (q = 1: the maximum). `values` is not empty.
+inline double quantile_of(std::vector<double> values, double q)
+{
+  const std::size_t rank = std::size_t(std::ceil(q * double(values.size())));
+  const auto at = values.begin() + std::ptrdiff_t((std::max)(rank, std::size_t(1)) - 1);
+  std::nth_element(values.begin(), at, values.end());
+  return *at;
+}
+
 } // namespace internal
 /// \endcond
 
@@ -227,10 +240,17 @@ Mls_options mls_options(const NamedParameters& np)
 /// charts (§4.4.2). Build once, query many times; queries are `const` and thread safe.
 ///
 /// The samples are copied into a `Kd_tree_search` (the package's neighborhood layer). The radius
-/// r of θ (4.3) is `neighbor_radius` when given, else chosen by the rule of §7.3 (the smallest
-/// r giving every sample `mls_min_neighbors` neighbors with θ >= 0.1), globally or, with
-/// `mls_per_point_radius(true)`, per sample (an arbitrary query point then takes the radius of its
-/// nearest sample).
+/// r of θ (4.3) is `neighbor_radius` when given. Else it is automatic, from each sample's radius
+/// r_i of §7.3 (the smallest giving it `mls_min_neighbors` neighbors with θ >= 0.1,
+/// `mls_support_radii()`):
+/// - by default, r is the largest r_i: the thesis's rule, where the sparsest sample or a single
+///   outlier sets the radius of all;
+/// - with `mls_radius_quantile(q)`, q < 1, r is the q-quantile of the r_i, and the samples whose
+///   r_i exceeds it (with 0.9 the sparsest tenth: outliers, sparse scan borders) keep their own
+///   r_i, so every sample still has M neighbors; `samples_beyond_radius()` lists them;
+/// - with `mls_per_point_radius(true)`, every sample has its own r_i.
+///
+/// An arbitrary query point takes the radius of its nearest sample where the radii differ.
 ///
 /// With `shape_aware(true)` (§1.5.2) θ is multiplied by the sigmoid weight w^sig(a, b) (1.13)
 /// between the normal of the projected point and each sample's normal, in both steps; the
@@ -252,20 +272,29 @@ public:
   /// Builds the surface of the points of `points` (e.g. a `CGAL::Point_set_3`).
   /// \param points the samples (copied; the range is not kept)
   /// \param np `point_map`, `normal_map` (needed with `shape_aware`), `neighbor_radius` (r; default
-  ///        automatic), `mls_min_neighbors` (M = 30), `mls_per_point_radius` (false),
+  ///        automatic), `mls_min_neighbors` (M = 30), `mls_radius_quantile` (1, in (0, 1]),
+  ///        `mls_per_point_radius` (false),
   ///        `degree_fitting` (m = 2, 0..4), `shape_aware` (false), `sigmoid_a` (0.75),
   ///        `sigmoid_b` (1), `mls_tolerance` (1e-10: step one stops when q moves less than this
   ///        times r), `number_of_iterations` (100, the limit of step one).
+  /// \param tag `CGAL::Sequential_tag` (default) or `CGAL::Parallel_tag`: with the latter the
+  ///        search and the automatic radii are built on TBB threads.
   /// \throws std::invalid_argument for a parameter out of range; `Invalid_input_data` (a
   ///         `std::invalid_argument`) for an empty range, a non-finite coordinate, or a missing or
   ///         zero normal with `shape_aware`.
-  /// With `CGAL::Parallel_tag` as third argument the search and the automatic radii are built
-  /// on TBB threads.
   template <typename PointRange, typename NamedParameters = parameters::Default_named_parameters,
             typename ConcurrencyTag = CGAL::Sequential_tag>
   explicit Mls_surface(const PointRange& points, const NamedParameters& np = parameters::default_values(),
-                       ConcurrencyTag = ConcurrencyTag())
-    : m_options(internal::mls_options(np)), m_search(make_kd_tree_search<ConcurrencyTag>(points, np))
+                       ConcurrencyTag tag = ConcurrencyTag())
+    : Mls_surface(points, np, tag, internal::mls_options(np))
+  {
+  }
+
+  /// \cond SKIP_IN_MANUAL
+  // With the options parsed by the caller (the feature measures' own default quantile).
+  template <typename PointRange, typename NamedParameters, typename ConcurrencyTag>
+  Mls_surface(const PointRange& points, const NamedParameters& np, ConcurrencyTag, const internal::Mls_options& options)
+    : m_options(options), m_search(make_kd_tree_search<ConcurrencyTag>(points, np))
   {
     using NP_helper = CGAL::Point_set_processing_3_np_helper<PointRange, NamedParameters>;
     if(m_options.shape_aware) {
@@ -279,20 +308,42 @@ public:
         }
       }
     }
-    if(m_options.radius)
+    if(m_options.radius) {
       m_radii.assign(1, *m_options.radius);
-    else {
-      m_radii = mls_support_radii<ConcurrencyTag>(m_search, m_options.min_neighbors);
-      if(!m_options.per_point_radius)
-        m_radii.assign(1, *std::max_element(m_radii.begin(), m_radii.end()));
+      m_global_radius = *m_options.radius;
+      return;
     }
+    m_radii = mls_support_radii<ConcurrencyTag>(m_search, m_options.min_neighbors);
+    if(m_options.per_point_radius) {
+      m_global_radius = *std::max_element(m_radii.begin(), m_radii.end());
+      return;
+    }
+    m_global_radius = internal::quantile_of(m_radii, m_options.radius_quantile);
+    for(std::size_t i = 0; i < m_radii.size(); ++i)
+      if(m_radii[i] > m_global_radius)
+        m_beyond.push_back(i);
+      else
+        m_radii[i] = m_global_radius;
+    if(m_beyond.empty())
+      m_radii.assign(1, m_global_radius);
   }
+
+  /// \endcond
 
   const Search& search() const { return m_search; } ///< the samples' neighbor search
   std::size_t size() const { return m_search.size(); } ///< number of samples
 
-  /// r of sample i (the global radius unless `mls_per_point_radius`).
-  double radius(std::size_t i = 0) const { return m_radii.size() == 1 ? m_radii[0] : m_radii[i]; }
+  /// The global radius: `neighbor_radius`, the quantile or maximum of the automatic rule, or the
+  /// largest radius with `mls_per_point_radius`.
+  double radius() const { return m_global_radius; }
+  /// r of sample i: the global radius, or the sample's own (`mls_per_point_radius`, or a sample
+  /// of `samples_beyond_radius()`).
+  double radius(std::size_t i) const { return m_radii.size() == 1 ? m_radii[0] : m_radii[i]; }
+  /// The samples (by index, increasing) whose radius of §7.3 exceeds the global radius of the
+  /// quantile rule: they have fewer than `mls_min_neighbors` neighbors with θ >= 0.1 within it,
+  /// and keep their own radius. Empty with `neighbor_radius`, `mls_radius_quantile(1)` or
+  /// `mls_per_point_radius`.
+  const std::vector<std::size_t>& samples_beyond_radius() const { return m_beyond; }
 
   /// Projects an arbitrary point onto the surface (plain MLS; with `shape_aware` use the overload
   /// with a normal).
@@ -408,13 +459,17 @@ private:
   Search m_search;
   std::vector<internal::Vec3> m_normals; // unit, by index; only with shape_aware
   std::vector<double> m_radii;           // one (global) or one per sample
+  double m_global_radius = 0.;
+  std::vector<std::size_t> m_beyond;     // samples with their own radius above the global one
 };
 
 /// \ingroup PkgPointSetProcessingExtMls
 /// What `mls_project_point_set()` did.
 struct Mls_summary
 {
-  double radius = 0.;                 ///< r (the largest one with `mls_per_point_radius`)
+  double radius = 0.;                 ///< the global r (`Mls_surface::radius()`)
+  std::size_t own_radius = 0;         ///< samples projected with their own, larger radius
+                                      ///< (`Mls_surface::samples_beyond_radius()`)
   std::size_t not_converged = 0;      ///< points whose step one hit the iteration limit
   std::size_t too_few_neighbors = 0;  ///< points left in place (see `Mls_status`)
   std::size_t degree_lowered = 0;     ///< points whose polynomial has a lower degree than asked
@@ -481,13 +536,14 @@ Mls_summary mls_project_point_set(PointRange& points, const NamedParameters& np 
   summary.completed = complete;
   if(!complete)
     return summary;
+  summary.radius = surface.radius();
+  summary.own_radius = surface.samples_beyond_radius().size();
 
   auto point_map = NP_helper::get_point_map(points, np);
   std::size_t i = 0;
   double total = 0.;
   for(auto& item : points) {
     const Outcome& pr = projections[i];
-    summary.radius = std::max(summary.radius, surface.radius(i));
     summary.not_converged += pr.status == Mls_status::not_converged;
     summary.too_few_neighbors += pr.status == Mls_status::too_few_neighbors;
     summary.degree_lowered += pr.status != Mls_status::too_few_neighbors && pr.degree < surface.options().settings.degree;

@@ -14,6 +14,7 @@
 #include <CGAL/Point_set_processing_ext/Kd_tree_search.h>
 #include <CGAL/Point_set_processing_ext/internal/validation.h>
 
+#include <CGAL/Bbox_3.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 
 #include <algorithm>
@@ -618,6 +619,28 @@ double add_gaussian_noise(Synthetic_point_set<GeomTraits>& set, double sigma_in_
     set.points[i] = set.points[i] + gaussian(rng) * d;
   }
   return spacing;
+}
+
+/// \ingroup PkgPointSetProcessingExtSynthetic
+/// `nb_outliers` points uniformly distributed in the axis-aligned bounding box of `points`: the
+/// outliers of a scan, to append to a sample (they have no normal and no label). Throws if
+/// `points` is empty while `nb_outliers` > 0.
+template <typename Point_3>
+std::vector<Point_3> uniform_outliers(const std::vector<Point_3>& points, std::size_t nb_outliers,
+                                      std::uint64_t seed = 1)
+{
+  std::vector<Point_3> outliers;
+  if(nb_outliers == 0)
+    return outliers;
+  internal::require(!points.empty(), "points", "not empty when outliers are asked for", "empty");
+  const auto box = CGAL::bbox_3(points.begin(), points.end());
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> x(box.xmin(), box.xmax()), y(box.ymin(), box.ymax()), z(box.zmin(), box.zmax());
+  for(std::size_t i = 0; i < nb_outliers; ++i) {
+    const double px = x(rng), py = y(rng), pz = z(rng); // in this order, whatever the compiler
+    outliers.emplace_back(px, py, pz);
+  }
+  return outliers;
 }
 
 /// \ingroup PkgPointSetProcessingExtSynthetic

@@ -16,6 +16,7 @@ PSX_add_named_parameter(density_weight_normalization_t, density_weight_normaliza
 PSX_add_named_parameter(density_rbf_orientation_t, density_rbf_orientation, density_rbf_orientation)
 PSX_add_named_parameter(mls_min_neighbors_t, mls_min_neighbors, mls_min_neighbors)
 PSX_add_named_parameter(mls_per_point_radius_t, mls_per_point_radius, mls_per_point_radius)
+PSX_add_named_parameter(mls_radius_quantile_t, mls_radius_quantile, mls_radius_quantile)
 PSX_add_named_parameter(shape_aware_t, shape_aware, shape_aware)
 PSX_add_named_parameter(mls_tolerance_t, mls_tolerance, mls_tolerance)
 PSX_add_named_parameter(mls_projected_normal_map_t, mls_projected_normal_map, mls_projected_normal_map)
