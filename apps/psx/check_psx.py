@@ -295,8 +295,19 @@ def case_mls():
     # σ = 1 % of the radius: the tilt of a fit through ~30 noisy neighbors is a degree or so.
     check(np.mean(error) < 2.0, "polynomial normals within %.3f deg (< 2) of the radial ones on average"
           % np.mean(error))
+    # The adaptive radius (the default): σ is estimated from the fits, every point counted once.
+    check(0.007 < summary["noise_level"] < 0.013, "noise level %.4f estimated near the σ = 0.01 put in"
+          % summary["noise_level"])
+    check(sum(summary["radius_factor_counts"]) == len(xyz), "radius factors %s count every point"
+          % summary["radius_factor_counts"])
+    fixed = psx_json("mls", work("noisy_sphere.xyz"), work("mls_fixed.ply"), "--adaptive", "off")
+    fixed_xyz, _ = read(work("mls_fixed.ply"))
+    after_fixed = math.sqrt(np.mean((np.linalg.norm(fixed_xyz, axis=1) - 1.0) ** 2))
+    check(after < after_fixed, "a smooth sphere: adapted RMS %.2e below the fixed radius's %.2e" % (after, after_fixed))
+    check(fixed["noise_level"] == 0 and sum(fixed["radius_factor_counts"]) == 0, "--adaptive off: nothing adapted")
     given = psx_json("mls", work("noisy_sphere.xyz"), work("mls_radius.ply"), "--radius", 0.15, "--degree", 1)
     check(given["radius"] == 0.15, "--radius 0.15 is the radius used (%g)" % given["radius"])
+    psx("mls", work("noisy_sphere.xyz"), work("bad.ply"), "--radius", 0.15, "--adaptive", "on", expect=2)
 
 
 def case_features():

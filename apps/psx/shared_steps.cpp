@@ -148,13 +148,13 @@ Sizes_summary add_shape_aware_sizes(Point_set& points, const Arguments& args)
   return summary;
 }
 
-std::vector<Option> mls_options(double default_quantile)
+std::vector<Option> mls_options()
 {
   return {{"radius", "R", "", "support radius r of θ (4.3), instead of the automatic one"},
           flag("auto", "the automatic radius of §7.3 (the default when --radius is not given)"),
           {"min-neighbors", "M", std::to_string(psx::defaults::mls_min_neighbors),
            "M of §7.3: neighbors of weight >= 0.1 within each point's radius r_i"},
-          {"radius-quantile", "Q", default_text(default_quantile),
+          {"radius-quantile", "Q", default_text(psx::defaults::mls_radius_quantile),
            "the automatic radius is this quantile of the r_i (1: their maximum, §7.3); points above keep their own"},
           {"degree", "D", std::to_string(psx::defaults::mls_degree),
            "total degree of the local polynomial (4.4), 0 to " + std::to_string(psx::defaults::mls_max_degree)}};

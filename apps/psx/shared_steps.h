@@ -72,15 +72,14 @@ Sizes_summary add_shape_aware_sizes(Point_set& points, const Arguments& args);
 void check_shape_aware_size_options(const Arguments& args);
 
 /// The MLS radius options shared by `mls` and `features`: --radius R, or --auto (the default,
-/// the rule of §7.3 with --min-neighbors M and --radius-quantile, whose default the command
-/// gives: the library's default of its function), and --degree.
-std::vector<Option> mls_options(double default_quantile);
+/// the rule of §7.3 with --min-neighbors M and --radius-quantile), and --degree.
+std::vector<Option> mls_options();
 struct Mls_choice
 {
   bool automatic = true;
   double radius = 0.;
   unsigned min_neighbors = 0;
-  double radius_quantile = 1.;
+  double radius_quantile = 0.;
   int degree = 0;
 };
 Mls_choice mls_choice(const Arguments& args);

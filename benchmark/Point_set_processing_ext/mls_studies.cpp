@@ -15,8 +15,8 @@
 //   at the true feature count against ground-truth labels where they exist, and one
 //   `<model>_features.xyz` per model for scripts/plot_point_values.py (Figs. 7.3-7.6).
 // radius (not in all: minutes): the automatic radius of §7.3 (the maximum) against the 0.9
-//   quantile on CGAL's scanned building, a cube with outliers, a noisy sphere and the noisy
-//   models of Table 1.2.
+//   quantile, and the 0.9 quantile adapted per point, on CGAL's scanned building, a cube with
+//   outliers, a noisy sphere and the models of Table 1.2.
 #include <CGAL/Point_set_processing_ext/density_weighted_operators.h>
 #include <CGAL/Point_set_processing_ext/directional_density_weights.h>
 #include <CGAL/Point_set_processing_ext/estimate_pca_normals.h>
@@ -177,7 +177,7 @@ void table_1_2(const std::vector<Model>& models, const std::filesystem::path& ou
 {
   md << "## Table 1.2: distance to the clean surface (relative to the bounding box diagonal)\n\n"
      << "Every method gets the same input and normals (exact on the clean cube, PCA k = 16 + MST otherwise).\n"
-     << "MLS: automatic radius (§7.3, M = 30), degree 2; shape-aware: a = 0.75, b = 1. Jet: CGAL "
+     << "MLS: the default automatic radius (the 0.9 quantile of the radii of §7.3, M = 30, adapted per point), degree 2; shape-aware: a = 0.75, b = 1. Jet: CGAL "
         "jet_smooth_point_set, k = 30, degree 2. RIMLS / APSS: MeshLab 2020.09 (scripts/run_mls_peers).\n\n"
      << "| model | method | min | max | mean | RMS |\n|---|---|---|---|---|---|\n";
   std::cout << std::scientific << std::setprecision(3);
@@ -232,7 +232,7 @@ void features_study(const std::vector<Model>& models, const std::filesystem::pat
     double quantile, r1, r2; // r1 > 0: fixed radii
   };
   for(const Model& model : models) {
-    std::vector<Radius_rule> rules{{"§7.3", 1., 0., 0.}, {"0.9 quantile", psx::defaults::mls_feature_radius_quantile, 0., 0.}};
+    std::vector<Radius_rule> rules{{"§7.3", 1., 0., 0.}, {"0.9 quantile", psx::defaults::mls_radius_quantile, 0., 0.}};
     if(model.name == "cube_noisy_features")
       rules.push_back({"fixed (thesis)", 1., 0.3, 0.15}); // the thesis's radii for its noisy cube
     for(const Radius_rule& rule : rules) {
@@ -333,15 +333,34 @@ void two_planes_figure(const std::filesystem::path& out, std::ostream& md)
   md << "\n";
 }
 
-// The automatic radius on scans: §7.3's maximum (quantile 1) against the 0.9 quantile, on CGAL's
-// scanned building (radius against the median distance to the 30th neighbor, feature measures
-// timed on one thread), a grid cube with 1 % uniform outliers, a noisy sphere and the noisy
-// models of Table 1.2.
+// The automatic radius on scans: §7.3's maximum (quantile 1), the 0.9 quantile, and the 0.9
+// quantile adapted per point (the projection's default), on CGAL's scanned building (radius
+// against the median distance to the 30th neighbor, feature measures and projection timed on one
+// thread), a grid cube with 1 % uniform outliers, a noisy sphere and the noisy models of
+// Table 1.2. The feature measures never adapt: their third column repeats the second.
 void radius_study(const std::vector<Model>& table_models, const std::string& data, std::ostream& md)
 {
-  const double quantiles[2] = {1., psx::defaults::mls_feature_radius_quantile};
-  md << "## The automatic radius: the maximum of §7.3 (q = 1) and the 0.9 quantile\n\n"
-     << "| input | measure | q = 1 | q = 0.9 |\n|---|---|---|---|\n" << std::setprecision(4);
+  struct Rule
+  {
+    double quantile;
+    bool adaptive;
+  };
+  const Rule rules[3] = {{1., false}, {psx::defaults::mls_radius_quantile, false}, {psx::defaults::mls_radius_quantile, true}};
+  const auto parameters = [](const Rule& rule) {
+    return psx::parameters::mls_radius_quantile(rule.quantile).mls_adaptive_radius(rule.adaptive);
+  };
+  const auto feature_parameters = [](const Rule& rule) { return psx::parameters::mls_radius_quantile(rule.quantile); };
+  md << "## The automatic radius: the maximum of §7.3 (q = 1), the 0.9 quantile, and the 0.9 quantile adapted\n\n"
+     << "| input | measure | q = 1 | q = 0.9 | q = 0.9, adaptive (projection default) |\n|---|---|---|---|---|\n"
+     << std::setprecision(4);
+  const auto row = [&md](const std::string& input, const std::string& measure, const std::string values[3]) {
+    md << "| " << input << " | " << measure << " | " << values[0] << " | " << values[1] << " | " << values[2] << " |\n";
+  };
+  const auto text = [](double value) {
+    std::ostringstream out;
+    out << std::setprecision(4) << value;
+    return out.str();
+  };
   Point_set building;
   if(CGAL::IO::read_point_set(data + "/points_3/building.ply", building)) {
     const std::vector<Point> points = points_of(building);
@@ -354,16 +373,26 @@ void radius_study(const std::vector<Model>& table_models, const std::string& dat
       thirtieth.push_back(std::sqrt(CGAL::to_double(CGAL::squared_distance(points[i], points[neighbors.index(neighbors.size() - 1)]))));
     }
     const double median = psx::internal::quantile_of(thirtieth, 0.5);
-    double ratio[2], seconds[2];
-    for(int q = 0; q < 2; ++q) {
+    std::string ratio[3], features[3], projection[3];
+    for(int q = 0; q < 3; ++q) {
+      if(q < 2) {
+        const auto start = std::chrono::steady_clock::now();
+        const auto m = psx::compute_mls_feature_measures<CGAL::Sequential_tag>(points, feature_parameters(rules[q]));
+        features[q] = text(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+        ratio[q] = text(m.radius / median);
+      } else {
+        features[q] = features[1] + " (not adapted)";
+        ratio[q] = ratio[1];
+      }
+      std::vector<Point> projected = points;
       const auto start = std::chrono::steady_clock::now();
-      const auto m = psx::compute_mls_feature_measures<CGAL::Sequential_tag>(points, psx::parameters::mls_radius_quantile(quantiles[q]));
-      seconds[q] = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-      ratio[q] = m.radius / median;
+      psx::mls_project_point_set<CGAL::Sequential_tag>(projected, parameters(rules[q]));
+      projection[q] = text(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
     }
-    md << "| building (" << points.size() << " points) | r / median distance to the 30th neighbor (" << median << ") | "
-       << ratio[0] << " | " << ratio[1] << " |\n"
-       << "| building | feature measures, one thread [s] | " << seconds[0] << " | " << seconds[1] << " |\n";
+    const std::string input = "building (" + std::to_string(points.size()) + " points)";
+    row(input, "r / median distance to the 30th neighbor (" + text(median) + ")", ratio);
+    row("building", "feature measures, one thread [s]", features);
+    row("building", "MLS projection, one thread [s]", projection);
   } else
     std::cerr << "mls_studies: no building under " << data << "/points_3: skipped\n";
 
@@ -374,19 +403,19 @@ void radius_study(const std::vector<Model>& table_models, const std::string& dat
   std::vector<bool> is_feature;
   for(const psx::Feature_label label : cube.labels)
     is_feature.push_back(label != psx::Feature_label::face);
-  double ratio[2], auc_dist[2], auc_2rad[2];
+  std::string ratio[3], aucs[3];
   for(int q = 0; q < 2; ++q) {
-    const auto np = psx::parameters::mls_radius_quantile(quantiles[q]);
-    const auto clean = psx::compute_mls_feature_measures<CGAL::Parallel_tag>(cube.points, np);
-    const auto dirty = psx::compute_mls_feature_measures<CGAL::Parallel_tag>(with_outliers, np);
+    const auto clean = psx::compute_mls_feature_measures<CGAL::Parallel_tag>(cube.points, feature_parameters(rules[q]));
+    const auto dirty = psx::compute_mls_feature_measures<CGAL::Parallel_tag>(with_outliers, feature_parameters(rules[q]));
     auto on_cube = [&](const std::vector<double>& v) { return std::vector<double>(v.begin(), v.begin() + std::ptrdiff_t(cube.size())); };
-    ratio[q] = dirty.radius / clean.radius;
-    auc_dist[q] = psx::roc_auc(on_cube(dirty.normalized.distance), is_feature);
-    auc_2rad[q] = psx::roc_auc(on_cube(dirty.normalized.two_radii), is_feature);
+    ratio[q] = text(dirty.radius / clean.radius);
+    aucs[q] = text(psx::roc_auc(on_cube(dirty.normalized.distance), is_feature)) + ", " +
+              text(psx::roc_auc(on_cube(dirty.normalized.two_radii), is_feature));
   }
-  md << "| grid cube + 1 % uniform outliers | r / the clean cube's | " << ratio[0] << " | " << ratio[1] << " |\n"
-     << "| grid cube + 1 % uniform outliers | ROC AUC of mu_dist, mu_2rad on the cube's points | " << auc_dist[0] << ", "
-     << auc_2rad[0] << " | " << auc_dist[1] << ", " << auc_2rad[1] << " |\n";
+  ratio[2] = ratio[1] + " (not adapted)";
+  aucs[2] = aucs[1] + " (not adapted)";
+  row("grid cube + 1 % uniform outliers", "feature measures: r / the clean cube's", ratio);
+  row("grid cube + 1 % uniform outliers", "ROC AUC of mu_dist, mu_2rad on the cube's points", aucs);
 
   const auto sphere = psx::generate_sphere(20000, 1., 5);
   std::mt19937_64 noise_random(3);
@@ -400,30 +429,29 @@ void radius_study(const std::vector<Model>& table_models, const std::string& dat
       sum += std::pow(std::sqrt(CGAL::to_double((p - CGAL::ORIGIN).squared_length())) - 1., 2);
     return std::sqrt(sum / double(points.size()));
   };
-  double reduction[2];
-  for(int q = 0; q < 2; ++q) {
+  std::string reduction[3];
+  for(int q = 0; q < 3; ++q) {
     std::vector<Point> projected = noisy;
-    psx::mls_project_point_set<CGAL::Parallel_tag>(projected, psx::parameters::mls_radius_quantile(quantiles[q]));
-    reduction[q] = rms_off_sphere(noisy) / rms_off_sphere(projected);
+    psx::mls_project_point_set<CGAL::Parallel_tag>(projected, parameters(rules[q]));
+    reduction[q] = text(rms_off_sphere(noisy) / rms_off_sphere(projected));
   }
-  md << "| unit sphere, 20,000 points, radial noise 1 % | MLS projection: RMS error of the input / of the output | "
-     << reduction[0] << " | " << reduction[1] << " |\n" << std::scientific << std::setprecision(3);
+  row("unit sphere, 20,000 points, radial noise 1 %", "MLS projection: RMS error of the input / of the output", reduction);
 
   for(const Model& model : table_models) {
-    if(model.name == "cube_clean")
-      continue;
-    double plain[2], aware[2];
-    for(int q = 0; q < 2; ++q) {
+    std::string means[3];
+    for(int q = 0; q < 3; ++q) {
       Point_set a = to_point_set(model), b = to_point_set(model);
-      psx::mls_project_point_set<CGAL::Parallel_tag>(a, psx::parameters::mls_radius_quantile(quantiles[q]));
-      psx::mls_project_point_set<CGAL::Parallel_tag>(
-        b, psx::parameters::mls_radius_quantile(quantiles[q]).normal_map(b.normal_map()).shape_aware(true));
-      plain[q] = distances_to(model.clean, points_of(a)).mean;
-      aware[q] = distances_to(model.clean, points_of(b)).mean;
+      psx::mls_project_point_set<CGAL::Parallel_tag>(a, parameters(rules[q]));
+      psx::mls_project_point_set<CGAL::Parallel_tag>(b, parameters(rules[q]).normal_map(b.normal_map()).shape_aware(true));
+      std::ostringstream out;
+      out << std::scientific << std::setprecision(3) << distances_to(model.clean, points_of(a)).mean << ", "
+          << distances_to(model.clean, points_of(b)).mean;
+      means[q] = out.str();
     }
-    md << "| " << model.name << " (Table 1.2; input " << distances_to(model.clean, model.points).mean
-       << ") | mean distance to the clean surface / diagonal: MLS, shape-aware MLS | " << plain[0] << ", " << aware[0]
-       << " | " << plain[1] << ", " << aware[1] << " |\n";
+    std::ostringstream input;
+    input << model.name << " (Table 1.2; input " << std::scientific << std::setprecision(3)
+          << distances_to(model.clean, model.points).mean << ")";
+    row(input.str(), "mean distance to the clean surface / diagonal: MLS, shape-aware MLS", means);
   }
   md << std::defaultfloat << "\n";
 }

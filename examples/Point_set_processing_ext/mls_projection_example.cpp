@@ -19,12 +19,23 @@ int main()
     points.insert(p);
 
   //! [use]
-  // The whole set onto its MLS surface: automatic radius (§7.3), degree 2, both cores. The
-  // points move; the summary says the radius used and what did not converge.
+  // The whole set onto its MLS surface: the automatic radius (the 0.9 quantile of §7.3's), adapted
+  // per point to the noise it estimates, degree 2, both cores. The points move; the summary says
+  // the radius, the noise level, how many points took each radius factor, what did not converge.
   const psx::Mls_summary summary = psx::mls_project_point_set<CGAL::Parallel_tag>(points);
   //! [use]
-  std::cout << "r = " << summary.radius << ", mean displacement " << summary.mean_displacement
-            << ", not converged " << summary.not_converged << "\n";
+  std::cout << "r = " << summary.radius << ", noise level " << summary.noise_level << ", mean displacement "
+            << summary.mean_displacement << ", not converged " << summary.not_converged << "\npoints per radius factor:";
+  for(std::size_t f = 0; f < summary.radius_factor_counts.size(); ++f)
+    std::cout << " " << psx::defaults::mls_adaptive_radius_factors[f] << "r: " << summary.radius_factor_counts[f];
+  std::cout << "\n";
+  // The thesis's projection: the largest radius of §7.3, the same for every point.
+  CGAL::Point_set_3<Point> thesis_points;
+  for(const Point& p : torus.points)
+    thesis_points.insert(p);
+  const psx::Mls_summary thesis = psx::mls_project_point_set<CGAL::Parallel_tag>(
+    thesis_points, psx::parameters::mls_radius_quantile(1.).mls_adaptive_radius(false));
+  std::cout << "thesis's radius r = " << thesis.radius << "\n";
 
   // A surface kept for queries: project any point, and keep the chart built on the way.
   const psx::Mls_surface<Kernel> surface(torus.points, psx::parameters::degree_fitting(3));

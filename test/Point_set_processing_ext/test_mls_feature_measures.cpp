@@ -136,7 +136,7 @@ TEST_CASE("MLS feature measures with the automatic radius keep ranking a cube's 
   const auto clean = psx::compute_mls_feature_measures<CGAL::Parallel_tag>(cube.points);
   const auto dirty = psx::compute_mls_feature_measures<CGAL::Parallel_tag>(points);
   CHECK(dirty.radius <= 1.15 * clean.radius); // the quantile ignores the outliers (measured 1.0x)
-  // The default is defaults::mls_feature_radius_quantile, 0.9.
+  // The default is defaults::mls_radius_quantile, 0.9.
   const auto explicit_default =
     psx::compute_mls_feature_measures<CGAL::Parallel_tag>(points, psx::parameters::mls_radius_quantile(0.9));
   CHECK(explicit_default.radius == dirty.radius);
@@ -165,6 +165,13 @@ TEST_CASE("MLS feature measures: parameters and cancellation", "[features]")
                     Contains("`mls_second_radius`"));
   CHECK_THROWS_WITH(psx::compute_mls_feature_measures<CGAL::Sequential_tag>(cube.points, np::mls_per_point_radius(true)),
                     Contains("`mls_per_point_radius`"));
+  // The radii of §7.3 are the measures' own: the projection's adaptive radius is refused, its
+  // default does not apply, and false is the same as nothing.
+  CHECK_THROWS_WITH(psx::compute_mls_feature_measures<CGAL::Sequential_tag>(cube.points, np::mls_adaptive_radius(true)),
+                    Contains("`mls_adaptive_radius`"));
+  const auto not_adapted = psx::compute_mls_feature_measures<CGAL::Sequential_tag>(cube.points, np::mls_adaptive_radius(false));
+  const auto by_default = psx::compute_mls_feature_measures<CGAL::Sequential_tag>(cube.points);
+  CHECK(not_adapted.raw.two_radii == by_default.raw.two_radii);
   CHECK_THROWS_WITH(psx::compute_mls_feature_measures<CGAL::Sequential_tag>(cube.points, np::degree_fitting(-1)),
                     Contains("`degree_fitting`"));
   const auto explicit_radii =

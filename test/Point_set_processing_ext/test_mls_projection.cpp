@@ -9,7 +9,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <random>
+#include <tuple>
 
 namespace psx = CGAL::Point_set_processing_ext;
 using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
@@ -85,7 +87,9 @@ TEST_CASE("Theorem 12: projecting a projected point again moves it by the iterat
   const auto torus = psx::generate_torus(8000, 1., 0.4, 5);
   for(int surface_kind = 0; surface_kind < 2; ++surface_kind) {
     const std::vector<Point>& samples = surface_kind == 0 ? sphere : torus.points;
-    const psx::Mls_surface<Kernel> surface(samples);
+    // Theorem 12 is about one radius: the adapted projection may choose another radius for p'
+    // than for p (see Mls_surface).
+    const psx::Mls_surface<Kernel> surface(samples, psx::parameters::mls_adaptive_radius(false));
     const double r = surface.radius();
     std::mt19937 random(3);
     std::normal_distribution<double> offset(0., 0.02);
@@ -111,7 +115,7 @@ TEST_CASE("Theorem 13: the projection error decreases with order >= m + 0.5", "[
     std::vector<double> errors;
     for(std::size_t n : {2000u, 8000u, 32000u}) { // spacing h, h/2, h/4
       const std::vector<Point> samples = fibonacci_sphere(n);
-      const psx::Mls_surface<Kernel> surface(samples, psx::parameters::degree_fitting(degree));
+      const psx::Mls_surface<Kernel> surface(samples, psx::parameters::degree_fitting(degree).mls_adaptive_radius(false));
       // Points off the surface by a fraction of the spacing, projected onto the MLS surface.
       const double h = std::sqrt(4. * 3.14159265358979323846 / double(n));
       double worst = 0.;
@@ -133,14 +137,14 @@ TEST_CASE("Theorem 13: the projection error decreases with order >= m + 0.5", "[
   }
 }
 
-TEST_CASE("Noisy sphere: MLS with the automatic radius reduces the RMS distance at least 4 times", "[mls]")
+// A unit sphere of n random points with 1 % radial noise; returns the RMS distance to the sphere
+// before and after the projection with `np`, and the summary.
+template <typename NamedParameters>
+std::tuple<double, double, psx::Mls_summary> noisy_sphere_projection(std::size_t n, const NamedParameters& np)
 {
-  // The reduction grows with the number of points at a fixed σ (σ/h grows, and so do the
-  // M-th neighbor distances the radius comes from): measured 3.64 / 3.77 / 4.12 / 5.86 for
-  // 5,000 / 20,000 / 50,000 / 200,000 points. 50,000 is the smallest of these meeting 4.
-  auto sphere = psx::generate_sphere(50000, 1., 11);
+  auto sphere = psx::generate_sphere(n, 1., 11);
   std::mt19937 random(11);
-  std::normal_distribution<double> noise(0., 0.01); // radial, 1 % of the radius
+  std::normal_distribution<double> noise(0., 0.01);
   Point_set points;
   double before = 0.;
   for(const Point& p : sphere.points) {
@@ -148,12 +152,98 @@ TEST_CASE("Noisy sphere: MLS with the automatic radius reduces the RMS distance 
     points.insert(noisy);
     before += std::pow(radius_of(noisy) - 1., 2);
   }
-  before = std::sqrt(before / double(points.size()));
-  const psx::Mls_summary summary = psx::mls_project_point_set<CGAL::Parallel_tag>(points);
+  const psx::Mls_summary summary = psx::mls_project_point_set<CGAL::Parallel_tag>(points, np);
   double after = 0.;
   for(const Point& p : points.points())
     after += std::pow(radius_of(p) - 1., 2);
-  after = std::sqrt(after / double(points.size()));
+  return {std::sqrt(before / double(n)), std::sqrt(after / double(n)), summary};
+}
+
+TEST_CASE("Noisy 20,000-point sphere: the adapted automatic radius reduces the RMS distance 4.2 times, the thesis's 3.9",
+          "[mls]")
+{
+  const auto [before, after, summary] = noisy_sphere_projection(20000, psx::parameters::default_values());
+  INFO("RMS before " << before << ", after " << after << ", r = " << summary.radius << ", σ = " << summary.noise_level);
+  CHECK(summary.not_converged == 0);
+  CHECK(summary.too_few_neighbors == 0);
+  CHECK(after * 4.2 <= before); // the issue's floor (an independent crude MLS: 4.3)
+  // σ comes from the fits' residuals: the noise's own 0.01, give or take the fits' bias.
+  CHECK(summary.noise_level > 0.008);
+  CHECK(summary.noise_level < 0.012);
+  // A smooth surface: the intervals agree, most points take the widest radius.
+  std::size_t counted = 0;
+  for(const std::size_t c : summary.radius_factor_counts)
+    counted += c;
+  CHECK(counted == 20000);
+  CHECK(summary.radius_factor_counts.back() > 10000);
+  // The thesis's rule (the largest radius, not adapted) and the plain 0.9 quantile fall short.
+  const auto [before_thesis, after_thesis, thesis] =
+    noisy_sphere_projection(20000, psx::parameters::mls_radius_quantile(1.).mls_adaptive_radius(false));
+  INFO("thesis: RMS after " << after_thesis << ", r = " << thesis.radius);
+  CHECK(after_thesis * 4.2 > before_thesis);
+  CHECK(thesis.noise_level == 0.);
+  CHECK(thesis.radius_factor_counts.back() == 0);
+}
+
+TEST_CASE("The adapted radius stays small at a noisy cube's edges and grows on its faces", "[mls]")
+{
+  auto cube = psx::generate_cube(21);
+  psx::add_gaussian_noise(cube, 0.26, psx::Noise_direction::random, 71);
+  const psx::Mls_surface<Kernel> surface(cube.points);
+  REQUIRE(surface.adaptive_radius());
+  double edge_sum = 0., face_sum = 0.;
+  std::size_t edges = 0, faces = 0;
+  for(std::size_t i = 0; i < cube.size(); ++i) {
+    const double factor = surface.project_sample(i).chart.radius() / surface.radius(i);
+    if(cube.labels[i] == psx::Feature_label::face) {
+      face_sum += factor;
+      ++faces;
+    } else {
+      edge_sum += factor;
+      ++edges;
+    }
+  }
+  INFO("mean factor on edges " << edge_sum / double(edges) << ", on faces " << face_sum / double(faces));
+  CHECK(edge_sum / double(edges) < 0.8 * face_sum / double(faces));
+  // The batch projection equals the surface's, point by point.
+  Point_set points = to_point_set(cube.points);
+  psx::mls_project_point_set<CGAL::Parallel_tag>(points);
+  for(std::size_t i = 0; i < cube.size(); i += 13)
+    CHECK(points.point(Point_set::Index(i)) == surface.project_sample(i).point);
+}
+
+TEST_CASE("The adaptive radius: a noise-free plane projects exactly; parameters that contradict it are refused",
+          "[mls]")
+{
+  std::vector<Point> plane;
+  for(int x = 0; x < 30; ++x)
+    for(int y = 0; y < 30; ++y)
+      plane.push_back(Point(x / 29., y / 29., 0.25));
+  const psx::Mls_surface<Kernel> surface(plane);
+  CHECK(surface.noise_level() < 1e-12);
+  for(std::size_t i = 0; i < plane.size(); i += 31)
+    CHECK(std::abs(surface.project_sample(i).point.z() - 0.25) < 1e-12);
+  namespace np = psx::parameters;
+  CHECK_THROWS_WITH(psx::Mls_surface<Kernel>(plane, np::neighbor_radius(0.2).mls_adaptive_radius(true)),
+                    Catch::Contains("mls_adaptive_radius"));
+  CHECK_THROWS_WITH(psx::Mls_surface<Kernel>(plane, np::mls_per_point_radius(true).mls_adaptive_radius(true)),
+                    Catch::Contains("mls_adaptive_radius"));
+  for(const double bad : {0., -1., std::nan(""), std::numeric_limits<double>::infinity()})
+    CHECK_THROWS_WITH(psx::Mls_surface<Kernel>(plane, np::mls_adaptive_confidence(bad)),
+                      Catch::Contains("mls_adaptive_confidence"));
+  // A given radius is not adapted, and needs no mls_adaptive_radius(false).
+  const psx::Mls_surface<Kernel> fixed(plane, np::neighbor_radius(0.2));
+  CHECK(!fixed.adaptive_radius());
+  CHECK(fixed.query_radius(0) == 0.2);
+}
+
+TEST_CASE("Noisy sphere: MLS with the thesis's automatic radius reduces the RMS distance at least 4 times", "[mls]")
+{
+  // The reduction grows with the number of points at a fixed σ (σ/h grows, and so do the
+  // M-th neighbor distances the radius comes from): measured 3.64 / 3.77 / 4.12 / 5.86 for
+  // 5,000 / 20,000 / 50,000 / 200,000 points. 50,000 is the smallest of these meeting 4.
+  const auto [before, after, summary] =
+    noisy_sphere_projection(50000, psx::parameters::mls_radius_quantile(1.).mls_adaptive_radius(false));
   INFO("RMS before " << before << ", after " << after << ", r = " << summary.radius);
   CHECK(summary.not_converged == 0);
   CHECK(summary.too_few_neighbors == 0);
@@ -272,14 +362,14 @@ TEST_CASE("The automatic radius is a quantile of the samples' radii, the samples
     }
     CHECK(surface.samples_beyond_radius() == beyond);
   }
-  // The projection's default is the thesis's rule, quantile 1: the largest radius.
+  // The default is the 0.9 quantile; the thesis's rule, quantile 1, is the largest radius.
   const psx::Mls_surface<Kernel> by_default(cube.points), thesis(cube.points, psx::parameters::mls_radius_quantile(1.));
-  CHECK(by_default.radius() == thesis.radius());
-  CHECK(by_default.radius() == *std::max_element(radii.begin(), radii.end()));
+  CHECK(thesis.radius() == *std::max_element(radii.begin(), radii.end()));
   // With 0.9 on the grid cube: the face points' radius; the points near the edges (fewer
   // neighbors on one side) keep their larger own radius.
   const psx::Mls_surface<Kernel> robust(cube.points, psx::parameters::mls_radius_quantile(0.9));
-  CHECK(robust.radius() < by_default.radius());
+  CHECK(by_default.radius() == robust.radius());
+  CHECK(robust.radius() < thesis.radius());
   CHECK(!robust.samples_beyond_radius().empty());
   for(const std::size_t i : robust.samples_beyond_radius()) {
     std::array<double, 3> a{std::abs(cube.points[i].x()), std::abs(cube.points[i].y()), std::abs(cube.points[i].z())};
@@ -307,7 +397,8 @@ TEST_CASE("One percent of outliers leave the 0.9-quantile radius of a cube as it
   const auto robust = psx::parameters::mls_radius_quantile(0.9);
   const psx::Mls_surface<Kernel> clean(cube.points, robust), dirty(with_outliers, robust);
   CHECK(dirty.radius() <= 1.15 * clean.radius()); // the issue's floor; measured 1.0
-  const psx::Mls_surface<Kernel> clean_thesis(cube.points), dirty_thesis(with_outliers);
+  const auto thesis = psx::parameters::mls_radius_quantile(1.);
+  const psx::Mls_surface<Kernel> clean_thesis(cube.points, thesis), dirty_thesis(with_outliers, thesis);
   CHECK(dirty_thesis.radius() > 2. * clean_thesis.radius()); // measured 2.51x
   // The outliers are reported: beyond the radius, with their own.
   const auto& beyond = dirty.samples_beyond_radius();

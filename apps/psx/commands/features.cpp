@@ -68,7 +68,7 @@ int run_features(const Arguments& args)
 Command features_command()
 {
   std::vector<Option> options{{"measure", "2rad|double|dist|func|all", "all", "which measures of ch. 7"}};
-  for(const Option& o : mls_options(psx::defaults::mls_feature_radius_quantile))
+  for(const Option& o : mls_options())
     options.push_back(o);
   options.push_back(flag("json", "print the summary as JSON"));
   return {"features",

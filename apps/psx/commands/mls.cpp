@@ -17,6 +17,9 @@ int run_mls(const Arguments& args)
 {
   const Mls_choice mls = mls_choice(args);
   const bool shape_aware = args.has("sigmoid-a") || args.has("sigmoid-b");
+  const bool adaptive = args.choice("adaptive", {"on", "off"}) == "on";
+  if(!mls.automatic && args.has("adaptive") && adaptive)
+    throw Failure(usage_error, "--adaptive on applies to the automatic radius only");
   const double a = args.number("sigmoid-a"), b = args.number("sigmoid-b");
   psx::check_sigmoid_parameters(a, b);
   Point_set points = read_points(args.operand(0));
@@ -26,13 +29,14 @@ int run_mls(const Arguments& args)
   const auto np = psx::parameters::degree_fitting(mls.degree)
                     .mls_min_neighbors(std::size_t(mls.min_neighbors))
                     .mls_radius_quantile(mls.radius_quantile)
+                    .mls_adaptive_radius(adaptive && mls.automatic)
                     .shape_aware(shape_aware)
                     .sigmoid_a(a)
                     .sigmoid_b(b)
                     .mls_projected_normal_map(mls_normals)
                     .callback(progress_bar("MLS projection"));
   progress(std::string(shape_aware ? "shape-aware " : "") + "MLS projection, degree " + std::to_string(mls.degree) + ", " +
-           (mls.automatic ? "automatic radius (M = " + std::to_string(mls.min_neighbors) + ")"
+           (mls.automatic ? "automatic radius (M = " + std::to_string(mls.min_neighbors) + (adaptive ? ", adapted" : "") + ")"
                           : "radius " + default_text(mls.radius)));
   // The input normals (if any) orient the output ones and feed the shape-aware weights; a new
   // normal map (zero: orientation arbitrary) receives the output otherwise.
@@ -52,6 +56,9 @@ int run_mls(const Arguments& args)
                              .add("not_converged", summary.not_converged)
                              .add("too_few_neighbors", summary.too_few_neighbors)
                              .add("own_radius", summary.own_radius)
+                             .add("noise_level", summary.noise_level)
+                             .add("radius_factor_counts", std::vector<std::size_t>(summary.radius_factor_counts.begin(),
+                                                                                   summary.radius_factor_counts.end()))
                              .add("mean_displacement", summary.mean_displacement)
                              .str();
   print_result(args, args.operand(1), "projected points, nx ny nz of the local polynomials", json);
@@ -62,7 +69,10 @@ int run_mls(const Arguments& args)
 
 Command mls_command()
 {
-  std::vector<Option> options = mls_options(psx::defaults::mls_radius_quantile);
+  std::vector<Option> options = mls_options();
+  options.push_back({"adaptive", "on|off", psx::defaults::mls_adaptive_radius ? "on" : "off",
+                     "per point, the radius among 1/sqrt(2) to 2 times the automatic one whose projection agrees "
+                     "with the smaller radii' within the noise (off: the automatic radius, as the thesis)"});
   options.push_back({"sigmoid-a", "A", default_text(psx::defaults::sigmoid_a),
                      "shape-aware weights (§1.5.2) with this sigmoid shift a (off unless -a or -b is given)"});
   options.push_back({"sigmoid-b", "B", default_text(psx::defaults::sigmoid_b), "their sigmoid steepness b"});

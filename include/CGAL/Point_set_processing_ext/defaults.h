@@ -10,6 +10,7 @@
 /// enumeration type (`defaults::density_weight`, `defaults::vsa_split_rule`, ...) are in the
 /// same namespace, next to their enumeration in the family's header.
 
+#include <array>
 #include <cstddef>
 #include <limits>
 
@@ -95,15 +96,27 @@ constexpr unsigned int mls_max_degree = 4;
 constexpr std::size_t mls_min_neighbors = 30;
 /// The weight θ a neighbor must reach to count among the M of §7.3.
 constexpr double mls_min_weight = 0.1;
-/// The MLS projection's automatic radius: the largest of the samples' radii of §7.3 (quantile 1,
-/// the thesis's rule). Its smoothing of noisy smooth surfaces rests on that maximum; on scans
-/// with outliers or sparse parts, `mls_radius_quantile(0.9)` (the feature measures' default)
-/// keeps the radius from blowing up. See the MLS manual.
-constexpr double mls_radius_quantile = 1.;
-/// The feature measures' automatic radius r1: the 0.9 quantile of the samples' radii of §7.3, not
-/// their maximum, so that the sparsest sample or one outlier does not set it for all (on CGAL's
-/// scanned building the maximum is 8x the median, the 0.9 quantile 1.27x).
-constexpr double mls_feature_radius_quantile = 0.9;
+/// The automatic radius of the MLS projection and of the feature measures: the 0.9 quantile of
+/// the samples' radii of §7.3, with the samples above it keeping their own radius, so that the
+/// sparsest sample or one outlier does not set it for all (on CGAL's scanned building the
+/// maximum is 13x the median distance to the 30th neighbor, the 0.9 quantile 2.1x). 1 gives the
+/// thesis's rule, the largest radius. See the MLS manual.
+constexpr double mls_radius_quantile = 0.9;
+/// The MLS projection chooses, per point, among the radii `mls_adaptive_radius_factors` times
+/// its automatic radius by the intersection of confidence intervals (see `Mls_surface`): wide
+/// where the surface is smooth and the samples noisy, narrow at edges. false: the automatic
+/// radius itself, as in the thesis. Not used by the feature measures, whose radii are those of §7.3.
+constexpr bool mls_adaptive_radius = true;
+/// The radii the adaptive projection tries, as factors of the automatic radius, smallest first:
+/// a ladder of ratio sqrt(2) from 1/sqrt(2) to 2.
+constexpr std::array<double, 4> mls_adaptive_radius_factors = {0.70710678118654752, 1., 1.41421356237309505, 2.};
+/// Γ of the adaptive radius: each radius's projected height h_k gives the interval
+/// h_k ± Γ σ_k; the largest radius before the intervals stop sharing a point is chosen. Larger
+/// Γ smooths more and rounds edges more (the MLS manual's study).
+constexpr double mls_adaptive_confidence = 1.;
+/// The noise level σ of the adaptive radius is the median residual of the fits at the smallest
+/// radius over this many samples (evenly spread in index order; all samples if fewer).
+constexpr std::size_t mls_noise_samples = 4096;
 /// Step one stops when the foot point q moves less than this times r in one iteration.
 constexpr double mls_tolerance = 1e-10;
 /// Step one gives up after this many iterations (the last iterate is used, and reported).

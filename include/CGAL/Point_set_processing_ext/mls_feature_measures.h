@@ -78,7 +78,8 @@ inline std::vector<double> normalize_measure(const std::vector<double>& measure)
 ///        `degree_fitting` (m, default 2; §7.3 used 3), `mls_tolerance`, `number_of_iterations`
 ///        (as `Mls_surface`), `callback` (progress over both passes; false cancels).
 /// \throws std::invalid_argument for bad parameters (as `Mls_surface`; `mls_second_radius` must be
-///         in (0, r1]); `mls_per_point_radius` and `shape_aware` are not used by ch. 7 and rejected.
+///         in (0, r1]); `mls_per_point_radius`, `mls_adaptive_radius(true)` and `shape_aware` are
+///         not used by ch. 7 and rejected (the radius is never adapted here).
 ///
 /// Degenerate input: samples all at one place (automatic radius 0) cannot be projected; every
 /// measure is NaN and `not_projected` counts them all.
@@ -92,8 +93,14 @@ Mls_feature_measures compute_mls_feature_measures(const PointRange& points,
   using NP_helper = CGAL::Point_set_processing_3_np_helper<PointRange, NamedParameters>;
   using Kernel = typename NP_helper::Geom_traits;
   using Point_3 = typename Kernel::Point_3;
-  const internal::Mls_options options = internal::mls_options(np, defaults::mls_feature_radius_quantile);
+  internal::Mls_options options = internal::mls_options(np);
   internal::require(!options.per_point_radius, "mls_per_point_radius", "false for the feature measures", "true");
+  // The measures compare projections at the two radii of §7.3: a radius of their own per point
+  // would blur what μ^2rad measures.
+  internal::require(!internal::has_parameter(np, internal_np::mls_adaptive_radius) || !options.adaptive,
+                    "mls_adaptive_radius", "false for the feature measures", "true");
+  options.adaptive = false;
+  options.settings.error_estimate = false;
   internal::require(!options.shape_aware, "shape_aware", "false for the feature measures", "true");
   const std::function<bool(double)> callback =
     internal::parameter_or(np, CGAL::internal_np::callback, std::function<bool(double)>());

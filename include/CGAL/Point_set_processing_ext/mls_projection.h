@@ -187,6 +187,8 @@ struct Mls_options
   std::size_t min_neighbors = defaults::mls_min_neighbors;
   double radius_quantile = defaults::mls_radius_quantile;
   bool per_point_radius = false;
+  bool adaptive = defaults::mls_adaptive_radius; // only with the quantile rule
+  double confidence = defaults::mls_adaptive_confidence;
   bool shape_aware = false;
   double sigmoid_a = defaults::sigmoid_a;
   double sigmoid_b = defaults::sigmoid_b;
@@ -194,7 +196,7 @@ struct Mls_options
 };
 
 template <typename NamedParameters>
-Mls_options mls_options(const NamedParameters& np, double default_radius_quantile = defaults::mls_radius_quantile)
+Mls_options mls_options(const NamedParameters& np)
 {
   Mls_options o;
   if(has_parameter(np, CGAL::internal_np::neighbor_radius)) {
@@ -203,10 +205,17 @@ Mls_options mls_options(const NamedParameters& np, double default_radius_quantil
   }
   o.min_neighbors = std::size_t(parameter_or(np, internal_np::mls_min_neighbors, defaults::mls_min_neighbors));
   require(o.min_neighbors >= 1, "mls_min_neighbors", ">= 1", o.min_neighbors);
-  o.radius_quantile = double(parameter_or(np, internal_np::mls_radius_quantile, default_radius_quantile));
+  o.radius_quantile = double(parameter_or(np, internal_np::mls_radius_quantile, defaults::mls_radius_quantile));
   require(o.radius_quantile > 0. && o.radius_quantile <= 1., "mls_radius_quantile", "in (0, 1]", o.radius_quantile);
   o.per_point_radius = bool(parameter_or(np, internal_np::mls_per_point_radius, false));
   require(!(o.per_point_radius && o.radius), "mls_per_point_radius", "false when neighbor_radius is given", "true");
+  // The adaptive radius chooses around the automatic one: a given or per-point radius is kept as
+  // it is, and asking for both is an error rather than silently one of them.
+  const bool fixed_radius = o.radius || o.per_point_radius;
+  o.adaptive = bool(parameter_or(np, internal_np::mls_adaptive_radius, defaults::mls_adaptive_radius && !fixed_radius));
+  require(!(o.adaptive && fixed_radius), "mls_adaptive_radius", "false with neighbor_radius or mls_per_point_radius", "true");
+  o.confidence = double(parameter_or(np, internal_np::mls_adaptive_confidence, defaults::mls_adaptive_confidence));
+  require(o.confidence > 0. && std::isfinite(o.confidence), "mls_adaptive_confidence", "positive and finite", o.confidence);
   o.shape_aware = bool(parameter_or(np, internal_np::shape_aware, false));
   o.sigmoid_a = double(parameter_or(np, internal_np::sigmoid_a, defaults::sigmoid_a));
   o.sigmoid_b = double(parameter_or(np, internal_np::sigmoid_b, defaults::sigmoid_b));
@@ -219,6 +228,7 @@ Mls_options mls_options(const NamedParameters& np, double default_radius_quantil
   const long iterations = long(parameter_or(np, CGAL::internal_np::number_of_iterations, long(defaults::mls_max_iterations)));
   require(iterations >= 1, "number_of_iterations", ">= 1", iterations);
   o.settings.max_iterations = std::size_t(iterations);
+  o.settings.error_estimate = o.adaptive;
   return o;
 }
 
@@ -243,14 +253,27 @@ inline double quantile_of(std::vector<double> values, double q)
 /// r of θ (4.3) is `neighbor_radius` when given. Else it is automatic, from each sample's radius
 /// r_i of §7.3 (the smallest giving it `mls_min_neighbors` neighbors with θ >= 0.1,
 /// `mls_support_radii()`):
-/// - by default, r is the largest r_i: the thesis's rule, where the sparsest sample or a single
-///   outlier sets the radius of all;
-/// - with `mls_radius_quantile(q)`, q < 1, r is the q-quantile of the r_i, and the samples whose
-///   r_i exceeds it (with 0.9 the sparsest tenth: outliers, sparse scan borders) keep their own
-///   r_i, so every sample still has M neighbors; `samples_beyond_radius()` lists them;
+/// - r is the q-quantile of the r_i (`mls_radius_quantile`, q = 0.9), and the samples whose r_i
+///   exceeds it (the sparsest tenth: outliers, sparse scan borders) keep their own r_i, so every
+///   sample still has M neighbors; `samples_beyond_radius()` lists them;
+/// - with `mls_radius_quantile(1)`, r is the largest r_i: the thesis's rule, where the sparsest
+///   sample or a single outlier sets the radius of all;
 /// - with `mls_per_point_radius(true)`, every sample has its own r_i.
 ///
 /// An arbitrary query point takes the radius of its nearest sample where the radii differ.
+///
+/// With the automatic radius, the projection adapts it by default (`mls_adaptive_radius`, the
+/// intersection of confidence intervals of Katkovnik's adaptive smoothing): each point is
+/// projected with the radii f r, f in `defaults::mls_adaptive_radius_factors` (1/sqrt(2) to 2),
+/// smallest first. The projected height h_f along the first fit's normal is linear in the
+/// samples' heights, h_f = Σ l_j f_j, so its standard deviation is σ_f = σ sqrt(Σ l_j^2), with
+/// the noise level σ (`noise_level()`) the median residual of the fits at the smallest radius
+/// over a sample of the points. The largest radius whose interval h_f ± Γ σ_f
+/// (`mls_adaptive_confidence`, Γ = 1) still shares a point with all the smaller radii' is
+/// chosen: on a smooth noisy part the heights agree and the radius grows (less noise), at an
+/// edge the wider fit's height runs away (its bias) and the radius stays small. The chart of a
+/// projection carries the radius chosen. With `mls_adaptive_radius(false)` every point uses r
+/// itself, as in the thesis; a given `neighbor_radius` or `mls_per_point_radius` is never adapted.
 ///
 /// With `shape_aware(true)` (§1.5.2) θ is multiplied by the sigmoid weight w^sig(a, b) (1.13)
 /// between the normal of the projected point and each sample's normal, in both steps; the
@@ -272,8 +295,9 @@ public:
   /// Builds the surface of the points of `points` (e.g. a `CGAL::Point_set_3`).
   /// \param points the samples (copied; the range is not kept)
   /// \param np `point_map`, `normal_map` (needed with `shape_aware`), `neighbor_radius` (r; default
-  ///        automatic), `mls_min_neighbors` (M = 30), `mls_radius_quantile` (1, in (0, 1]),
-  ///        `mls_per_point_radius` (false),
+  ///        automatic), `mls_min_neighbors` (M = 30), `mls_radius_quantile` (0.9, in (0, 1]),
+  ///        `mls_per_point_radius` (false), `mls_adaptive_radius` (true with the automatic radius),
+  ///        `mls_adaptive_confidence` (Γ = 1, positive),
   ///        `degree_fitting` (m = 2, 0..4), `shape_aware` (false), `sigmoid_a` (0.75),
   ///        `sigmoid_b` (1), `mls_tolerance` (1e-10: step one stops when q moves less than this
   ///        times r), `number_of_iterations` (100, the limit of step one).
@@ -326,6 +350,8 @@ public:
         m_radii[i] = m_global_radius;
     if(m_beyond.empty())
       m_radii.assign(1, m_global_radius);
+    if(m_options.adaptive)
+      m_noise = estimate_noise_level();
   }
 
   /// \endcond
@@ -344,6 +370,14 @@ public:
   /// and keep their own radius. Empty with `neighbor_radius`, `mls_radius_quantile(1)` or
   /// `mls_per_point_radius`.
   const std::vector<std::size_t>& samples_beyond_radius() const { return m_beyond; }
+  /// Whether projections adapt the radius (`mls_adaptive_radius`).
+  bool adaptive_radius() const { return m_options.adaptive; }
+  /// σ of the adaptive radius: the median of the fits' residual standard deviations at the
+  /// smallest radius, over up to `defaults::mls_noise_samples` samples; 0 without adaptation.
+  double noise_level() const { return m_noise; }
+  /// The radius within which sample i's neighbors are needed: `radius(i)`, times the largest
+  /// factor of `defaults::mls_adaptive_radius_factors` when the radius adapts.
+  double query_radius(std::size_t i) const { return radius(i) * (adaptive_radius() ? largest_factor() : 1.); }
 
   /// Projects an arbitrary point onto the surface (plain MLS; with `shape_aware` use the overload
   /// with a normal).
@@ -356,11 +390,11 @@ public:
     return project_point(x, &normal);
   }
 
-  /// Projects sample i (its neighbors come from the layer, its radius is `radius(i)`).
+  /// Projects sample i (its neighbors come from the layer, its radius is `radius(i)`, adapted).
   Mls_projection<GeomTraits> project_sample(std::size_t i) const
   {
     thread_local std::vector<Neighbor> neighbors;
-    const double r = radius(i);
+    const double r = query_radius(i);
     if(r > 0.)
       m_search.within_radius(i, r, neighbors);
     else
@@ -372,29 +406,64 @@ public:
   Mls_chart<GeomTraits> chart(std::size_t i) const { return project_sample(i).chart; }
 
   /// \cond SKIP_IN_MANUAL
-  // Projects sample i from its neighbors within radius(i) (the batch loops of the package).
+  // Projects sample i from its neighbors within query_radius(i) (the batch loops of the package).
   Mls_projection<GeomTraits> project_sample_with(std::size_t i, const std::vector<Neighbor>& neighbors) const
   {
-    return project_sample_with(i, neighbors, radius(i));
+    thread_local std::vector<internal::Mls_candidate> candidates;
+    sample_candidates(i, neighbors, candidates);
+    return finish(internal::to_vec3(m_search.point(i)), sample_normal(i), radius(i), candidates, adaptive_radius());
   }
-  // The same with another radius r <= radius(i) (the two radii of (7.1) share one query).
+  // The same with one fixed radius r <= query_radius(i) (the two radii of (7.1) share one query).
   Mls_projection<GeomTraits> project_sample_with(std::size_t i, const std::vector<Neighbor>& neighbors, double r) const
   {
     thread_local std::vector<internal::Mls_candidate> candidates;
-    const Point_3& sample = m_search.point(i);
-    const internal::Vec3 p = internal::to_vec3(sample);
-    const internal::Vec3* normal = m_normals.empty() ? nullptr : &m_normals[i];
-    candidates.clear();
-    candidates.push_back({{0., 0., 0.}, normal ? extra_weight(*normal, i) : 1.}); // p_i is a sample too
-    for(const Neighbor& n : neighbors)
-      candidates.push_back({internal::offset_of(sample, m_search.point_in_spatial_order(n.position)),
-                            normal ? extra_weight(*normal, n.index) : 1.});
-    return finish(p, normal, r, candidates);
+    sample_candidates(i, neighbors, candidates);
+    return finish(internal::to_vec3(m_search.point(i)), sample_normal(i), r, candidates, false);
   }
   const internal::Mls_options& options() const { return m_options; }
   /// \endcond
 
 private:
+  static double largest_factor() { return defaults::mls_adaptive_radius_factors.back(); }
+
+  const internal::Vec3* sample_normal(std::size_t i) const { return m_normals.empty() ? nullptr : &m_normals[i]; }
+
+  // Sample i and its neighbors as offsets from it, with their shape-aware factors.
+  void sample_candidates(std::size_t i, const std::vector<Neighbor>& neighbors,
+                         std::vector<internal::Mls_candidate>& candidates) const
+  {
+    const Point_3& sample = m_search.point(i);
+    const internal::Vec3* normal = sample_normal(i);
+    candidates.clear();
+    candidates.push_back({{0., 0., 0.}, normal ? extra_weight(*normal, i) : 1.}); // p_i is a sample too
+    for(const Neighbor& n : neighbors)
+      candidates.push_back({internal::offset_of(sample, m_search.point_in_spatial_order(n.position)),
+                            normal ? extra_weight(*normal, n.index) : 1.});
+  }
+
+  // σ of the adaptive radius: the median residual standard deviation of the fits at the smallest
+  // radius, over samples spread evenly in index order. The median ignores the fits across edges,
+  // whose residuals hold the surface's bend as well as the noise.
+  double estimate_noise_level() const
+  {
+    const std::size_t n = size(), count = (std::min)(n, defaults::mls_noise_samples);
+    std::vector<Neighbor> neighbors;
+    std::vector<internal::Mls_candidate> candidates;
+    std::vector<double> deviations;
+    for(std::size_t s = 0; s < count; ++s) {
+      const std::size_t i = std::size_t((unsigned long long)(s) * n / count);
+      const double r = radius(i) * defaults::mls_adaptive_radius_factors.front();
+      if(!(r > 0.))
+        continue;
+      m_search.within_radius(i, r, neighbors);
+      sample_candidates(i, neighbors, candidates);
+      const internal::Mls_fit fit = fit_at(internal::to_vec3(m_search.point(i)), sample_normal(i), r, candidates);
+      if(fit.valid && std::isfinite(fit.residual_variance))
+        deviations.push_back(std::sqrt(fit.residual_variance));
+    }
+    return deviations.empty() ? 0. : internal::quantile_of(deviations, 0.5);
+  }
+
   double extra_weight(const internal::Vec3& normal, std::size_t j) const
   {
     return internal::shape_aware_weight_of_dot(internal::dot3(normal, m_normals[j]), m_options.sigmoid_a,
@@ -418,8 +487,9 @@ private:
     const internal::Vec3 p = internal::to_vec3(x);
     candidates.clear();
     if(r > 0.)
-      internal::candidates_around(m_search, p, {0., 0., 0.}, r, extra_weight_of(normal), candidates);
-    return finish(p, normal, r, candidates);
+      internal::candidates_around(m_search, p, {0., 0., 0.}, r * (adaptive_radius() ? largest_factor() : 1.),
+                                  extra_weight_of(normal), candidates);
+    return finish(p, normal, r, candidates, adaptive_radius());
   }
 
   std::function<double(std::size_t)> extra_weight_of(const internal::Vec3* normal) const
@@ -429,20 +499,22 @@ private:
     return [this, n = *normal](std::size_t j) { return extra_weight(n, j); };
   }
 
-  Mls_projection<GeomTraits> finish(const internal::Vec3& p, const internal::Vec3* normal, double r,
-                                    std::vector<internal::Mls_candidate>& candidates) const
+  // Steps one and two at p with radius r, from candidates covering the ball of radius r.
+  internal::Mls_fit fit_at(const internal::Vec3& p, const internal::Vec3* normal, double r,
+                           std::vector<internal::Mls_candidate>& candidates) const
+  {
+    const internal::Vec3 orientation = normal ? *normal : internal::Vec3{0., 0., 0.};
+    return internal::fit_mls(candidates, r, orientation, m_options.settings,
+                             [&](const internal::Vec3& center, std::vector<internal::Mls_candidate>& out) {
+                               internal::candidates_around(m_search, p, center, r, extra_weight_of(normal), out);
+                             });
+  }
+
+  Mls_projection<GeomTraits> projection_of(const internal::Vec3& p, const internal::Mls_fit& fit) const
   {
     Mls_projection<GeomTraits> result;
     result.point = Point_3(p[0], p[1], p[2]);
     result.normal = Vector_3(0., 0., 0.);
-    if(!(r > 0.))
-      return result;
-    const internal::Vec3 orientation = normal ? *normal : internal::Vec3{0., 0., 0.};
-    const internal::Mls_fit fit = internal::fit_mls(
-      candidates, r, orientation, m_options.settings,
-      [&](const internal::Vec3& center, std::vector<internal::Mls_candidate>& out) {
-        internal::candidates_around(m_search, p, center, r, extra_weight_of(normal), out);
-      });
     result.iterations = fit.iterations;
     result.support = fit.support;
     if(!fit.valid)
@@ -455,12 +527,52 @@ private:
     return result;
   }
 
+  // The projection of p with radius r, or, adaptive, with the radius chosen among f r by the
+  // intersection of confidence intervals (see the class). `candidates` cover the ball of the
+  // largest radius tried around p.
+  Mls_projection<GeomTraits> finish(const internal::Vec3& p, const internal::Vec3* normal, double r,
+                                    std::vector<internal::Mls_candidate>& candidates, bool adaptive) const
+  {
+    if(!(r > 0.))
+      return projection_of(p, internal::Mls_fit{});
+    if(!adaptive)
+      return projection_of(p, fit_at(p, normal, r, candidates));
+    thread_local std::vector<internal::Mls_candidate> within;
+    internal::Mls_fit chosen;
+    internal::Vec3 axis{};
+    double low = -std::numeric_limits<double>::infinity(), high = std::numeric_limits<double>::infinity();
+    for(const double factor : defaults::mls_adaptive_radius_factors) {
+      const double radius = factor * r;
+      // The samples within this radius of p, as the fixed-radius projection would query them.
+      within.clear();
+      for(const internal::Mls_candidate& c : candidates)
+        if(internal::dot3(c.offset, c.offset) <= radius * radius)
+          within.push_back(c);
+      const internal::Mls_fit fit = fit_at(p, normal, radius, within);
+      if(!fit.valid)
+        continue; // too little support at this radius: a larger one may have enough
+      if(!chosen.valid)
+        axis = fit.normal;
+      // p' - p = q + P(0) a (4.5), measured along the first valid fit's normal.
+      const double lift = internal::polynomial_with_gradient(fit, 0., 0.)[0];
+      const double height = internal::dot3(fit.origin, axis) + lift * internal::dot3(fit.normal, axis);
+      const double half_width = m_options.confidence * m_noise * std::sqrt(fit.kernel_norm);
+      low = (std::max)(low, height - half_width);
+      high = (std::min)(high, height + half_width);
+      if(chosen.valid && low > high)
+        break; // this radius's height disagrees with a smaller one's beyond the noise: bias
+      chosen = fit;
+    }
+    return projection_of(p, chosen);
+  }
+
   internal::Mls_options m_options;
   Search m_search;
   std::vector<internal::Vec3> m_normals; // unit, by index; only with shape_aware
   std::vector<double> m_radii;           // one (global) or one per sample
   double m_global_radius = 0.;
   std::vector<std::size_t> m_beyond;     // samples with their own radius above the global one
+  double m_noise = 0.;                   // σ of the adaptive radius
 };
 
 /// \ingroup PkgPointSetProcessingExtMls
@@ -473,6 +585,10 @@ struct Mls_summary
   std::size_t not_converged = 0;      ///< points whose step one hit the iteration limit
   std::size_t too_few_neighbors = 0;  ///< points left in place (see `Mls_status`)
   std::size_t degree_lowered = 0;     ///< points whose polynomial has a lower degree than asked
+  double noise_level = 0.;            ///< σ of the adaptive radius (`Mls_surface::noise_level()`)
+  /// With the adaptive radius: how many points were projected with each factor of
+  /// `defaults::mls_adaptive_radius_factors` (smallest first); all zero without adaptation.
+  std::array<std::size_t, defaults::mls_adaptive_radius_factors.size()> radius_factor_counts{};
   double mean_displacement = 0.;      ///< mean |p' - p| over all points
   bool completed = true;              ///< false if the callback cancelled (nothing was written)
 };
@@ -491,7 +607,9 @@ struct Mls_summary
 /// \throws std::invalid_argument as `Mls_surface`; the points are then untouched.
 ///
 /// Complexity: one radius query and a few weighted 3x3 eigenproblems per point (step one, with
-/// re-queries only where the foot point drifts more than r/8), one small linear system (step two).
+/// re-queries only where the foot point drifts more than r/8), one small linear system (step two);
+/// with the adaptive radius (the default), the query reaches 2r and the two steps run for up to
+/// four radii, about 4x the time of one radius.
 template <typename ConcurrencyTag, typename PointRange,
           typename NamedParameters = parameters::Default_named_parameters>
 Mls_summary mls_project_point_set(PointRange& points, const NamedParameters& np = parameters::default_values())
@@ -511,6 +629,7 @@ Mls_summary mls_project_point_set(PointRange& points, const NamedParameters& np 
     Vector_3 normal;
     Mls_status status;
     unsigned int degree;
+    double radius;
   };
   std::vector<Outcome> projections(search.size());
   // The orientation hint for the output normals: the input normals when there are any.
@@ -524,12 +643,13 @@ Mls_summary mls_project_point_set(PointRange& points, const NamedParameters& np 
   }
   // A zero radius (a sample whose M nearest coincide with it) is queried as the tiniest one: the
   // projection then reports too_few_neighbors and leaves the point in place.
-  const auto radius_definition = [&](std::size_t i) { return Neighborhood::radius(std::max(surface.radius(i), 1e-300)); };
+  const auto radius_definition = [&](std::size_t i) { return Neighborhood::radius(std::max(surface.query_radius(i), 1e-300)); };
   const bool complete = internal::for_each_neighborhood_in_spatial_order<ConcurrencyTag>(
     search, radius_definition,
     [&](std::size_t, std::size_t i, const std::vector<Neighbor>& neighbors) {
       const Mls_projection<Kernel> projection = surface.project_sample_with(i, neighbors);
-      projections[i] = {projection.point, projection.normal, projection.status, projection.chart.degree()};
+      projections[i] = {projection.point, projection.normal, projection.status, projection.chart.degree(),
+                        projection.chart.radius()};
     },
     callback);
   Mls_summary summary;
@@ -538,6 +658,7 @@ Mls_summary mls_project_point_set(PointRange& points, const NamedParameters& np 
     return summary;
   summary.radius = surface.radius();
   summary.own_radius = surface.samples_beyond_radius().size();
+  summary.noise_level = surface.noise_level();
 
   auto point_map = NP_helper::get_point_map(points, np);
   std::size_t i = 0;
@@ -547,6 +668,17 @@ Mls_summary mls_project_point_set(PointRange& points, const NamedParameters& np 
     summary.not_converged += pr.status == Mls_status::not_converged;
     summary.too_few_neighbors += pr.status == Mls_status::too_few_neighbors;
     summary.degree_lowered += pr.status != Mls_status::too_few_neighbors && pr.degree < surface.options().settings.degree;
+    if(surface.adaptive_radius() && pr.status != Mls_status::too_few_neighbors) {
+      // The factor the chart's radius was made with: the nearest of the ladder (the ratio is exact
+      // up to rounding).
+      const auto& factors = defaults::mls_adaptive_radius_factors;
+      const double ratio = pr.radius / surface.radius(i);
+      std::size_t nearest = 0;
+      for(std::size_t f = 1; f < factors.size(); ++f)
+        if(std::abs(factors[f] - ratio) < std::abs(factors[nearest] - ratio))
+          nearest = f;
+      ++summary.radius_factor_counts[nearest];
+    }
     total += std::sqrt(CGAL::to_double(CGAL::squared_distance(get(point_map, item), pr.point)));
     put(point_map, item, pr.point);
     if constexpr(!CGAL::parameters::is_default_parameter<NamedParameters, internal_np::mls_projected_normal_map_t>::value) {

@@ -59,6 +59,7 @@ struct Mls_settings
   unsigned int degree = defaults::mls_degree;
   double tolerance = defaults::mls_tolerance;
   std::size_t max_iterations = defaults::mls_max_iterations;
+  bool error_estimate = false; ///< fill Mls_fit::kernel_norm and residual_variance (step two)
 };
 
 /// Steps one and two at one point p, in coordinates relative to p.
@@ -72,6 +73,12 @@ struct Mls_fit
   double functional = 0.;          ///< I_p(a, s) of (4.2) at the solution, μ^Func of (7.5)
   std::size_t iterations = 0;
   std::size_t support = 0;         ///< sample points with θ > 0 around q
+  /// With Mls_settings::error_estimate: the projected height P(0) is Σ l_j f_j, linear in the
+  /// samples' heights; `kernel_norm` is Σ l_j^2 (so σ^2 Σ l_j^2 is its variance under
+  /// independent height noise of variance σ^2), and `residual_variance` the weighted mean of
+  /// (f_j - P(u_j))^2 divided by 1 - p / n_eff (p monomials, n_eff = (Σ w)^2 / Σ w^2).
+  double kernel_norm = 0.;
+  double residual_variance = 0.;
   bool converged = false;
   bool valid = false;              ///< false: fewer than 3 weighted points, or all collinear
 };
@@ -222,12 +229,44 @@ inline void fit_mls_plane(const std::vector<Mls_candidate>& candidates, double r
   fit.functional = functional;
 }
 
+/// The error terms of Mls_fit for the polynomial just fitted: the equivalent kernel of P(0) is
+/// l_j = w_j φ(u_j)^T G^-1 e_0 (G the normal matrix), so `row` = G^-1 e_0 gives it directly.
+template <typename Vector>
+void estimate_height_error(const std::vector<Mls_candidate>& candidates, const std::vector<double>& weights,
+                           const Vector& row, Mls_fit& fit)
+{
+  const Vec3& q = fit.origin;
+  double phi[15];
+  double kernel_norm = 0., weighted_residuals = 0., sum_w = 0., sum_w2 = 0.;
+  for(std::size_t j = 0; j < candidates.size(); ++j) {
+    const double w = weights[j];
+    if(!(w > 0.))
+      continue;
+    const Vec3 d = {candidates[j].offset[0] - q[0], candidates[j].offset[1] - q[1], candidates[j].offset[2] - q[2]};
+    const double u = dot3(d, fit.e1), v = dot3(d, fit.e2);
+    monomials(u / fit.radius, v / fit.radius, fit.degree, phi);
+    double l = 0.;
+    for(Eigen::Index k = 0; k < row.size(); ++k)
+      l += phi[k] * row(k);
+    l *= w;
+    kernel_norm += l * l;
+    const double residual = dot3(d, fit.normal) - polynomial_with_gradient(fit, u, v)[0];
+    weighted_residuals += w * residual * residual;
+    sum_w += w;
+    sum_w2 += w * w;
+  }
+  fit.kernel_norm = kernel_norm;
+  const double effective = sum_w * sum_w / sum_w2;
+  const double dof = 1. - double(row.size()) / effective;
+  fit.residual_variance = dof > 0. ? weighted_residuals / sum_w / dof : std::numeric_limits<double>::infinity();
+}
+
 /// Step two (4.4): the weighted least-squares polynomial of total degree <= settings.degree over
 /// the coordinates of H_p, with the weights of step one frozen at q. A degree whose normal
 /// equations are singular (too few weighted points, or points on a conic of the chart) is
 /// lowered until they are not; degree 0 always succeeds on a valid plane.
 inline void fit_mls_polynomial(const std::vector<Mls_candidate>& candidates, const std::vector<double>& weights,
-                               unsigned int degree, Mls_fit& fit)
+                               unsigned int degree, bool error_estimate, Mls_fit& fit)
 {
   using Matrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 15, 15>;
   using Vector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 15, 1>;
@@ -261,6 +300,8 @@ inline void fit_mls_polynomial(const std::vector<Mls_candidate>& candidates, con
         for(std::size_t k = 0; k < count; ++k)
           fit.coefficients[k] = solution(Eigen::Index(k));
         fit.degree = m;
+        if(error_estimate)
+          estimate_height_error(candidates, weights, solver.solve(Vector::Unit(Eigen::Index(count), 0)), fit);
         return;
       }
     }
@@ -295,7 +336,7 @@ Mls_fit fit_mls(std::vector<Mls_candidate>& candidates, double radius, const Vec
     center = fit.origin;
     requery(center, candidates);
   }
-  fit_mls_polynomial(candidates, weights, settings.degree, fit);
+  fit_mls_polynomial(candidates, weights, settings.degree, settings.error_estimate, fit);
   return fit;
 }
 
