@@ -453,6 +453,30 @@ void radius_study(const std::vector<Model>& table_models, const std::string& dat
           << distances_to(model.clean, model.points).mean << ")";
     row(input.str(), "mean distance to the clean surface / diagonal: MLS, shape-aware MLS", means);
   }
+
+  // Γ of the adapted radius: the half-width of the confidence intervals, in σ_f.
+  md << "\n### Γ of the adapted radius (mls_adaptive_confidence)\n\n"
+     << "| Γ | sphere: RMS input / output | cube_noisy: MLS, shape-aware MLS | fandisk_noisy: MLS, shape-aware MLS |\n"
+     << "|---|---|---|---|\n";
+  for(const double confidence : {0.5, psx::defaults::mls_adaptive_confidence, 2.}) {
+    const auto adapted = psx::parameters::mls_adaptive_confidence(confidence);
+    std::vector<Point> projected = noisy;
+    psx::mls_project_point_set<CGAL::Parallel_tag>(projected, adapted);
+    md << "| " << confidence << (confidence == psx::defaults::mls_adaptive_confidence ? " (default)" : "") << " | "
+       << text(rms_off_sphere(noisy) / rms_off_sphere(projected));
+    for(const Model& model : table_models) {
+      if(model.name == "cube_clean")
+        continue;
+      Point_set a = to_point_set(model), b = to_point_set(model);
+      psx::mls_project_point_set<CGAL::Parallel_tag>(a, adapted);
+      psx::mls_project_point_set<CGAL::Parallel_tag>(b, adapted.normal_map(b.normal_map()).shape_aware(true));
+      std::ostringstream out;
+      out << std::scientific << std::setprecision(3) << distances_to(model.clean, points_of(a)).mean << ", "
+          << distances_to(model.clean, points_of(b)).mean;
+      md << " | " << out.str();
+    }
+    md << " |\n";
+  }
   md << std::defaultfloat << "\n";
 }
 

@@ -112,7 +112,9 @@ constexpr bool mls_adaptive_radius = true;
 constexpr std::array<double, 4> mls_adaptive_radius_factors = {0.70710678118654752, 1., 1.41421356237309505, 2.};
 /// Γ of the adaptive radius: each radius's projected height h_k gives the interval
 /// h_k ± Γ σ_k; the largest radius before the intervals stop sharing a point is chosen. Larger
-/// Γ smooths more and rounds edges more (the MLS manual's study).
+/// Γ smooths more and rounds edges more: in the MLS manual's study, Γ = 2 moves plain MLS farther
+/// from the noisy cube's and fandisk's clean surfaces than their inputs, Γ = 0.5 reduces a noisy
+/// sphere's error 2.7x where 1 reduces it 4.7x.
 constexpr double mls_adaptive_confidence = 1.;
 /// The noise level σ of the adaptive radius is the median residual of the fits at the smallest
 /// radius over this many samples (evenly spread in index order; all samples if fewer).

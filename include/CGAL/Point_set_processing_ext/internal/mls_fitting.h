@@ -300,8 +300,10 @@ inline void fit_mls_polynomial(const std::vector<Mls_candidate>& candidates, con
         for(std::size_t k = 0; k < count; ++k)
           fit.coefficients[k] = solution(Eigen::Index(k));
         fit.degree = m;
-        if(error_estimate)
-          estimate_height_error(candidates, weights, solver.solve(Vector::Unit(Eigen::Index(count), 0)), fit);
+        if(error_estimate) {
+          const Vector row = solver.solve(Vector::Unit(Eigen::Index(count), 0)); // evaluated once
+          estimate_height_error(candidates, weights, row, fit);
+        }
         return;
       }
     }
