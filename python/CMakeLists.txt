@@ -1,0 +1,22 @@
+# The Python module point_set_processing_ext (import as psx): a package folder in
+# ${CMAKE_BINARY_DIR}/python holding the compiled _core and the Python files, importable with
+# PYTHONPATH=build/python, for the interpreter PSX_PYTHON (Debian's, which has numpy).
+pybind11_add_module(psx_python_core MODULE module.cpp)
+set_target_properties(psx_python_core PROPERTIES
+  OUTPUT_NAME _core
+  LIBRARY_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/python/point_set_processing_ext")
+target_link_libraries(psx_python_core PRIVATE CGAL::Point_set_processing_ext)
+target_compile_definitions(psx_python_core PRIVATE PSX_VERSION_STRING="${PROJECT_VERSION}")
+
+# The pure-Python parts, copied next to _core whenever they change.
+set(psx_python_sources point_set_processing_ext/__init__.py psx.py)
+foreach(source IN LISTS psx_python_sources)
+  configure_file(${source} "${CMAKE_BINARY_DIR}/python/${source}" COPYONLY)
+endforeach()
+
+if(PSX_BUILD_TESTS)
+  # The same run scripts/test makes, for ctest users.
+  add_test(NAME python_tests
+           COMMAND ${PSX_PYTHON} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/tests)
+  set_tests_properties(python_tests PROPERTIES ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;PSX_BINARY_DIR=${CMAKE_BINARY_DIR}")
+endif()

@@ -1,0 +1,101 @@
+"""The first bindings against the C++ layer's results and their error handling."""
+import os
+import subprocess
+
+import numpy as np
+import pytest
+
+import psx
+import point_set_processing_ext
+
+
+def sphere(n, seed=3):
+    rng = np.random.default_rng(seed)
+    xyz = rng.normal(size=(n, 3))
+    return xyz / np.linalg.norm(xyz, axis=1, keepdims=True)
+
+
+def test_import_names():
+    assert psx.estimate_pca_normals is point_set_processing_ext.estimate_pca_normals
+    assert psx.__version__.count(".") == 2
+
+
+def test_pca_normals_are_radial_on_a_sphere():
+    points = sphere(5000)
+    normals = psx.estimate_pca_normals(points)
+    assert normals.shape == (5000, 3) and normals.dtype == np.float64
+    assert np.allclose(np.linalg.norm(normals, axis=1), 1.0)
+    cosines = np.abs(np.sum(normals * points, axis=1))
+    assert np.min(cosines) > 0.99
+
+
+def test_pca_normals_equal_psx_normals():
+    """Bit-identical to `psx normals --method pca --k 16 --orient none` (up to each sign)."""
+    binary = os.environ.get("PSX_BINARY_DIR")
+    tool = os.path.join(binary, "apps", "psx", "psx") if binary else None
+    if not tool or not os.path.exists(tool):
+        pytest.skip("the psx command line is not built")
+    points = sphere(3000, seed=5)
+    work = os.path.join(binary, "python_tests")
+    os.makedirs(work, exist_ok=True)
+    source, target = os.path.join(work, "sphere.xyz"), os.path.join(work, "sphere_normals.xyz")
+    np.savetxt(source, points, fmt="%.17g")
+    subprocess.run([tool, "normals", source, target, "--method", "pca", "--k", "16", "--orient", "none"],
+                   check=True, capture_output=True)
+    written = np.loadtxt(target)
+    assert np.array_equal(written[:, :3], points)
+    ours = psx.estimate_pca_normals(points, k=16)
+    signs = np.sign(np.sum(ours * written[:, 3:], axis=1))
+    assert np.array_equal(ours * signs[:, None], written[:, 3:])
+
+
+def test_sequential_equals_parallel():
+    points = sphere(4000)
+    assert np.array_equal(psx.estimate_pca_normals(points, parallel=False), psx.estimate_pca_normals(points))
+    a = psx.k_nearest_neighbors(points, 8, parallel=False)
+    b = psx.k_nearest_neighbors(points, 8)
+    for x, y in zip(a, b):
+        assert np.array_equal(x, y)
+
+
+def test_k_nearest_neighbors_against_brute_force():
+    points = sphere(500, seed=9)
+    k = 7
+    offsets, indices, distances = psx.k_nearest_neighbors(points, k)
+    assert offsets.shape == (501,) and offsets.dtype == np.int64
+    assert indices.shape == (500 * k,) and distances.shape == (500 * k,)
+    assert np.array_equal(offsets, np.arange(501) * k)
+    all_distances = np.linalg.norm(points[:, None, :] - points[None, :, :], axis=2)
+    np.fill_diagonal(all_distances, np.inf)
+    truth = np.sort(all_distances, axis=1)[:, :k]
+    found = distances.reshape(500, k)
+    assert np.allclose(found, truth, rtol=0, atol=1e-12)
+    assert np.all(np.diff(found, axis=1) >= 0)          # nearest first
+    assert not np.any(indices.reshape(500, k) == np.arange(500)[:, None])  # itself excluded
+    recomputed = np.linalg.norm(points[indices.reshape(500, k)] - points[:, None, :], axis=2)
+    assert np.allclose(recomputed, found, rtol=0, atol=1e-12)
+
+
+def test_float32_and_non_contiguous_input_are_converted():
+    points = sphere(2000)
+    expected = psx.estimate_pca_normals(points)
+    wide = np.zeros((2000, 6))
+    wide[:, ::2] = points
+    assert np.array_equal(psx.estimate_pca_normals(wide[:, ::2]), expected)
+    single = points.astype(np.float32)
+    assert np.array_equal(psx.estimate_pca_normals(single), psx.estimate_pca_normals(single.astype(np.float64)))
+
+
+def test_bad_parameters_raise_value_error_naming_them():
+    points = sphere(100)
+    with pytest.raises(ValueError, match="`k`"):
+        psx.k_nearest_neighbors(points, 0)
+    with pytest.raises(ValueError, match="`k`"):
+        psx.estimate_pca_normals(points, k=1)
+    with pytest.raises(ValueError, match="`points`"):
+        psx.estimate_pca_normals(np.zeros((10, 2)))
+    bad = points.copy()
+    bad[3, 1] = np.nan
+    with pytest.raises(ValueError):
+        psx.estimate_pca_normals(bad)
+    assert not np.isnan(points).any()  # the input is left as it was
