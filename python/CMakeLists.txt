@@ -20,3 +20,21 @@ if(PSX_BUILD_TESTS)
            COMMAND ${PSX_PYTHON} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/tests)
   set_tests_properties(python_tests PROPERTIES ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;PSX_BINARY_DIR=${CMAKE_BINARY_DIR}")
 endif()
+
+# Installed next to the headers' package: <prefix>/lib/pythonX.Y/dist-packages, where Debian's
+# interpreter looks for a /usr/local prefix (set PSX_PYTHON_INSTALL_DIR for another layout).
+execute_process(COMMAND ${PSX_PYTHON} -c "import sys; print('%d.%d' % sys.version_info[:2])"
+                OUTPUT_VARIABLE psx_python_version OUTPUT_STRIP_TRAILING_WHITESPACE)
+set(PSX_PYTHON_INSTALL_DIR "lib/python${psx_python_version}/dist-packages" CACHE PATH
+    "Where cmake --install puts the Python module, relative to the prefix")
+install(TARGETS psx_python_core LIBRARY DESTINATION ${PSX_PYTHON_INSTALL_DIR}/point_set_processing_ext)
+install(FILES point_set_processing_ext/__init__.py DESTINATION ${PSX_PYTHON_INSTALL_DIR}/point_set_processing_ext)
+install(FILES psx.py DESTINATION ${PSX_PYTHON_INSTALL_DIR})
+
+if(PSX_BUILD_TESTS)
+  # cmake --install into a scratch prefix, then `import psx` from there alone.
+  add_test(NAME python_module_installs
+           COMMAND ${CMAKE_COMMAND} -DBINARY_DIR=${CMAKE_BINARY_DIR} -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install_test
+                   -DPSX_PYTHON=${PSX_PYTHON} -DMODULE_DIR=${PSX_PYTHON_INSTALL_DIR}
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/install_check.cmake)
+endif()

@@ -3,6 +3,8 @@
 // caller's array beyond the one the k-d tree makes of every input); the work runs without the GIL.
 #include <CGAL/Point_set_processing_ext/defaults.h>
 #include <CGAL/Point_set_processing_ext/estimate_pca_normals.h>
+#include <CGAL/Point_set_processing_ext/Grid_search.h>
+#include <CGAL/Point_set_processing_ext/internal/validation.h>
 #include <CGAL/Point_set_processing_ext/Kd_tree_search.h>
 #include <CGAL/Point_set_processing_ext/neighborhoods.h>
 #include <CGAL/Point_set_processing_ext/version.h>
@@ -10,10 +12,15 @@
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 
+#include <atomic>
+#include <cmath>
 #include <cstdint>
+#include <functional>
+#include <memory>
 #include <numeric>
 #include <stdexcept>
 #include <string>
+#include <thread>
 #include <vector>
 
 namespace py = pybind11;
@@ -77,55 +84,69 @@ std::vector<std::size_t> index_range(std::size_t n)
   return indices;
 }
 
-// k of the Python call, checked as the C++ layer names it.
-unsigned int checked_k(long k)
+// Ctrl-C during a long call. The package's progress callback polls Python's signal handlers and
+// cancels the work when one raised (KeyboardInterrupt for SIGINT). It polls from the calling
+// thread only: PyErr_CheckSignals does nothing on other threads, and the calling thread runs
+// chunks of the parallel loops too, so it gets its turn.
+class Interruption
 {
-  if(k < 1)
-    throw std::invalid_argument("`k` must be >= 1, got " + std::to_string(k));
-  return unsigned(k);
-}
+public:
+  Interruption() : m_caller(std::this_thread::get_id()) {}
 
-py::array_t<double> estimate_pca_normals(const Coordinates& points, long k, bool parallel)
-{
-  const double* rows = rows_of(points, "points");
-  const std::size_t n = std::size_t(points.shape(0));
-  if(k < 2)
-    throw std::invalid_argument("`k` must be >= 2, got " + std::to_string(k));
-  py::array_t<double> normals({py::ssize_t(n), py::ssize_t(3)});
-  double* out = normals.mutable_data();
+  std::function<bool(double)> callback()
   {
-    py::gil_scoped_release release;
-    std::vector<std::size_t> range = index_range(n);
-    const auto np = psx::parameters::point_map(Array_point_map{rows}).normal_map(Array_vector_map{out});
-    if(parallel)
-      psx::estimate_pca_normals<CGAL::Parallel_tag>(range, unsigned(k), np);
-    else
-      psx::estimate_pca_normals<CGAL::Sequential_tag>(range, unsigned(k), np);
+    return [this](double) {
+      if(!m_interrupted && std::this_thread::get_id() == m_caller) {
+        py::gil_scoped_acquire gil;
+        m_interrupted = PyErr_CheckSignals() != 0;
+      }
+      return !m_interrupted;
+    };
   }
-  return normals;
+
+  /// With the GIL held again: raises the pending Python exception if a handler raised one.
+  void raise_if_interrupted() const
+  {
+    if(m_interrupted)
+      throw py::error_already_set();
+  }
+
+private:
+  std::thread::id m_caller;
+  std::atomic<bool> m_interrupted{false};
+};
+
+// A count from Python (a signed integer), checked as the C++ layer names it.
+std::size_t checked_count(long value, const char* name)
+{
+  psx::internal::require(value >= 1, name, ">= 1", value);
+  return std::size_t(value);
 }
 
-py::tuple k_nearest_neighbors(const Coordinates& points, long k, bool parallel)
+std::vector<Point> points_of(const Coordinates& points)
 {
   const double* rows = rows_of(points, "points");
-  const std::size_t n = std::size_t(points.shape(0));
-  const unsigned int count = checked_k(k);
   std::vector<Point> positions;
+  positions.reserve(std::size_t(points.shape(0)));
+  for(std::size_t i = 0; i < std::size_t(points.shape(0)); ++i)
+    positions.push_back(get(Array_point_map{rows}, i));
+  return positions;
+}
+
+// One neighborhood definition over a whole search, as CSR arrays in input order: offsets
+// (n + 1), indices and Euclidean distances (one per neighbor, nearest first).
+template <typename Search>
+py::tuple csr_neighborhoods(const Search& search, const psx::Neighborhood& definition, bool parallel)
+{
+  const std::size_t n = search.size();
   psx::Neighborhoods lists;
+  Interruption interruption;
   {
     py::gil_scoped_release release;
-    positions.reserve(n);
-    for(std::size_t i = 0; i < n; ++i)
-      positions.push_back(get(Array_point_map{rows}, i));
-    if(parallel) {
-      const psx::Kd_tree_search<Kernel> search(positions, psx::defaults::bucket_size, psx::Point_layout::spatial_order,
-                                               CGAL::Parallel_tag());
-      lists = psx::compute_neighborhoods<CGAL::Parallel_tag>(search, psx::Neighborhood::k_nearest(count));
-    } else {
-      const psx::Kd_tree_search<Kernel> search(positions);
-      lists = psx::compute_neighborhoods<CGAL::Sequential_tag>(search, psx::Neighborhood::k_nearest(count));
-    }
+    lists = parallel ? psx::compute_neighborhoods<CGAL::Parallel_tag>(search, definition, interruption.callback())
+                     : psx::compute_neighborhoods<CGAL::Sequential_tag>(search, definition, interruption.callback());
   }
+  interruption.raise_if_interrupted();
   py::array_t<std::int64_t> offsets(py::ssize_t(n + 1));
   py::array_t<std::int64_t> indices(py::ssize_t(lists.total_size()));
   py::array_t<double> distances(py::ssize_t(lists.total_size()));
@@ -135,7 +156,7 @@ py::tuple k_nearest_neighbors(const Coordinates& points, long k, bool parallel)
   {
     py::gil_scoped_release release;
     std::size_t at = 0;
-    for(std::size_t i = 0; i < n; ++i) { // rows in input order
+    for(std::size_t i = 0; i < n; ++i) {
       o[i] = std::int64_t(at);
       const auto neighbors = lists.neighbors(i);
       for(std::size_t j = 0; j < neighbors.size(); ++j, ++at) {
@@ -146,6 +167,77 @@ py::tuple k_nearest_neighbors(const Coordinates& points, long k, bool parallel)
     o[n] = std::int64_t(at);
   }
   return py::make_tuple(offsets, indices, distances);
+}
+
+// The five definitions of §1.1 as methods of a search class (KdTreeSearch, GridSearch).
+template <typename Search, typename Class>
+void add_neighborhood_methods(Class& c)
+{
+  const char* csr = "Returns (offsets, indices, distances): int64 (n + 1,), int64 (m,), float64 (m,); the "
+                    "neighbors of point i are indices[offsets[i]:offsets[i + 1]], nearest first, itself "
+                    "excluded. Ctrl-C cancels (KeyboardInterrupt).";
+  c.def_property_readonly("size", [](const Search& s) { return s.size(); }, "number of points");
+  c.def(
+    "k_nearest",
+    [](const Search& s, long k, bool parallel) {
+      return csr_neighborhoods(s, psx::Neighborhood::k_nearest(checked_count(k, "k")), parallel);
+    },
+    py::arg("k"), py::arg("parallel") = true, (std::string("The k nearest neighbors (1.3). ") + csr).c_str());
+  c.def(
+    "radius",
+    [](const Search& s, double radius, bool parallel) {
+      return csr_neighborhoods(s, psx::Neighborhood::radius(radius), parallel);
+    },
+    py::arg("radius"), py::arg("parallel") = true,
+    (std::string("All points within the closed ball of `radius` (1.4). ") + csr).c_str());
+  c.def(
+    "k_nearest_in_radius",
+    [](const Search& s, long k, double radius, bool parallel) {
+      return csr_neighborhoods(s, psx::Neighborhood::k_nearest_in_radius(checked_count(k, "k"), radius), parallel);
+    },
+    py::arg("k"), py::arg("radius"), py::arg("parallel") = true,
+    (std::string("The k nearest within `radius` (1.6), 0 to k per point. ") + csr).c_str());
+  c.def(
+    "relaxed_k_nearest",
+    [](const Search& s, long k, double epsilon_r, double epsilon_m, bool parallel) {
+      return csr_neighborhoods(s, psx::Neighborhood::relaxed_k_nearest(checked_count(k, "k"), epsilon_r, epsilon_m),
+                               parallel);
+    },
+    py::arg("k"), py::arg("epsilon_r") = psx::defaults::relaxation_epsilon,
+    py::arg("epsilon_m") = psx::defaults::machine_epsilon, py::arg("parallel") = true,
+    (std::string("The relaxed k nearest (1.7): ties within epsilon_r of the k-th distance join. ") + csr).c_str());
+  c.def(
+    "relaxed_radius",
+    [](const Search& s, double radius, double epsilon_r, double epsilon_m, bool parallel) {
+      return csr_neighborhoods(s, psx::Neighborhood::relaxed_radius(radius, epsilon_r, epsilon_m), parallel);
+    },
+    py::arg("radius"), py::arg("epsilon_r") = psx::defaults::relaxation_epsilon,
+    py::arg("epsilon_m") = psx::defaults::machine_epsilon, py::arg("parallel") = true,
+    (std::string("The relaxed radius neighborhood (1.8). ") + csr).c_str());
+}
+
+py::array_t<double> estimate_pca_normals(const Coordinates& points, long k, bool parallel)
+{
+  const double* rows = rows_of(points, "points");
+  const std::size_t n = std::size_t(points.shape(0));
+  if(k < 2)
+    throw std::invalid_argument("`k` must be >= 2, got " + std::to_string(k));
+  py::array_t<double> normals({py::ssize_t(n), py::ssize_t(3)});
+  double* out = normals.mutable_data();
+  Interruption interruption;
+  {
+    py::gil_scoped_release release;
+    std::vector<std::size_t> range = index_range(n);
+    const auto np = psx::parameters::point_map(Array_point_map{rows})
+                      .normal_map(Array_vector_map{out})
+                      .callback(interruption.callback());
+    if(parallel)
+      psx::estimate_pca_normals<CGAL::Parallel_tag>(range, unsigned(k), np);
+    else
+      psx::estimate_pca_normals<CGAL::Sequential_tag>(range, unsigned(k), np);
+  }
+  interruption.raise_if_interrupted();
+  return normals;
 }
 
 } // namespace
@@ -160,10 +252,51 @@ PYBIND11_MODULE(_core, m)
         "points: (n, 3) float64 (other dtypes are converted). k: neighbors, >= 2 (default 16).\n"
         "Returns (n, 3) float64 in input order; zero where the neighborhood is degenerate.\n"
         "Raises ValueError naming the parameter for k < 2 or a bad shape, and for empty or\n"
-        "non-finite input. Equals `psx normals --method pca --k K --orient none`.");
-  m.def("k_nearest_neighbors", &k_nearest_neighbors, py::arg("points"), py::arg("k"), py::arg("parallel") = true,
+        "non-finite input; Ctrl-C cancels it (KeyboardInterrupt). parallel: both cores (TBB)\n"
+        "or one. Equals `psx normals --method pca --k K --orient none`.");
+  using Kd_search = psx::Kd_tree_search<Kernel>;
+  py::class_<Kd_search> kd(m, "KdTreeSearch",
+                           "The exact back end: CGAL's Kd_tree over a copy of the points, in a spatial order. "
+                           "Build once, query many times.");
+  kd.def(py::init([](const Coordinates& points, bool parallel) {
+           std::vector<Point> positions = points_of(points);
+           py::gil_scoped_release release;
+           return parallel ? std::make_unique<Kd_search>(positions, psx::defaults::bucket_size,
+                                                         psx::Point_layout::spatial_order, CGAL::Parallel_tag())
+                           : std::make_unique<Kd_search>(positions);
+         }),
+         py::arg("points"), py::arg("parallel") = true, "points: (n, 3) float64 (copied).");
+  add_neighborhood_methods<Kd_search>(kd);
+  using Grid = psx::Grid_search<Kernel>;
+  py::class_<Grid> grid(m, "GridSearch",
+                        "The neighborhood grid of ch. 3 as a back end: approximate neighborhoods from the "
+                        "`ring` cells around each point's cell.");
+  grid.def(py::init([](const Coordinates& points, long ring) {
+             std::vector<Point> positions = points_of(points);
+             const std::size_t rings = checked_count(ring, "ring");
+             py::gil_scoped_release release;
+             return std::make_unique<Grid>(positions, rings);
+           }),
+           py::arg("points"), py::arg("ring") = 1, "points: (n, 3) float64, at least 2 (copied); ring >= 1.");
+  add_neighborhood_methods<Grid>(grid);
+  m.def(
+    "k_nearest_neighbors",
+    [](const Coordinates& points, long k, bool parallel) {
+      const std::size_t count = checked_count(k, "k");
+      std::vector<Point> positions = points_of(points);
+      std::unique_ptr<Kd_search> search;
+      {
+        py::gil_scoped_release release;
+        search = parallel ? std::make_unique<Kd_search>(positions, psx::defaults::bucket_size,
+                                                        psx::Point_layout::spatial_order, CGAL::Parallel_tag())
+                          : std::make_unique<Kd_search>(positions);
+      }
+      return csr_neighborhoods(*search, psx::Neighborhood::k_nearest(count), parallel);
+    },
+    py::arg("points"), py::arg("k"), py::arg("parallel") = true,
         "Each point's k nearest neighbors, itself excluded, nearest first, as CSR arrays.\n\n"
         "Returns (offsets (n + 1,) int64, indices (n k,) int64, distances (n k,) float64): the\n"
         "neighbors of point i are indices[offsets[i]:offsets[i + 1]], at Euclidean distances\n"
-        "distances[...]. Fewer than k when the set has fewer than k + 1 points.");
+        "distances[...]. Fewer than k when the set has fewer than k + 1 points. Raises ValueError\n"
+        "for k < 1; Ctrl-C cancels it (KeyboardInterrupt).");
 }

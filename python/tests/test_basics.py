@@ -99,3 +99,78 @@ def test_bad_parameters_raise_value_error_naming_them():
     with pytest.raises(ValueError):
         psx.estimate_pca_normals(bad)
     assert not np.isnan(points).any()  # the input is left as it was
+
+
+@pytest.mark.parametrize("parallel", [False, True])
+def test_ctrl_c_cancels_with_keyboard_interrupt(parallel):
+    """SIGINT during a long call raises KeyboardInterrupt through the package's callback, well
+    before the call would have ended (a handler run only after the return would take as long)."""
+    import signal
+    import threading
+    import time
+
+    points = np.random.default_rng(1).uniform(size=(1_000_000, 3))
+    original = points.copy()
+    for call in (lambda: psx.estimate_pca_normals(points, parallel=parallel),
+                 lambda: psx.k_nearest_neighbors(points, 16, parallel=parallel)):
+        start = time.monotonic()
+        call()
+        whole = time.monotonic() - start
+        timer = threading.Timer(0.1 * whole, lambda: os.kill(os.getpid(), signal.SIGINT))
+        start = time.monotonic()
+        timer.start()
+        try:
+            with pytest.raises(KeyboardInterrupt):
+                call()
+        finally:
+            timer.cancel()
+        cancelled = time.monotonic() - start
+        assert cancelled < 0.6 * whole, "cancelled after %.2f s, a whole call takes %.2f s" % (cancelled, whole)
+    assert np.array_equal(points, original)
+
+
+def brute_force_ball(points, i, radius):
+    distances = np.linalg.norm(points - points[i], axis=1)
+    inside = np.flatnonzero(distances <= radius)
+    return set(inside[inside != i].tolist())
+
+
+def test_search_objects_give_every_definition():
+    points = sphere(800, seed=4)
+    kd = psx.KdTreeSearch(points)
+    assert kd.size == 800
+    k_offsets, k_indices, _ = kd.k_nearest(10)
+    for a, b in zip((k_offsets, k_indices), psx.k_nearest_neighbors(points, 10)[:2]):
+        assert np.array_equal(a, b)
+    offsets, indices, distances = kd.radius(0.15)
+    for i in range(0, 800, 37):
+        assert set(indices[offsets[i]:offsets[i + 1]].tolist()) == brute_force_ball(points, i, 0.15)
+    offsets, indices, distances = kd.k_nearest_in_radius(10, 0.1)
+    counts = np.diff(offsets)
+    assert counts.max() <= 10 and np.all(distances <= 0.1)
+    relaxed_offsets, _, _ = kd.relaxed_k_nearest(10)
+    assert np.all(np.diff(relaxed_offsets) >= 10)
+    relaxed_offsets, _, relaxed_distances = kd.relaxed_radius(0.1)
+    assert relaxed_distances.size >= kd.radius(0.1)[1].size
+    # The grid is approximate: its lists are true distances to other points, nearest first, and
+    # wider rings find more of the exact neighbors (measured 0.44, 0.70, 0.86 for rings 1-3).
+    overlaps = []
+    for ring in (1, 2, 3):
+        grid = psx.GridSearch(points, ring=ring)
+        assert grid.size == 800
+        g_offsets, g_indices, g_distances = grid.k_nearest(10)
+        assert np.array_equal(g_offsets, k_offsets)
+        found = g_distances.reshape(800, 10)
+        assert np.all(np.diff(found, axis=1) >= 0)
+        assert not np.any(g_indices.reshape(800, 10) == np.arange(800)[:, None])
+        recomputed = np.linalg.norm(points[g_indices.reshape(800, 10)] - points[:, None, :], axis=2)
+        assert np.allclose(recomputed, found, rtol=0, atol=1e-12)
+        overlaps.append(np.mean([len(set(g_indices[g_offsets[i]:g_offsets[i + 1]])
+                                     & set(k_indices[k_offsets[i]:k_offsets[i + 1]])) for i in range(800)]) / 10)
+    assert overlaps[0] < overlaps[1] < overlaps[2]
+    with pytest.raises(ValueError, match="`radius`"):
+        kd.radius(-1.0)
+    with pytest.raises(ValueError, match="`k`"):
+        psx.GridSearch(points).k_nearest(0)
+    with pytest.raises(ValueError, match="`ring`"):
+        psx.GridSearch(points, ring=0)
