@@ -133,6 +133,16 @@ std::vector<Point> points_of(const Coordinates& points)
   return positions;
 }
 
+// The k-d tree of `positions`, built on both cores or one.
+std::unique_ptr<psx::Kd_tree_search<Kernel>> make_kd_search(const std::vector<Point>& positions, bool parallel)
+{
+  using Search = psx::Kd_tree_search<Kernel>;
+  if(parallel)
+    return std::make_unique<Search>(positions, psx::defaults::bucket_size, psx::Point_layout::spatial_order,
+                                    CGAL::Parallel_tag());
+  return std::make_unique<Search>(positions);
+}
+
 // One neighborhood definition over a whole search, as CSR arrays in input order: offsets
 // (n + 1), indices and Euclidean distances (one per neighbor, nearest first).
 template <typename Search>
@@ -261,9 +271,7 @@ PYBIND11_MODULE(_core, m)
   kd.def(py::init([](const Coordinates& points, bool parallel) {
            std::vector<Point> positions = points_of(points);
            py::gil_scoped_release release;
-           return parallel ? std::make_unique<Kd_search>(positions, psx::defaults::bucket_size,
-                                                         psx::Point_layout::spatial_order, CGAL::Parallel_tag())
-                           : std::make_unique<Kd_search>(positions);
+           return make_kd_search(positions, parallel);
          }),
          py::arg("points"), py::arg("parallel") = true, "points: (n, 3) float64 (copied).");
   add_neighborhood_methods<Kd_search>(kd);
@@ -287,9 +295,7 @@ PYBIND11_MODULE(_core, m)
       std::unique_ptr<Kd_search> search;
       {
         py::gil_scoped_release release;
-        search = parallel ? std::make_unique<Kd_search>(positions, psx::defaults::bucket_size,
-                                                        psx::Point_layout::spatial_order, CGAL::Parallel_tag())
-                          : std::make_unique<Kd_search>(positions);
+        search = make_kd_search(positions, parallel);
       }
       return csr_neighborhoods(*search, psx::Neighborhood::k_nearest(count), parallel);
     },
