@@ -10,6 +10,7 @@
 #include <CGAL/Point_set_processing_ext/version.h>
 
 #include <pybind11/numpy.h>
+#include <tbb/task_arena.h>
 #include <pybind11/pybind11.h>
 
 #include <atomic>
@@ -116,6 +117,31 @@ private:
   std::atomic<bool> m_interrupted{false};
 };
 
+// `threads=` of the calls: 1 runs the Sequential_tag path; 0 (the default) the Parallel_tag path
+// on every core; n > 1 the Parallel_tag path on at most n threads (a TBB arena of n).
+class Threads
+{
+public:
+  explicit Threads(long count) : m_count(count)
+  {
+    psx::internal::require(count >= 0, "threads", ">= 0 (0: every core, 1: sequential)", count);
+  }
+  bool parallel() const { return m_count != 1; }
+  template <typename Work>
+  void run(const Work& work) const
+  {
+    if(m_count <= 1) {
+      work();
+      return;
+    }
+    tbb::task_arena arena{static_cast<int>(m_count)};
+    arena.execute(work);
+  }
+
+private:
+  long m_count;
+};
+
 // A count from Python (a signed integer), checked as the C++ layer names it.
 std::size_t checked_count(long value, const char* name)
 {
@@ -134,27 +160,33 @@ std::vector<Point> points_of(const Coordinates& points)
 }
 
 // The k-d tree of `positions`, built on both cores or one.
-std::unique_ptr<psx::Kd_tree_search<Kernel>> make_kd_search(const std::vector<Point>& positions, bool parallel)
+std::unique_ptr<psx::Kd_tree_search<Kernel>> make_kd_search(const std::vector<Point>& positions, const Threads& threads)
 {
   using Search = psx::Kd_tree_search<Kernel>;
-  if(parallel)
-    return std::make_unique<Search>(positions, psx::defaults::bucket_size, psx::Point_layout::spatial_order,
-                                    CGAL::Parallel_tag());
-  return std::make_unique<Search>(positions);
+  std::unique_ptr<Search> search;
+  threads.run([&] {
+    search = threads.parallel() ? std::make_unique<Search>(positions, psx::defaults::bucket_size,
+                                                           psx::Point_layout::spatial_order, CGAL::Parallel_tag())
+                                : std::make_unique<Search>(positions);
+  });
+  return search;
 }
 
 // One neighborhood definition over a whole search, as CSR arrays in input order: offsets
 // (n + 1), indices and Euclidean distances (one per neighbor, nearest first).
 template <typename Search>
-py::tuple csr_neighborhoods(const Search& search, const psx::Neighborhood& definition, bool parallel)
+py::tuple csr_neighborhoods(const Search& search, const psx::Neighborhood& definition, const Threads& threads)
 {
   const std::size_t n = search.size();
   psx::Neighborhoods lists;
   Interruption interruption;
   {
     py::gil_scoped_release release;
-    lists = parallel ? psx::compute_neighborhoods<CGAL::Parallel_tag>(search, definition, interruption.callback())
-                     : psx::compute_neighborhoods<CGAL::Sequential_tag>(search, definition, interruption.callback());
+    threads.run([&] {
+      lists = threads.parallel()
+                ? psx::compute_neighborhoods<CGAL::Parallel_tag>(search, definition, interruption.callback())
+                : psx::compute_neighborhoods<CGAL::Sequential_tag>(search, definition, interruption.callback());
+    });
   }
   interruption.raise_if_interrupted();
   py::array_t<std::int64_t> offsets(py::ssize_t(n + 1));
@@ -189,49 +221,49 @@ void add_neighborhood_methods(Class& c)
   c.def_property_readonly("size", [](const Search& s) { return s.size(); }, "number of points");
   c.def(
     "k_nearest",
-    [](const Search& s, long k, bool parallel) {
-      return csr_neighborhoods(s, psx::Neighborhood::k_nearest(checked_count(k, "k")), parallel);
+    [](const Search& s, long k, long threads) {
+      return csr_neighborhoods(s, psx::Neighborhood::k_nearest(checked_count(k, "k")), Threads(threads));
     },
-    py::arg("k"), py::arg("parallel") = true, (std::string("The k nearest neighbors (1.3). ") + csr).c_str());
+    py::arg("k"), py::arg("threads") = 0, (std::string("The k nearest neighbors (1.3). ") + csr).c_str());
   c.def(
     "radius",
-    [](const Search& s, double radius, bool parallel) {
-      return csr_neighborhoods(s, psx::Neighborhood::radius(radius), parallel);
+    [](const Search& s, double radius, long threads) {
+      return csr_neighborhoods(s, psx::Neighborhood::radius(radius), Threads(threads));
     },
-    py::arg("radius"), py::arg("parallel") = true,
+    py::arg("radius"), py::arg("threads") = 0,
     (std::string("All points within the closed ball of `radius` (1.4). ") + csr).c_str());
   c.def(
     "k_nearest_in_radius",
-    [](const Search& s, long k, double radius, bool parallel) {
-      return csr_neighborhoods(s, psx::Neighborhood::k_nearest_in_radius(checked_count(k, "k"), radius), parallel);
+    [](const Search& s, long k, double radius, long threads) {
+      return csr_neighborhoods(s, psx::Neighborhood::k_nearest_in_radius(checked_count(k, "k"), radius), Threads(threads));
     },
-    py::arg("k"), py::arg("radius"), py::arg("parallel") = true,
+    py::arg("k"), py::arg("radius"), py::arg("threads") = 0,
     (std::string("The k nearest within `radius` (1.6), 0 to k per point. ") + csr).c_str());
   c.def(
     "relaxed_k_nearest",
-    [](const Search& s, long k, double epsilon_r, double epsilon_m, bool parallel) {
+    [](const Search& s, long k, double epsilon_r, double epsilon_m, long threads) {
       return csr_neighborhoods(s, psx::Neighborhood::relaxed_k_nearest(checked_count(k, "k"), epsilon_r, epsilon_m),
-                               parallel);
+                               Threads(threads));
     },
     py::arg("k"), py::arg("epsilon_r") = psx::defaults::relaxation_epsilon,
-    py::arg("epsilon_m") = psx::defaults::machine_epsilon, py::arg("parallel") = true,
+    py::arg("epsilon_m") = psx::defaults::machine_epsilon, py::arg("threads") = 0,
     (std::string("The relaxed k nearest (1.7): ties within epsilon_r of the k-th distance join. ") + csr).c_str());
   c.def(
     "relaxed_radius",
-    [](const Search& s, double radius, double epsilon_r, double epsilon_m, bool parallel) {
-      return csr_neighborhoods(s, psx::Neighborhood::relaxed_radius(radius, epsilon_r, epsilon_m), parallel);
+    [](const Search& s, double radius, double epsilon_r, double epsilon_m, long threads) {
+      return csr_neighborhoods(s, psx::Neighborhood::relaxed_radius(radius, epsilon_r, epsilon_m), Threads(threads));
     },
     py::arg("radius"), py::arg("epsilon_r") = psx::defaults::relaxation_epsilon,
-    py::arg("epsilon_m") = psx::defaults::machine_epsilon, py::arg("parallel") = true,
+    py::arg("epsilon_m") = psx::defaults::machine_epsilon, py::arg("threads") = 0,
     (std::string("The relaxed radius neighborhood (1.8). ") + csr).c_str());
 }
 
-py::array_t<double> estimate_pca_normals(const Coordinates& points, long k, bool parallel)
+py::array_t<double> estimate_pca_normals(const Coordinates& points, long k, long thread_count)
 {
   const double* rows = rows_of(points, "points");
   const std::size_t n = std::size_t(points.shape(0));
-  if(k < 2)
-    throw std::invalid_argument("`k` must be >= 2, got " + std::to_string(k));
+  psx::internal::require(k >= 2, "k", ">= 2", k);
+  const Threads threads(thread_count);
   py::array_t<double> normals({py::ssize_t(n), py::ssize_t(3)});
   double* out = normals.mutable_data();
   Interruption interruption;
@@ -241,10 +273,12 @@ py::array_t<double> estimate_pca_normals(const Coordinates& points, long k, bool
     const auto np = psx::parameters::point_map(Array_point_map{rows})
                       .normal_map(Array_vector_map{out})
                       .callback(interruption.callback());
-    if(parallel)
-      psx::estimate_pca_normals<CGAL::Parallel_tag>(range, unsigned(k), np);
-    else
-      psx::estimate_pca_normals<CGAL::Sequential_tag>(range, unsigned(k), np);
+    threads.run([&] {
+      if(threads.parallel())
+        psx::estimate_pca_normals<CGAL::Parallel_tag>(range, unsigned(k), np);
+      else
+        psx::estimate_pca_normals<CGAL::Sequential_tag>(range, unsigned(k), np);
+    });
   }
   interruption.raise_if_interrupted();
   return normals;
@@ -257,23 +291,23 @@ PYBIND11_MODULE(_core, m)
   m.doc() = "Point_set_processing_ext: point-set-surface processing on numpy arrays.";
   m.attr("__version__") = PSX_VERSION_STRING;
   m.def("estimate_pca_normals", &estimate_pca_normals, py::arg("points"), py::arg("k") = psx::defaults::pca_k,
-        py::arg("parallel") = true,
+        py::arg("threads") = 0,
         "Unoriented unit normals by PCA of each point and its k nearest neighbors (k + 1 points).\n\n"
         "points: (n, 3) float64 (other dtypes are converted). k: neighbors, >= 2 (default 16).\n"
         "Returns (n, 3) float64 in input order; zero where the neighborhood is degenerate.\n"
         "Raises ValueError naming the parameter for k < 2 or a bad shape, and for empty or\n"
-        "non-finite input; Ctrl-C cancels it (KeyboardInterrupt). parallel: both cores (TBB)\n"
-        "or one. Equals `psx normals --method pca --k K --orient none`.");
+        "non-finite input; Ctrl-C cancels it (KeyboardInterrupt). threads: 0 every core (TBB),\n"
+        "1 sequential, n at most n. Equals `psx normals --method pca --k K --orient none`.");
   using Kd_search = psx::Kd_tree_search<Kernel>;
   py::class_<Kd_search> kd(m, "KdTreeSearch",
                            "The exact back end: CGAL's Kd_tree over a copy of the points, in a spatial order. "
                            "Build once, query many times.");
-  kd.def(py::init([](const Coordinates& points, bool parallel) {
+  kd.def(py::init([](const Coordinates& points, long threads) {
            std::vector<Point> positions = points_of(points);
            py::gil_scoped_release release;
-           return make_kd_search(positions, parallel);
+           return make_kd_search(positions, Threads(threads));
          }),
-         py::arg("points"), py::arg("parallel") = true, "points: (n, 3) float64 (copied).");
+         py::arg("points"), py::arg("threads") = 0, "points: (n, 3) float64 (copied).");
   add_neighborhood_methods<Kd_search>(kd);
   using Grid = psx::Grid_search<Kernel>;
   py::class_<Grid> grid(m, "GridSearch",
@@ -289,17 +323,18 @@ PYBIND11_MODULE(_core, m)
   add_neighborhood_methods<Grid>(grid);
   m.def(
     "k_nearest_neighbors",
-    [](const Coordinates& points, long k, bool parallel) {
+    [](const Coordinates& points, long k, long thread_count) {
       const std::size_t count = checked_count(k, "k");
+      const Threads threads(thread_count);
       std::vector<Point> positions = points_of(points);
       std::unique_ptr<Kd_search> search;
       {
         py::gil_scoped_release release;
-        search = make_kd_search(positions, parallel);
+        search = make_kd_search(positions, threads);
       }
-      return csr_neighborhoods(*search, psx::Neighborhood::k_nearest(count), parallel);
+      return csr_neighborhoods(*search, psx::Neighborhood::k_nearest(count), threads);
     },
-    py::arg("points"), py::arg("k"), py::arg("parallel") = true,
+    py::arg("points"), py::arg("k"), py::arg("threads") = 0,
         "Each point's k nearest neighbors, itself excluded, nearest first, as CSR arrays.\n\n"
         "Returns (offsets (n + 1,) int64, indices (n k,) int64, distances (n k,) float64): the\n"
         "neighbors of point i are indices[offsets[i]:offsets[i + 1]], at Euclidean distances\n"

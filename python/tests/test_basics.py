@@ -49,13 +49,20 @@ def test_pca_normals_equal_psx_normals():
     assert np.array_equal(ours * signs[:, None], written[:, 3:])
 
 
-def test_sequential_equals_parallel():
+def test_every_thread_count_gives_the_same_result():
+    """threads=1 runs the sequential path, 0 every core, 2 an arena of two: the same numbers."""
     points = sphere(4000)
-    assert np.array_equal(psx.estimate_pca_normals(points, parallel=False), psx.estimate_pca_normals(points))
-    a = psx.k_nearest_neighbors(points, 8, parallel=False)
-    b = psx.k_nearest_neighbors(points, 8)
-    for x, y in zip(a, b):
-        assert np.array_equal(x, y)
+    sequential = psx.estimate_pca_normals(points, threads=1)
+    neighbors = psx.k_nearest_neighbors(points, 8, threads=1)
+    for threads in (0, 2):
+        assert np.array_equal(psx.estimate_pca_normals(points, threads=threads), sequential)
+        for x, y in zip(psx.k_nearest_neighbors(points, 8, threads=threads), neighbors):
+            assert np.array_equal(x, y)
+        search = psx.KdTreeSearch(points, threads=threads)
+        for x, y in zip(search.k_nearest(8, threads=1), neighbors):
+            assert np.array_equal(x, y)
+    with pytest.raises(ValueError, match="`threads`"):
+        psx.estimate_pca_normals(points, threads=-1)
 
 
 def test_k_nearest_neighbors_against_brute_force():
@@ -101,8 +108,8 @@ def test_bad_parameters_raise_value_error_naming_them():
     assert not np.isnan(points).any()  # the input is left as it was
 
 
-@pytest.mark.parametrize("parallel", [False, True])
-def test_ctrl_c_cancels_with_keyboard_interrupt(parallel):
+@pytest.mark.parametrize("threads", [1, 0])
+def test_ctrl_c_cancels_with_keyboard_interrupt(threads):
     """SIGINT during a long call raises KeyboardInterrupt through the package's callback, well
     before the call would have ended (a handler run only after the return would take as long)."""
     import signal
@@ -111,8 +118,8 @@ def test_ctrl_c_cancels_with_keyboard_interrupt(parallel):
 
     points = np.random.default_rng(1).uniform(size=(1_000_000, 3))
     original = points.copy()
-    for call in (lambda: psx.estimate_pca_normals(points, parallel=parallel),
-                 lambda: psx.k_nearest_neighbors(points, 16, parallel=parallel)):
+    for call in (lambda: psx.estimate_pca_normals(points, threads=threads),
+                 lambda: psx.k_nearest_neighbors(points, 16, threads=threads)):
         start = time.monotonic()
         call()
         whole = time.monotonic() - start
