@@ -3,15 +3,18 @@
 // caller's array beyond the one the k-d tree makes of every input); the work runs without the GIL.
 #include <CGAL/Point_set_processing_ext/defaults.h>
 #include <CGAL/Point_set_processing_ext/estimate_pca_normals.h>
+#include <CGAL/Point_set_processing_ext/estimate_robust_normals.h>
 #include <CGAL/Point_set_processing_ext/Grid_search.h>
 #include <CGAL/Point_set_processing_ext/internal/validation.h>
 #include <CGAL/Point_set_processing_ext/Kd_tree_search.h>
 #include <CGAL/Point_set_processing_ext/neighborhoods.h>
+#include <CGAL/Point_set_processing_ext/orient_normals.h>
 #include <CGAL/Point_set_processing_ext/version.h>
 
 #include <pybind11/numpy.h>
 #include <tbb/task_arena.h>
 #include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
 
 #include <atomic>
 #include <cmath>
@@ -258,7 +261,10 @@ void add_neighborhood_methods(Class& c)
     (std::string("The relaxed radius neighborhood (1.8). ") + csr).c_str());
 }
 
-py::array_t<double> estimate_pca_normals(const Coordinates& points, long k, long thread_count)
+// Unoriented normals by one of the package's estimators, `estimate(tag, range, k, np)` with the
+// Sequential_tag or Parallel_tag value: the estimators share their signature and checks.
+template <typename Estimate>
+py::array_t<double> normals_by(const Coordinates& points, long k, long thread_count, const Estimate& estimate)
 {
   const double* rows = rows_of(points, "points");
   const std::size_t n = std::size_t(points.shape(0));
@@ -275,13 +281,50 @@ py::array_t<double> estimate_pca_normals(const Coordinates& points, long k, long
                       .callback(interruption.callback());
     threads.run([&] {
       if(threads.parallel())
-        psx::estimate_pca_normals<CGAL::Parallel_tag>(range, unsigned(k), np);
+        estimate(CGAL::Parallel_tag(), range, unsigned(k), np);
       else
-        psx::estimate_pca_normals<CGAL::Sequential_tag>(range, unsigned(k), np);
+        estimate(CGAL::Sequential_tag(), range, unsigned(k), np);
     });
   }
   interruption.raise_if_interrupted();
   return normals;
+}
+
+// Consistent signs for `normals` (not modified): the oriented copy and the report.
+py::tuple orient_normals(const Coordinates& points, const Coordinates& normals, long k, const std::string& method,
+                         long thread_count)
+{
+  const double* rows = rows_of(points, "points");
+  rows_of(normals, "normals");
+  const std::size_t n = std::size_t(points.shape(0));
+  psx::internal::require(std::size_t(normals.shape(0)) == n, "normals", "as many rows as `points`", normals.shape(0));
+  psx::internal::require(k >= 2, "k", ">= 2", k);
+  psx::internal::require(method == "components" || method == "mst", "method", "\"components\" or \"mst\"", method);
+  const Threads threads(thread_count);
+  py::array_t<double> oriented({py::ssize_t(n), py::ssize_t(3)});
+  std::copy(normals.data(), normals.data() + 3 * n, oriented.mutable_data());
+  double* out = oriented.mutable_data();
+  Interruption interruption;
+  psx::Normal_orientation_report report;
+  {
+    py::gil_scoped_release release;
+    std::vector<std::size_t> range = index_range(n);
+    const auto np = psx::parameters::point_map(Array_point_map{rows})
+                      .normal_map(Array_vector_map{out})
+                      .normal_orientation(method == "mst" ? psx::Normal_orientation::cgal_mst
+                                                          : psx::Normal_orientation::every_component)
+                      .callback(interruption.callback());
+    threads.run([&] {
+      report = threads.parallel() ? psx::orient_normals<CGAL::Parallel_tag>(range, unsigned(k), np)
+                                  : psx::orient_normals<CGAL::Sequential_tag>(range, unsigned(k), np);
+    });
+  }
+  interruption.raise_if_interrupted();
+  py::dict summary;
+  summary["number_of_components"] = report.number_of_components;
+  summary["component_sizes"] = report.component_sizes;
+  summary["unoriented_points"] = report.unoriented_points;
+  return py::make_tuple(oriented, summary);
 }
 
 } // namespace
@@ -290,7 +333,14 @@ PYBIND11_MODULE(_core, m)
 {
   m.doc() = "Point_set_processing_ext: point-set-surface processing on numpy arrays.";
   m.attr("__version__") = PSX_VERSION_STRING;
-  m.def("estimate_pca_normals", &estimate_pca_normals, py::arg("points"), py::arg("k") = psx::defaults::pca_k,
+  m.def(
+    "estimate_pca_normals",
+    [](const Coordinates& points, long k, long threads) {
+      return normals_by(points, k, threads, [](auto tag, auto& range, unsigned count, const auto& np) {
+        psx::estimate_pca_normals<decltype(tag)>(range, count, np);
+      });
+    },
+    py::arg("points"), py::arg("k") = psx::defaults::pca_k,
         py::arg("threads") = 0,
         "Unoriented unit normals by PCA of each point and its k nearest neighbors (k + 1 points).\n\n"
         "points: (n, 3) float64 (other dtypes are converted). k: neighbors, >= 2 (default 16).\n"
@@ -298,6 +348,26 @@ PYBIND11_MODULE(_core, m)
         "Raises ValueError naming the parameter for k < 2 or a bad shape, and for empty or\n"
         "non-finite input; Ctrl-C cancels it (KeyboardInterrupt). threads: 0 every core (TBB),\n"
         "1 sequential, n at most n. Equals `psx normals --method pca --k K --orient none`.");
+  m.def(
+    "estimate_robust_normals",
+    [](const Coordinates& points, long k, long threads) {
+      return normals_by(points, k, threads, [](auto tag, auto& range, unsigned count, const auto& np) {
+        psx::estimate_robust_normals<decltype(tag)>(range, count, np);
+      });
+    },
+    py::arg("points"), py::arg("k") = psx::defaults::pca_k, py::arg("threads") = 0,
+    "Unoriented unit normals that stay on one face near sharp edges: a point whose PCA plane fits\n"
+    "badly takes the best-fitting plane of a nearby neighborhood lying on its face, refined by one\n"
+    "reweighted fit. Shapes, errors and threads as estimate_pca_normals.\n"
+    "Equals `psx normals --method robust --k K --orient none`.");
+  m.def("orient_normals", &orient_normals, py::arg("points"), py::arg("normals"), py::arg("k") = psx::defaults::pca_k,
+        py::arg("method") = "components", py::arg("threads") = 0,
+        "Consistent signs for unoriented normals. method \"components\" (the default) orients every\n"
+        "connected component of the symmetric k-NN graph, outward by its extreme points; \"mst\" is\n"
+        "CGAL's mst_orient_normals (the component of the highest point only). normals: (n, 3), not\n"
+        "modified. Returns (oriented (n, 3) float64, report dict: number_of_components,\n"
+        "component_sizes (largest first), unoriented_points (indices)). ValueError names a bad\n"
+        "parameter; Ctrl-C cancels (KeyboardInterrupt).");
   using Kd_search = psx::Kd_tree_search<Kernel>;
   py::class_<Kd_search> kd(m, "KdTreeSearch",
                            "The exact back end: CGAL's Kd_tree over a copy of the points, in a spatial order. "

@@ -10,6 +10,8 @@ ValueError naming the parameter, as the C++ layer's std::invalid_argument does.
     search = psx.KdTreeSearch(points)          # or psx.GridSearch(points): build once,
     offsets, indices, distances = search.relaxed_k_nearest(12)   # query many times
 """
-from ._core import GridSearch, KdTreeSearch, __version__, estimate_pca_normals, k_nearest_neighbors
+from ._core import (GridSearch, KdTreeSearch, __version__, estimate_pca_normals, estimate_robust_normals,
+                    k_nearest_neighbors, orient_normals)
 
-__all__ = ["GridSearch", "KdTreeSearch", "__version__", "estimate_pca_normals", "k_nearest_neighbors"]
+__all__ = ["GridSearch", "KdTreeSearch", "__version__", "estimate_pca_normals", "estimate_robust_normals",
+           "k_nearest_neighbors", "orient_normals"]

@@ -30,23 +30,12 @@ def test_pca_normals_are_radial_on_a_sphere():
 
 
 def test_pca_normals_equal_psx_normals():
-    """Bit-identical to `psx normals --method pca --k 16 --orient none` (up to each sign)."""
-    binary = os.environ.get("PSX_BINARY_DIR")
-    tool = os.path.join(binary, "apps", "psx", "psx") if binary else None
-    if not tool or not os.path.exists(tool):
-        pytest.skip("the psx command line is not built")
+    """Bit-identical to `psx normals --method pca --k 16 --orient none`."""
     points = sphere(3000, seed=5)
-    work = os.path.join(binary, "python_tests")
-    os.makedirs(work, exist_ok=True)
-    source, target = os.path.join(work, "sphere.xyz"), os.path.join(work, "sphere_normals.xyz")
-    np.savetxt(source, points, fmt="%.17g")
-    subprocess.run([tool, "normals", source, target, "--method", "pca", "--k", "16", "--orient", "none"],
-                   check=True, capture_output=True)
-    written = np.loadtxt(target)
-    assert np.array_equal(written[:, :3], points)
-    ours = psx.estimate_pca_normals(points, k=16)
-    signs = np.sign(np.sum(ours * written[:, 3:], axis=1))
-    assert np.array_equal(ours * signs[:, None], written[:, 3:])
+    written = psx_tool_normals(points, "--method", "pca", "--k", "16", "--orient", "none")
+    if written is None:
+        pytest.skip("the psx command line is not built")
+    assert np.array_equal(psx.estimate_pca_normals(points, k=16), written)
 
 
 def test_every_thread_count_gives_the_same_result():
@@ -181,3 +170,58 @@ def test_search_objects_give_every_definition():
         psx.GridSearch(points).k_nearest(0)
     with pytest.raises(ValueError, match="`ring`"):
         psx.GridSearch(points, ring=0)
+
+
+def psx_tool_normals(points, *options):
+    """The normals `psx normals` writes for `points` with `options`, or None without the tool."""
+    binary = os.environ.get("PSX_BINARY_DIR")
+    tool = os.path.join(binary, "apps", "psx", "psx") if binary else None
+    if not tool or not os.path.exists(tool):
+        return None
+    work = os.path.join(binary, "python_tests")
+    os.makedirs(work, exist_ok=True)
+    source, target = os.path.join(work, "input.xyz"), os.path.join(work, "output.xyz")
+    np.savetxt(source, points, fmt="%.17g")
+    subprocess.run([tool, "normals", source, target, *options], check=True, capture_output=True)
+    return np.loadtxt(target)[:, 3:]
+
+
+def test_robust_normals_equal_psx_normals_and_keep_a_cube_face():
+    rng = np.random.default_rng(2)
+    faces = []
+    for axis in range(3):  # three faces of a cube meeting at a corner
+        face = rng.uniform(0.0, 1.0, size=(1500, 3))
+        face[:, axis] = 0.0
+        faces.append(face)
+    points = np.vstack(faces)
+    normals = psx.estimate_robust_normals(points, k=16)
+    truth = np.repeat(np.eye(3), 1500, axis=0)
+    on_face = np.abs(np.sum(normals * truth, axis=1)) > np.cos(np.radians(10))
+    pca_on_face = np.abs(np.sum(psx.estimate_pca_normals(points) * truth, axis=1)) > np.cos(np.radians(10))
+    assert np.mean(on_face) > np.mean(pca_on_face)
+    written = psx_tool_normals(points, "--method", "robust", "--k", "16", "--orient", "none")
+    if written is not None:
+        assert np.array_equal(normals, written)
+
+
+def test_orient_normals_points_every_sphere_outward_and_leaves_the_input():
+    first, second = sphere(2000, seed=1), sphere(2000, seed=2) + np.array([5.0, 0.0, 0.0])
+    points = np.vstack([first, second])
+    centers = np.vstack([np.zeros((2000, 3)), np.tile([5.0, 0.0, 0.0], (2000, 1))])
+    unoriented = psx.estimate_pca_normals(points)
+    before = unoriented.copy()
+    oriented, report = psx.orient_normals(points, unoriented)
+    assert np.array_equal(unoriented, before)
+    assert report["number_of_components"] == 2 and report["component_sizes"] == [2000, 2000]
+    assert report["unoriented_points"] == []
+    assert np.all(np.sum(oriented * (points - centers), axis=1) > 0)
+    written = psx_tool_normals(points, "--method", "pca", "--k", "16")
+    if written is not None:
+        assert np.array_equal(oriented, written)
+    # CGAL's MST orients the component of the highest point only and says which it left.
+    _, mst = psx.orient_normals(points, unoriented, method="mst")
+    assert len(mst["unoriented_points"]) == 2000
+    with pytest.raises(ValueError, match="`method`"):
+        psx.orient_normals(points, unoriented, method="hoppe")
+    with pytest.raises(ValueError, match="`normals`"):
+        psx.orient_normals(points, unoriented[:10])
