@@ -340,14 +340,13 @@ PYBIND11_MODULE(_core, m)
         psx::estimate_pca_normals<decltype(tag)>(range, count, np);
       });
     },
-    py::arg("points"), py::arg("k") = psx::defaults::pca_k,
-        py::arg("threads") = 0,
-        "Unoriented unit normals by PCA of each point and its k nearest neighbors (k + 1 points).\n\n"
-        "points: (n, 3) float64 (other dtypes are converted). k: neighbors, >= 2 (default 16).\n"
-        "Returns (n, 3) float64 in input order; zero where the neighborhood is degenerate.\n"
-        "Raises ValueError naming the parameter for k < 2 or a bad shape, and for empty or\n"
-        "non-finite input; Ctrl-C cancels it (KeyboardInterrupt). threads: 0 every core (TBB),\n"
-        "1 sequential, n at most n. Equals `psx normals --method pca --k K --orient none`.");
+    py::arg("points"), py::arg("k") = psx::defaults::pca_k, py::arg("threads") = 0,
+    "Unoriented unit normals by PCA of each point and its k nearest neighbors (k + 1 points).\n\n"
+    "points: (n, 3) float64 (other dtypes are converted). k: neighbors, >= 2 (default 16).\n"
+    "Returns (n, 3) float64 in input order; zero where the neighborhood is degenerate.\n"
+    "Raises ValueError naming the parameter for k < 2 or a bad shape, and for empty or\n"
+    "non-finite input; Ctrl-C cancels it (KeyboardInterrupt). threads: 0 every core (TBB),\n"
+    "1 sequential, n at most n. Equals `psx normals --method pca --k K --orient none`.");
   m.def(
     "estimate_robust_normals",
     [](const Coordinates& points, long k, long threads) {
@@ -405,9 +404,9 @@ PYBIND11_MODULE(_core, m)
       return csr_neighborhoods(*search, psx::Neighborhood::k_nearest(count), threads);
     },
     py::arg("points"), py::arg("k"), py::arg("threads") = 0,
-        "Each point's k nearest neighbors, itself excluded, nearest first, as CSR arrays.\n\n"
-        "Returns (offsets (n + 1,) int64, indices (n k,) int64, distances (n k,) float64): the\n"
-        "neighbors of point i are indices[offsets[i]:offsets[i + 1]], at Euclidean distances\n"
-        "distances[...]. Fewer than k when the set has fewer than k + 1 points. Raises ValueError\n"
-        "for k < 1; Ctrl-C cancels it (KeyboardInterrupt).");
+    "Each point's k nearest neighbors, itself excluded, nearest first, as CSR arrays.\n\n"
+    "Returns (offsets (n + 1,) int64, indices (n k,) int64, distances (n k,) float64): the\n"
+    "neighbors of point i are indices[offsets[i]:offsets[i + 1]], at Euclidean distances\n"
+    "distances[...]. Fewer than k when the set has fewer than k + 1 points. Raises ValueError\n"
+    "for k < 1; Ctrl-C cancels it (KeyboardInterrupt).");
 }

@@ -100,7 +100,6 @@ Mls_feature_measures compute_mls_feature_measures(const PointRange& points,
   internal::require(!internal::has_parameter(np, internal_np::mls_adaptive_radius) || !options.adaptive,
                     "mls_adaptive_radius", "false for the feature measures", "true");
   options.adaptive = false;
-  options.settings.error_estimate = false;
   internal::require(!options.shape_aware, "shape_aware", "false for the feature measures", "true");
   const std::function<bool(double)> callback =
     internal::parameter_or(np, CGAL::internal_np::callback, std::function<bool(double)>());

@@ -228,7 +228,6 @@ Mls_options mls_options(const NamedParameters& np)
   const long iterations = long(parameter_or(np, CGAL::internal_np::number_of_iterations, long(defaults::mls_max_iterations)));
   require(iterations >= 1, "number_of_iterations", ">= 1", iterations);
   o.settings.max_iterations = std::size_t(iterations);
-  o.settings.error_estimate = o.adaptive;
   return o;
 }
 
@@ -320,6 +319,7 @@ public:
   Mls_surface(const PointRange& points, const NamedParameters& np, ConcurrencyTag, const internal::Mls_options& options)
     : m_options(options), m_search(make_kd_tree_search<ConcurrencyTag>(points, np))
   {
+    m_options.settings.error_estimate = m_options.adaptive; // the intervals need step two's error terms
     using NP_helper = CGAL::Point_set_processing_3_np_helper<PointRange, NamedParameters>;
     if(m_options.shape_aware) {
       internal::require_data(internal::has_normals(points, np), "normal_map", "given with shape_aware(true)", "none");
@@ -377,7 +377,7 @@ public:
   double noise_level() const { return m_noise; }
   /// The radius within which sample i's neighbors are needed: `radius(i)`, times the largest
   /// factor of `defaults::mls_adaptive_radius_factors` when the radius adapts.
-  double query_radius(std::size_t i) const { return radius(i) * (adaptive_radius() ? largest_factor() : 1.); }
+  double query_radius(std::size_t i) const { return reach_of(radius(i)); }
 
   /// Projects an arbitrary point onto the surface (plain MLS; with `shape_aware` use the overload
   /// with a normal).
@@ -424,7 +424,8 @@ public:
   /// \endcond
 
 private:
-  static double largest_factor() { return defaults::mls_adaptive_radius_factors.back(); }
+  // The ball a projection with radius r needs its samples from: r, or the largest radius tried.
+  double reach_of(double r) const { return adaptive_radius() ? r * defaults::mls_adaptive_radius_factors.back() : r; }
 
   const internal::Vec3* sample_normal(std::size_t i) const { return m_normals.empty() ? nullptr : &m_normals[i]; }
 
@@ -487,8 +488,7 @@ private:
     const internal::Vec3 p = internal::to_vec3(x);
     candidates.clear();
     if(r > 0.)
-      internal::candidates_around(m_search, p, {0., 0., 0.}, r * (adaptive_radius() ? largest_factor() : 1.),
-                                  extra_weight_of(normal), candidates);
+      internal::candidates_around(m_search, p, {0., 0., 0.}, reach_of(r), extra_weight_of(normal), candidates);
     return finish(p, normal, r, candidates, adaptive_radius());
   }
 
