@@ -11,6 +11,7 @@
 
 #include <cstddef>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -81,6 +82,11 @@ struct Mls_choice
   unsigned min_neighbors = 0;
   double radius_quantile = 0.;
   int degree = 0;
+  /// `neighbor_radius` as the package takes it: left out for the automatic radius.
+  CGAL::Point_set_processing_ext::Optional_parameter<double> neighbor_radius() const
+  {
+    return {automatic ? std::nullopt : std::optional<double>(radius)};
+  }
 };
 Mls_choice mls_choice(const Arguments& args);
 

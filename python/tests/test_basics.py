@@ -225,3 +225,18 @@ def test_orient_normals_points_every_sphere_outward_and_leaves_the_input():
         psx.orient_normals(points, unoriented, method="hoppe")
     with pytest.raises(ValueError, match="`normals`"):
         psx.orient_normals(points, unoriented[:10])
+
+
+def test_jet_normals_equal_psx_normals_and_read_only_input_is_read():
+    points = sphere(3000, seed=6)
+    points.setflags(write=False)  # e.g. a memory-mapped file opened read only
+    normals = psx.estimate_jet_normals(points, k=16)
+    written = psx_tool_normals(points, "--method", "jet", "--k", "16", "--orient", "none")
+    if written is not None:
+        assert np.array_equal(normals, written)
+    assert np.min(np.abs(np.sum(normals * points, axis=1))) > 0.99
+    frozen = normals.copy()
+    frozen.setflags(write=False)
+    oriented, _ = psx.orient_normals(points, frozen)
+    sizes = psx.select_shape_aware_neighborhood_sizes(points, oriented)
+    assert sizes["k_dim"].shape == (3000,)

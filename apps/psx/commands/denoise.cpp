@@ -6,6 +6,8 @@
 
 #include <CGAL/Point_set_processing_ext/nvt_denoise_point_set.h>
 
+#include <optional>
+
 namespace psx_cli {
 
 namespace {
@@ -38,25 +40,26 @@ int run_denoise(const Arguments& args)
   // The output's `feature` property: an input one of that name (as from an earlier run) is
   // overwritten.
   auto feature = points.add_property_map<int>("feature", 0).first;
+  // --auto chooses τ, and ρ unless --rho gives it; the sigmoid's a follows ρ unless given.
+  const bool automatic_rho = args.has("auto") && !args.has("rho");
+  const auto maybe = [](bool given, double value) {
+    return psx::Optional_parameter<double>{given ? std::optional<double>(value) : std::nullopt};
+  };
   const auto np = psx::parameters::normal_map(points.normal_map())
                     .nvt_feature_map(feature)
                     .nvt_features(features)
                     .number_of_iterations(iterations)
                     .shape_aware(shape_aware)
+                    .sigmoid_a(maybe(args.has("sigmoid-a"), a))
                     .sigmoid_b(b)
+                    .nvt_automatic_tau(args.has("auto"))
+                    .nvt_tau(maybe(!args.has("auto"), tau))
+                    .nvt_automatic_rho(automatic_rho)
+                    .nvt_rho(maybe(!automatic_rho, rho))
                     .callback(progress_bar("denoising"));
   progress(std::string(shape_aware ? "shape-aware " : "") + "NVT denoising, " + std::to_string(iterations) +
            " iterations");
-  // --auto chooses τ, and ρ unless --rho gives it.
-  const auto run = [&](auto with_rho) {
-    const auto with_tau = [&](auto p) {
-      return args.has("auto") ? psx::nvt_denoise_point_set<CGAL::Parallel_tag>(points, p.nvt_automatic_tau(true))
-                              : psx::nvt_denoise_point_set<CGAL::Parallel_tag>(points, p.nvt_tau(tau));
-    };
-    return args.has("sigmoid-a") ? with_tau(with_rho.sigmoid_a(a)) : with_tau(with_rho);
-  };
-  const psx::Nvt_denoising_summary summary = args.has("auto") && !args.has("rho") ? run(np.nvt_automatic_rho(true))
-                                                                                   : run(np.nvt_rho(rho));
+  const psx::Nvt_denoising_summary summary = psx::nvt_denoise_point_set<CGAL::Parallel_tag>(points, np);
   write_points(args.operand(1), points);
   const std::string json = psx_studies::Json_object()
                              .add("points", points.size())

@@ -25,10 +25,9 @@ int run_features(const Arguments& args)
   const auto np = psx::parameters::degree_fitting(mls.degree)
                     .mls_min_neighbors(std::size_t(mls.min_neighbors))
                     .mls_radius_quantile(mls.radius_quantile)
+                    .neighbor_radius(mls.neighbor_radius())
                     .callback(progress_bar("features"));
-  const psx::Mls_feature_measures measures =
-    mls.automatic ? psx::compute_mls_feature_measures<CGAL::Parallel_tag>(points, np)
-                  : psx::compute_mls_feature_measures<CGAL::Parallel_tag>(points, np.neighbor_radius(mls.radius));
+  const psx::Mls_feature_measures measures = psx::compute_mls_feature_measures<CGAL::Parallel_tag>(points, np);
   const std::vector<const std::vector<double>*> values{&measures.normalized.two_radii,
                                                        &measures.normalized.double_projection,
                                                        &measures.normalized.distance, &measures.normalized.functional};

@@ -42,10 +42,8 @@ int run_mls(const Arguments& args)
   // normal map (zero: orientation arbitrary) receives the output otherwise.
   if(!points.has_normal_map())
     points.add_normal_map();
-  const auto with_normals = np.normal_map(points.normal_map());
-  const psx::Mls_summary summary =
-    mls.automatic ? psx::mls_project_point_set<CGAL::Parallel_tag>(points, with_normals)
-                  : psx::mls_project_point_set<CGAL::Parallel_tag>(points, with_normals.neighbor_radius(mls.radius));
+  const psx::Mls_summary summary = psx::mls_project_point_set<CGAL::Parallel_tag>(
+    points, np.normal_map(points.normal_map()).neighbor_radius(mls.neighbor_radius()));
   for(auto it = points.begin(); it != points.end(); ++it)
     points.normal(*it) = mls_normals[*it];
   points.remove_property_map(mls_normals);

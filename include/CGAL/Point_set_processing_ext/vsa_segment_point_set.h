@@ -118,7 +118,7 @@ Vsa_params vsa_params(const NamedParameters& np)
   require(p.options.kappa >= 0., "vsa_kappa", ">= 0", p.options.kappa);
   p.options.kappa_measure = parameter_or(np, internal_np::vsa_kappa_measure, defaults::vsa_kappa_measure);
   p.options.metric = parameter_or(np, internal_np::vsa_metric, defaults::vsa_metric);
-  if constexpr(!CGAL::parameters::is_default_parameter<NamedParameters, internal_np::vsa_distance_scale_t>::value) {
+  if(has_parameter(np, internal_np::vsa_distance_scale)) {
     p.options.distance_scale = double(parameter_or(np, internal_np::vsa_distance_scale, 0.));
     require(p.options.distance_scale > 0. && std::isfinite(p.options.distance_scale), "vsa_distance_scale",
             "finite and > 0", p.options.distance_scale);
@@ -126,7 +126,7 @@ Vsa_params vsa_params(const NamedParameters& np)
   p.options.outlier_threshold =
     double(parameter_or(np, internal_np::vsa_outlier_threshold, defaults::vsa_outlier_threshold));
   require(p.options.outlier_threshold > 0., "vsa_outlier_threshold", "> 0", p.options.outlier_threshold);
-  if constexpr(!CGAL::parameters::is_default_parameter<NamedParameters, internal_np::vsa_min_region_size_t>::value) {
+  if(has_parameter(np, internal_np::vsa_min_region_size)) {
     const long smallest = long(parameter_or(np, internal_np::vsa_min_region_size, 1));
     require(smallest >= 1, "vsa_min_region_size", ">= 1", smallest);
     p.options.min_region_size = std::size_t(smallest);

@@ -7,6 +7,7 @@
 #include <CGAL/Named_function_parameters.h>
 #include <CGAL/boost/graph/named_params_helper.h>
 
+#include <optional>
 #include <type_traits>
 
 namespace CGAL {
@@ -70,6 +71,28 @@ struct Named_parameters : CGAL::Named_function_parameters<T, Tag, Base>
   /// \endcond
 };
 
+/// \ingroup PkgPointSetProcessingExtRef
+/// The value of a named parameter that a front end may leave out at run time: an empty one
+/// behaves exactly as if the parameter were not in the list (its default applies, and a
+/// parameter that excludes another does not), a full one as the value itself.
+///
+/// CGAL decides at compile time whether a list holds a parameter, so a caller whose options
+/// arrive at run time (a command line, a Python call) would otherwise write one call per
+/// combination of given and left-out parameters. It serves the package's own scalar parameters
+/// and `neighbor_radius`, `number_of_iterations`, `degree_fitting` and `random_seed` as the
+/// package's functions read them; CGAL's own functions do not understand it.
+/// \code
+/// std::optional<double> radius = ...; // empty: the automatic radius
+/// psx::mls_project_point_set<CGAL::Parallel_tag>(points,
+///   psx::parameters::neighbor_radius(psx::Optional_parameter<double>{radius}));
+/// \endcode
+template <typename T>
+struct Optional_parameter
+{
+  using value_type = T;   ///< the type of the value
+  std::optional<T> value; ///< empty: as if the parameter were left out
+};
+
 /// Free functions that start a parameter list; see `Named_parameters`.
 namespace parameters {
 
@@ -104,18 +127,40 @@ inline Default_named_parameters default_values() { return Default_named_paramete
 /// \cond SKIP_IN_MANUAL
 namespace internal {
 
-/// The value of a named parameter, or `fallback` when the list does not hold it.
+template <typename T>
+struct is_optional_parameter : std::false_type
+{};
+template <typename T>
+struct is_optional_parameter<Optional_parameter<T>> : std::true_type
+{};
+
+/// The value of a named parameter, or `fallback` when the list does not hold it (or holds an
+/// empty `Optional_parameter`).
 template <typename NamedParameters, typename Tag, typename Default>
 auto parameter_or(const NamedParameters& np, Tag tag, const Default& fallback)
 {
-  return CGAL::parameters::choose_parameter(CGAL::parameters::get_parameter(np, tag), fallback);
+  const auto& value = CGAL::parameters::get_parameter(np, tag);
+  using Value = std::decay_t<decltype(value)>;
+  if constexpr(is_optional_parameter<Value>::value) {
+    using T = typename Value::value_type;
+    return value.value ? *value.value : T(fallback);
+  } else
+    return CGAL::parameters::choose_parameter(value, fallback);
 }
 
-/// Whether the list holds a parameter of this tag.
+/// Whether the list holds a parameter of this tag (an empty `Optional_parameter` is no parameter).
 template <typename NamedParameters, typename Tag>
-constexpr bool has_parameter(const NamedParameters&, Tag)
+bool has_parameter(const NamedParameters& np, Tag tag)
 {
-  return !CGAL::parameters::is_default_parameter<NamedParameters, Tag>::value;
+  if constexpr(CGAL::parameters::is_default_parameter<NamedParameters, Tag>::value)
+    return false;
+  else {
+    const auto& value = CGAL::parameters::get_parameter(np, tag);
+    if constexpr(is_optional_parameter<std::decay_t<decltype(value)>>::value)
+      return value.value.has_value();
+    else
+      return true;
+  }
 }
 
 template <typename T>
