@@ -6,7 +6,7 @@ pybind11_add_module(psx_python_core MODULE module.cpp neighborhoods.cpp normals.
 set_target_properties(psx_python_core PROPERTIES
   OUTPUT_NAME _core
   LIBRARY_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/python/point_set_processing_ext")
-target_link_libraries(psx_python_core PRIVATE CGAL::Point_set_processing_ext)
+target_link_libraries(psx_python_core PRIVATE CGAL::Point_set_processing_ext_MIP) # PolyFit with CBC or GLPK
 target_compile_definitions(psx_python_core PRIVATE PSX_VERSION_STRING="${PROJECT_VERSION}")
 
 # The pure-Python parts, copied next to _core whenever they change.

@@ -214,6 +214,22 @@ void bind_synthetic(py::module_& m)
     "Gaussian noise of standard deviation sigma_in_spacing × ℓ, ℓ the mean nearest-neighbor distance\n"
     "of the clean points. Returns (noisy points (n, 3), ℓ); the input is not modified.");
   m.def(
+    "uniform_outliers",
+    [](const Coordinates& points, long count, std::uint64_t seed) {
+      return rows_array(psx::uniform_outliers(points_of(points), non_negative(count, "nb_outliers"), seed));
+    },
+    py::arg("points"), py::arg("nb_outliers"), py::arg("seed") = 1,
+    "nb_outliers points (m, 3) uniform in the bounding box of `points`: outliers to append to a sample.");
+  m.def(
+    "poisson_disk_sample_rectangle",
+    [](double width, double height, double radius, long tries, std::uint64_t seed) {
+      return rows_array(psx::poisson_disk_sample_rectangle<Kernel>(width, height, radius,
+                                                                   non_negative(tries, "nb_tries"), seed));
+    },
+    py::arg("width"), py::arg("height"), py::arg("radius"), py::arg("nb_tries") = 30, py::arg("seed") = 1,
+    "Bridson's Poisson-disk (blue noise) sample of [0, width] x [0, height] at z = 0, no two points\n"
+    "closer than `radius` (§6.2, Fig. 6.6): (m, 3) float64.");
+  m.def(
     "generate_l_building_scan",
     [](double spacing, double noise, double density_ratio, double clutter_share, std::uint64_t seed) {
       const auto scan = psx::generate_l_building_scan<Kernel>(spacing, noise, density_ratio, clutter_share, seed);

@@ -240,3 +240,45 @@ def test_jet_normals_equal_psx_normals_and_read_only_input_is_read():
     oriented, _ = psx.orient_normals(points, frozen)
     sizes = psx.select_shape_aware_neighborhood_sizes(points, oriented)
     assert sizes["k_dim"].shape == (3000,)
+
+
+def long_calls():
+    """One long call per family with a progress callback, on inputs that take about a second."""
+    rng = np.random.default_rng(4)
+    blob = rng.uniform(size=(300_000, 3))
+    shell = sphere(200_000, seed=8) + rng.normal(scale=0.002, size=(200_000, 3))
+    shell_normals = shell / np.linalg.norm(shell, axis=1, keepdims=True)
+    search = psx.KdTreeSearch(shell)
+    return {
+        "robust normals": (blob, lambda: psx.estimate_robust_normals(blob)),
+        "sizes": (shell, lambda: psx.select_shape_aware_neighborhood_sizes(shell, shell_normals)),
+        "density weights": (shell, lambda: psx.compute_directional_density_weights(search)),
+        "mls": (shell, lambda: psx.mls_project_point_set(shell[:12_000])),
+        "features": (shell, lambda: psx.compute_mls_feature_measures(shell[:15_000])),
+        "nvt": (shell, lambda: psx.nvt_denoise_point_set(shell[:60_000], shell_normals[:60_000],
+                                                         number_of_iterations=6)),
+    }
+
+
+def test_ctrl_c_cancels_every_family():
+    """The same as above for the other families' long calls (both cores)."""
+    import signal
+    import threading
+    import time
+
+    for name, (data, call) in long_calls().items():
+        original = data.copy()
+        start = time.monotonic()
+        call()
+        whole = time.monotonic() - start
+        timer = threading.Timer(0.1 * whole, lambda: os.kill(os.getpid(), signal.SIGINT))
+        start = time.monotonic()
+        timer.start()
+        try:
+            with pytest.raises(KeyboardInterrupt):
+                call()
+        finally:
+            timer.cancel()
+        cancelled = time.monotonic() - start
+        assert cancelled < 0.6 * whole, "%s: cancelled after %.2f s of %.2f s" % (name, cancelled, whole)
+        assert np.array_equal(data, original), name

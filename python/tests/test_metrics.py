@@ -67,3 +67,17 @@ def test_synthetic_sets_carry_their_ground_truth():
         psx.generate_cube(1)
     with pytest.raises(ValueError, match="nb_points"):
         psx.generate_sphere(-5)
+
+
+def test_outliers_and_blue_noise():
+    points = sphere(500)
+    outliers = psx.uniform_outliers(points, 50, seed=2)
+    assert outliers.shape == (50, 3)
+    assert np.all(outliers >= points.min(axis=0)) and np.all(outliers <= points.max(axis=0))
+    blue = psx.poisson_disk_sample_rectangle(10.0, 5.0, 0.5)
+    assert blue.shape[1] == 3 and np.all(blue[:, 2] == 0)
+    gaps = np.linalg.norm(blue[:, None, :2] - blue[None, :, :2], axis=2)
+    np.fill_diagonal(gaps, np.inf)
+    assert gaps.min() >= 0.5 and blue.shape[0] > 100  # packed: 50 / (π 0.25²/ 4) ≈ 1000 at most
+    with pytest.raises(ValueError, match="radius"):
+        psx.poisson_disk_sample_rectangle(1.0, 1.0, -1.0)

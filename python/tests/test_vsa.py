@@ -62,6 +62,12 @@ def test_segmentation_of_the_synthetic_building_and_from_its_labels():
     assert len(given.proxies) == 8 and given.unassigned_points == int(np.sum(scan["plane"] < 0))
     for proxy, (normal, offset) in zip(given.proxies, scan["planes"]):
         assert abs(abs(np.dot(proxy["normal"], normal)) - 1.0) < 1e-3
+    # PolyFit on the true planes: a closed model whose 12 corners are the building's.
+    model = psx.vsa_reconstruct_surface(points, given, vsa_reconstruction=psx.VsaReconstructionMethod.polyfit)
+    assert model["usable"] and model["mip"]["status"] in ("optimal", "feasible at time limit"), model["mip"]
+    vertices, _ = model["polygon_mesh"]
+    gaps = np.linalg.norm(vertices[:, None, :] - scan["corners"][None, :, :], axis=2).min(axis=0)
+    assert gaps.max() < 0.1, gaps
     with pytest.raises(ValueError, match="vsa_kappa"):
         psx.vsa_segment_point_set(points, normals, vsa_kappa=-1.0)
     with pytest.raises(ValueError, match="vsa_distance_scale"):
