@@ -10,7 +10,8 @@ target_link_libraries(psx_python_core PRIVATE CGAL::Point_set_processing_ext_MIP
 target_compile_definitions(psx_python_core PRIVATE PSX_VERSION_STRING="${PROJECT_VERSION}")
 
 # The pure-Python parts, copied next to _core whenever they change.
-set(psx_python_sources point_set_processing_ext/__init__.py point_set_processing_ext/ply.py psx.py)
+set(psx_python_sources point_set_processing_ext/__init__.py point_set_processing_ext/ply.py
+                       point_set_processing_ext/tiled.py psx.py)
 foreach(source IN LISTS psx_python_sources)
   configure_file(${source} "${CMAKE_BINARY_DIR}/python/${source}" COPYONLY)
 endforeach()
@@ -35,7 +36,7 @@ execute_process(COMMAND ${PSX_PYTHON} -c "import sys; print('%d.%d' % sys.versio
 set(PSX_PYTHON_INSTALL_DIR "lib/python${psx_python_version}/dist-packages" CACHE PATH
     "Where cmake --install puts the Python module, relative to the prefix")
 install(TARGETS psx_python_core LIBRARY DESTINATION ${PSX_PYTHON_INSTALL_DIR}/point_set_processing_ext)
-install(FILES point_set_processing_ext/__init__.py point_set_processing_ext/ply.py
+install(FILES point_set_processing_ext/__init__.py point_set_processing_ext/ply.py point_set_processing_ext/tiled.py
         DESTINATION ${PSX_PYTHON_INSTALL_DIR}/point_set_processing_ext)
 install(FILES psx.py DESTINATION ${PSX_PYTHON_INSTALL_DIR})
 
