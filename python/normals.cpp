@@ -10,8 +10,9 @@ namespace psx_python {
 
 namespace {
 
-// Unoriented normals by one of the package's estimators, `estimate(tag, range, k, np)` with the
-// Sequential_tag or Parallel_tag value: the estimators share their signature and checks.
+// Unoriented normals by one of the estimators, `estimate(tag, range, k, np, callback)` with the
+// Sequential_tag or Parallel_tag value, the maps in `np`: the estimators share their signature
+// and checks.
 template <typename Estimate>
 py::array_t<double> normals_by(const Coordinates& points, long k, long thread_count, const Estimate& estimate)
 {
@@ -23,7 +24,8 @@ py::array_t<double> normals_by(const Coordinates& points, long k, long thread_co
   std::vector<std::size_t> range = index_range(n); // not const: CGAL's jet estimator takes a mutable range
   run_released(threads, [&](auto tag, const auto& callback) {
     estimate(tag, range, unsigned(k),
-             psx::parameters::point_map(Array_point_map{rows}).normal_map(Array_vector_map{normals.mutable_data()}).callback(callback));
+             psx::parameters::point_map(Array_point_map{rows}).normal_map(Array_vector_map{normals.mutable_data()}),
+             callback);
   });
   return normals;
 }
@@ -75,7 +77,9 @@ void bind_normals(py::module_& m)
 {
   def_estimator(
     m, "estimate_pca_normals",
-    [](auto tag, auto& range, unsigned k, const auto& np) { psx::estimate_pca_normals<decltype(tag)>(range, k, np); },
+    [](auto tag, auto& range, unsigned k, const auto& np, const auto& callback) {
+      psx::estimate_pca_normals<decltype(tag)>(range, k, np.callback(callback));
+    },
     "Unoriented unit normals by PCA of each point and its k nearest neighbors (k + 1 points).\n\n"
     "points: (n, 3) float64 (other dtypes are converted). k: neighbors, >= 2 (default 16).\n"
     "Returns (n, 3) float64 in input order; zero where the neighborhood is degenerate.\n"
@@ -84,14 +88,21 @@ void bind_normals(py::module_& m)
     "1 sequential, n at most n. Equals `psx normals --method pca --k K --orient none`.");
   def_estimator(
     m, "estimate_robust_normals",
-    [](auto tag, auto& range, unsigned k, const auto& np) { psx::estimate_robust_normals<decltype(tag)>(range, k, np); },
+    [](auto tag, auto& range, unsigned k, const auto& np, const auto& callback) {
+      psx::estimate_robust_normals<decltype(tag)>(range, k, np.callback(callback));
+    },
     "Unoriented unit normals that stay on one face near sharp edges: a point whose PCA plane fits\n"
     "badly takes the best-fitting plane of a nearby neighborhood lying on its face, refined by one\n"
     "reweighted fit. Shapes, errors and threads as estimate_pca_normals.\n"
     "Equals `psx normals --method robust --k K --orient none`.");
   def_estimator(
     m, "estimate_jet_normals",
-    [](auto tag, auto& range, unsigned k, const auto& np) { CGAL::jet_estimate_normals<decltype(tag)>(range, k, np); },
+    [](auto tag, auto& range, unsigned k, const auto& np, const auto& callback) {
+      // By reference: CGAL 5.5's jet_estimate_normals binds a reference to the copy of the
+      // callback that get_parameter() returns, a temporary gone by the next statement
+      // (AddressSanitizer: stack-use-after-scope); a reference_wrapper's copy still refers to ours.
+      CGAL::jet_estimate_normals<decltype(tag)>(range, k, np.callback(std::cref(callback)));
+    },
     "Unoriented unit normals of CGAL's jet_estimate_normals (a degree-2 jet fitted to each point's\n"
     "k nearest neighbors, CGAL's defaults): the reference the package's estimators are checked\n"
     "against. Shapes, errors and threads as estimate_pca_normals.\n"
