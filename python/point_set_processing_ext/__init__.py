@@ -17,7 +17,7 @@ cancels a long call (KeyboardInterrupt).
     curvatures = psx.fit_principal_curvatures(search, weights, normals)
     projected, projected_normals, summary = psx.mls_project_point_set(points)
 """
-from . import _core
+from . import _core, ply  # noqa: F401  (psx.ply: PLY files as numpy arrays)
 from ._core import __version__
 
 __all__ = sorted(name for name in dir(_core) if not name.startswith("_")) + ["__version__"]

@@ -1,0 +1,117 @@
+"""Tiled processing on Dask against one process (issue 28's floors): peak memory and time.
+
+Writes `--points` uniform random points as a binary PLY, then runs the stage once in a single
+process (`python3 -m` of this script with --single, its peak resident memory read from the
+child's rusage) and tiled on a LocalCluster of `--workers` processes for each tile count of
+`--tiles` (each worker's peak resident memory from its own rusage). Prints the ratios and the
+floors: each worker's peak <= 0.25x the single process's, total time <= 1.5x, at 16 tiles.
+
+    PYTHONPATH=build/python /usr/bin/python3 benchmark/Point_set_processing_ext/tiled_benchmark.py \
+        [--points 10000000] [--tiles 4,16] [--workers 2] [--k 16] [--work /tmp] [--json]
+"""
+import argparse
+import json
+import os
+import resource
+import shutil
+import subprocess
+import sys
+import tempfile
+import time
+
+import numpy as np
+
+MEMORY_FLOOR = 0.25
+TIME_FLOOR = 1.5
+
+
+def single(path, output, k):
+    """The stage in this process: the whole cloud in memory."""
+    import point_set_processing_ext as psx
+    properties = psx.ply.read_ply(path)
+    points = psx.ply.points_of(properties)
+    del properties
+    normals = psx.estimate_pca_normals(points, k=k)
+    psx.ply.write_ply(output, {"x": points[:, 0], "y": points[:, 1], "z": points[:, 2],
+                               "nx": normals[:, 0], "ny": normals[:, 1], "nz": normals[:, 2]})
+
+
+def peak_rss():
+    return resource.getrusage(resource.RUSAGE_SELF).ru_maxrss * 1024  # bytes (Linux: KiB)
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--points", type=int, default=10_000_000)
+    parser.add_argument("--tiles", default="4,16")
+    parser.add_argument("--workers", type=int, default=2)
+    parser.add_argument("--k", type=int, default=16)
+    parser.add_argument("--work", default=None, help="folder of the files (default: a temporary one)")
+    parser.add_argument("--json", action="store_true")
+    parser.add_argument("--single", nargs=2, metavar=("IN", "OUT"), help=argparse.SUPPRESS)
+    args = parser.parse_args()
+    if args.single:
+        single(args.single[0], args.single[1], args.k)
+        return
+
+    import distributed
+
+    import point_set_processing_ext as psx
+    import point_set_processing_ext.tiled as tiled
+
+    folder = tempfile.mkdtemp(prefix="psx_tiled_benchmark_", dir=args.work)
+    try:
+        source = os.path.join(folder, "input.ply")
+        rng = np.random.default_rng(1)
+        points = rng.uniform(size=(args.points, 3)) * np.array([4.0, 2.0, 1.0])
+        psx.ply.write_ply(source, {"x": points[:, 0], "y": points[:, 1], "z": points[:, 2]})
+        del points
+
+        start = time.perf_counter()
+        subprocess.run([sys.executable, __file__, "--single", source, os.path.join(folder, "single.ply"),
+                        "--k", str(args.k)], check=True)
+        single_seconds = time.perf_counter() - start
+        single_memory = resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss * 1024
+        reference = psx.ply.read_ply(os.path.join(folder, "single.ply"), mmap=True)
+
+        results = {"points": args.points, "workers": args.workers, "k": args.k,
+                   "single_seconds": single_seconds, "single_peak_bytes": single_memory, "tiled": []}
+        for tiles in [int(t) for t in args.tiles.split(",")]:
+            cluster = distributed.LocalCluster(n_workers=args.workers, threads_per_worker=1, processes=True,
+                                               dashboard_address=None)
+            client = distributed.Client(cluster)
+            try:
+                target = os.path.join(folder, "tiled_%d.ply" % tiles)
+                start = time.perf_counter()
+                summary = tiled.run(source, target, "normals", tiles=tiles, client=client, work_dir=folder,
+                                    k=args.k)
+                seconds = time.perf_counter() - start
+                worker_peaks = list(client.run(peak_rss).values())
+            finally:
+                client.close()
+                cluster.close()
+            written = psx.ply.read_ply(target, mmap=True)
+            equal = all(np.array_equal(written[c], reference[c]) for c in ("nx", "ny", "nz"))
+            row = {"tiles": tiles, "seconds": seconds, "time_ratio": seconds / single_seconds,
+                   "worker_peak_bytes": max(worker_peaks), "memory_ratio": max(worker_peaks) / single_memory,
+                   "rounds": summary["rounds"], "equal": equal}
+            results["tiled"].append(row)
+            if not args.json:
+                print("%2d tiles: %.1f s (%.2fx one process), worker peak %.0f MB (%.2fx), %d round(s), %s"
+                      % (tiles, seconds, row["time_ratio"], row["worker_peak_bytes"] / 2**20, row["memory_ratio"],
+                         row["rounds"], "equal" if equal else "DIFFERENT"))
+        last = results["tiled"][-1]
+        met = last["equal"] and last["memory_ratio"] <= MEMORY_FLOOR and last["time_ratio"] <= TIME_FLOOR
+        results["floors_met"] = met
+        if args.json:
+            print(json.dumps(results))
+        else:
+            print("one process: %.1f s, peak %.0f MB" % (single_seconds, single_memory / 2**20))
+            print("floors (at %d tiles: memory <= %.2fx, time <= %.1fx): %s"
+                  % (last["tiles"], MEMORY_FLOOR, TIME_FLOOR, "met" if met else "not all met"))
+    finally:
+        shutil.rmtree(folder, ignore_errors=True)
+
+
+if __name__ == "__main__":
+    main()
