@@ -84,6 +84,18 @@ py::dict synthetic_arrays(const Synthetic& set)
   return d;
 }
 
+// A synthetic set of given points and normals (labels face), for the functions that take one.
+Synthetic synthetic_of(const Coordinates& points, const Coordinates& normals)
+{
+  Synthetic set;
+  set.points = points_of(points);
+  set.normals = vectors_of(normals, "normals");
+  psx::internal::require(set.normals.size() == set.points.size(), "normals", "as many rows as `points`",
+                         set.normals.size());
+  set.labels.assign(set.points.size(), psx::Feature_label::face);
+  return set;
+}
+
 const char* synthetic_returns =
   " Returns a dict: points (n, 3), normals (n, 3) exact unit outward normals (at edges and corners\n"
   "the normalized sum of the faces'), labels (n,) int8 FeatureLabel.";
@@ -142,13 +154,7 @@ void bind_synthetic(py::module_& m)
   m.def(
     "thin_along_x",
     [](const Coordinates& points, const Coordinates& normals, std::uint64_t seed) {
-      Synthetic set;
-      set.points = points_of(points);
-      set.normals = vectors_of(normals, "normals");
-      psx::internal::require(set.normals.size() == set.points.size(), "normals", "as many rows as `points`",
-                             set.normals.size());
-      set.labels.assign(set.points.size(), psx::Feature_label::face);
-      return synthetic_arrays(psx::thin_along_x(set, seed));
+      return synthetic_arrays(psx::thin_along_x(synthetic_of(points, normals), seed));
     },
     py::arg("points"), py::arg("normals"), py::arg("seed") = 1,
     "Keeps each point with a probability falling linearly along x (the thinned sets of ch. 6).\n"
@@ -200,12 +206,7 @@ void bind_synthetic(py::module_& m)
     "add_gaussian_noise",
     [](const Coordinates& points, const Coordinates& normals, double sigma, psx::Noise_direction direction,
        std::uint64_t seed) {
-      Synthetic set;
-      set.points = points_of(points);
-      set.normals = vectors_of(normals, "normals");
-      psx::internal::require(set.normals.size() == set.points.size(), "normals", "as many rows as `points`",
-                             set.normals.size());
-      set.labels.assign(set.points.size(), psx::Feature_label::face);
+      Synthetic set = synthetic_of(points, normals);
       const double spacing = psx::add_gaussian_noise(set, sigma, direction, seed);
       return py::make_tuple(rows_array(set.points), spacing);
     },

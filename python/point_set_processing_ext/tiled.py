@@ -137,11 +137,9 @@ def plan_tiles(properties, count, tiles, seed=1):
     extent = high - low
     # Split the longest axes first: tiles = product of the counts per axis.
     counts = [1, 1, 1]
-    remaining = tiles
     for factor in prime_factors(tiles):
         axis = int(np.argmax(extent / np.array(counts)))
         counts[axis] *= factor
-        remaining //= factor
     cuts = []
     for axis in range(3):
         inner = np.quantile(sample[:, axis], np.arange(1, counts[axis]) / counts[axis]) if counts[axis] > 1 else []
@@ -180,17 +178,18 @@ def tile_boxes(cuts):
     return boxes
 
 
-def partition(properties, count, boxes, cuts, halo, folder):
-    """Streams the input once and writes, per chunk and tile, the tile's points inside its box
-    grown by `halo`, with their input indices and whether the tile owns them:
+def partition(properties, count, boxes, cuts, halo, folder, tiles):
+    """Streams the input once and writes, per chunk and tile of `tiles`, the tile's points inside
+    its box grown by `halo`, with their input indices and whether the tile owns them:
     folder/tile_T/part_C.npz. Only one chunk is ever in memory."""
-    for t in range(len(boxes)):
+    for t in tiles:
         os.makedirs(os.path.join(folder, "tile_%d" % t), exist_ok=True)
     for c, (begin, end) in enumerate(chunks(count)):
         block = positions(properties, begin, end)
         owner = tile_of(block, cuts)
         ids = np.arange(begin, end, dtype=np.int64)
-        for t, (low, high) in enumerate(boxes):
+        for t in tiles:
+            low, high = boxes[t]
             inside = np.all((block >= low - halo) & (block <= high + halo), axis=1)
             np.savez(os.path.join(folder, "tile_%d" % t, "part_%d.npz" % c),
                      points=block[inside], index=ids[inside], owned=owner[inside] == t)
@@ -199,8 +198,9 @@ def partition(properties, count, boxes, cuts, halo, folder):
 def read_tile(folder, t):
     """A tile's points, input indices and ownership flags, from its parts."""
     directory = os.path.join(folder, "tile_%d" % t)
-    parts = [np.load(os.path.join(directory, name)) for name in sorted(os.listdir(directory))
-             if name.startswith("part_")]
+    names = [name for name in os.listdir(directory) if name.startswith("part_")]
+    names.sort(key=lambda name: int(name[len("part_"):-len(".npz")]))  # in input order
+    parts = [np.load(os.path.join(directory, name)) for name in names]
     return (np.vstack([p["points"] for p in parts]), np.concatenate([p["index"] for p in parts]),
             np.concatenate([p["owned"] for p in parts]))
 
@@ -297,7 +297,7 @@ def run(input, output, stage, tiles=8, client=None, n_workers=2, work_dir=None, 
         pending = list(range(len(boxes)))
         halos, rounds = {}, 0
         while pending:
-            partition(properties, count, boxes, cuts, halo, folder)
+            partition(properties, count, boxes, cuts, halo, folder, pending)  # the tiles done keep their result
             futures = {t: client.submit(process_tile, stage, job.options, folder, t, boxes[t][0], boxes[t][1], halo,
                                         key="psx-tile-%d-%d" % (rounds, t), retries=3, pure=False)
                        for t in pending}

@@ -1,18 +1,12 @@
 """The first bindings against the C++ layer's results and their error handling."""
 import os
-import subprocess
 
 import numpy as np
 import pytest
 
 import psx
 import point_set_processing_ext
-
-
-def sphere(n, seed=3):
-    rng = np.random.default_rng(seed)
-    xyz = rng.normal(size=(n, 3))
-    return xyz / np.linalg.norm(xyz, axis=1, keepdims=True)
+from helpers import psx_tool, run_psx, sphere
 
 
 def test_import_names():
@@ -99,30 +93,34 @@ def test_bad_parameters_raise_value_error_naming_them():
 
 @pytest.mark.parametrize("threads", [1, 0])
 def test_ctrl_c_cancels_with_keyboard_interrupt(threads):
-    """SIGINT during a long call raises KeyboardInterrupt through the package's callback, well
-    before the call would have ended (a handler run only after the return would take as long)."""
+    """Ctrl-C cancels through the package's callback on either path."""
+    points = np.random.default_rng(1).uniform(size=(1_000_000, 3))
+    assert_ctrl_c_cancels("pca normals", lambda: psx.estimate_pca_normals(points, threads=threads), points)
+    assert_ctrl_c_cancels("k nearest", lambda: psx.k_nearest_neighbors(points, 16, threads=threads), points)
+
+
+def assert_ctrl_c_cancels(name, call, data):
+    """SIGINT a tenth of a whole call's time into `call`: KeyboardInterrupt, well before the call
+    would have ended (a handler run only after the return would take as long), `data` untouched."""
     import signal
     import threading
     import time
 
-    points = np.random.default_rng(1).uniform(size=(1_000_000, 3))
-    original = points.copy()
-    for call in (lambda: psx.estimate_pca_normals(points, threads=threads),
-                 lambda: psx.k_nearest_neighbors(points, 16, threads=threads)):
-        start = time.monotonic()
-        call()
-        whole = time.monotonic() - start
-        timer = threading.Timer(0.1 * whole, lambda: os.kill(os.getpid(), signal.SIGINT))
-        start = time.monotonic()
-        timer.start()
-        try:
-            with pytest.raises(KeyboardInterrupt):
-                call()
-        finally:
-            timer.cancel()
-        cancelled = time.monotonic() - start
-        assert cancelled < 0.6 * whole, "cancelled after %.2f s, a whole call takes %.2f s" % (cancelled, whole)
-    assert np.array_equal(points, original)
+    original = data.copy()
+    start = time.monotonic()
+    call()
+    whole = time.monotonic() - start
+    timer = threading.Timer(0.1 * whole, lambda: os.kill(os.getpid(), signal.SIGINT))
+    start = time.monotonic()
+    timer.start()
+    try:
+        with pytest.raises(KeyboardInterrupt):
+            call()
+    finally:
+        timer.cancel()
+    cancelled = time.monotonic() - start
+    assert cancelled < 0.6 * whole, "%s: cancelled after %.2f s of %.2f s" % (name, cancelled, whole)
+    assert np.array_equal(data, original), name
 
 
 def brute_force_ball(points, i, radius):
@@ -174,16 +172,9 @@ def test_search_objects_give_every_definition():
 
 def psx_tool_normals(points, *options):
     """The normals `psx normals` writes for `points` with `options`, or None without the tool."""
-    binary = os.environ.get("PSX_BINARY_DIR")
-    tool = os.path.join(binary, "apps", "psx", "psx") if binary else None
-    if not tool or not os.path.exists(tool):
+    if psx_tool() is None:
         return None
-    work = os.path.join(binary, "python_tests")
-    os.makedirs(work, exist_ok=True)
-    source, target = os.path.join(work, "input.xyz"), os.path.join(work, "output.xyz")
-    np.savetxt(source, points, fmt="%.17g")
-    subprocess.run([tool, "normals", source, target, *options], check=True, capture_output=True)
-    return np.loadtxt(target)[:, 3:]
+    return psx.ply.normals_of(run_psx("normals", points, None, *options))
 
 
 def test_robust_normals_equal_psx_normals_and_keep_a_cube_face():
@@ -261,24 +252,6 @@ def long_calls():
 
 
 def test_ctrl_c_cancels_every_family():
-    """The same as above for the other families' long calls (both cores)."""
-    import signal
-    import threading
-    import time
-
+    """The same for the other families' long calls (both cores)."""
     for name, (data, call) in long_calls().items():
-        original = data.copy()
-        start = time.monotonic()
-        call()
-        whole = time.monotonic() - start
-        timer = threading.Timer(0.1 * whole, lambda: os.kill(os.getpid(), signal.SIGINT))
-        start = time.monotonic()
-        timer.start()
-        try:
-            with pytest.raises(KeyboardInterrupt):
-                call()
-        finally:
-            timer.cancel()
-        cancelled = time.monotonic() - start
-        assert cancelled < 0.6 * whole, "%s: cancelled after %.2f s of %.2f s" % (name, cancelled, whole)
-        assert np.array_equal(data, original), name
+        assert_ctrl_c_cancels(name, call, data)
