@@ -7,7 +7,7 @@ child's rusage) and tiled on a LocalCluster of `--workers` processes for each ti
 floors: each worker's peak <= 0.25x the single process's, total time <= 1.5x, at 16 tiles.
 
     PYTHONPATH=build/python /usr/bin/python3 benchmark/Point_set_processing_ext/tiled_benchmark.py \
-        [--points 10000000] [--tiles 4,16] [--workers 2] [--k 16] [--work /tmp] [--json]
+        [--points 10000000] [--tiles 4,16] [--workers 2] [--k 16] [--method pca|robust] [--work /tmp] [--json]
 """
 import argparse
 import json
@@ -25,13 +25,14 @@ MEMORY_FLOOR = 0.25
 TIME_FLOOR = 1.5
 
 
-def single(path, output, k):
+def single(path, output, k, method):
     """The stage in this process: the whole cloud in memory."""
     import point_set_processing_ext as psx
     properties = psx.ply.read_ply(path)
     points = psx.ply.points_of(properties)
     del properties
-    normals = psx.estimate_pca_normals(points, k=k)
+    estimate = psx.estimate_pca_normals if method == "pca" else psx.estimate_robust_normals
+    normals = estimate(points, k=k)
     psx.ply.write_ply(output, {"x": points[:, 0], "y": points[:, 1], "z": points[:, 2],
                                "nx": normals[:, 0], "ny": normals[:, 1], "nz": normals[:, 2]})
 
@@ -46,12 +47,13 @@ def main():
     parser.add_argument("--tiles", default="4,16")
     parser.add_argument("--workers", type=int, default=2)
     parser.add_argument("--k", type=int, default=16)
+    parser.add_argument("--method", default="pca", choices=["pca", "robust"])
     parser.add_argument("--work", default=None, help="folder of the files (default: a temporary one)")
     parser.add_argument("--json", action="store_true")
     parser.add_argument("--single", nargs=2, metavar=("IN", "OUT"), help=argparse.SUPPRESS)
     args = parser.parse_args()
     if args.single:
-        single(args.single[0], args.single[1], args.k)
+        single(args.single[0], args.single[1], args.k, args.method)
         return
 
     import distributed
@@ -69,12 +71,12 @@ def main():
 
         start = time.perf_counter()
         subprocess.run([sys.executable, __file__, "--single", source, os.path.join(folder, "single.ply"),
-                        "--k", str(args.k)], check=True)
+                        "--k", str(args.k), "--method", args.method], check=True)
         single_seconds = time.perf_counter() - start
         single_memory = resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss * 1024
         reference = psx.ply.read_ply(os.path.join(folder, "single.ply"), mmap=True)
 
-        results = {"points": args.points, "workers": args.workers, "k": args.k,
+        results = {"points": args.points, "workers": args.workers, "k": args.k, "method": args.method,
                    "single_seconds": single_seconds, "single_peak_bytes": single_memory, "tiled": []}
         for tiles in [int(t) for t in args.tiles.split(",")]:
             cluster = distributed.LocalCluster(n_workers=args.workers, threads_per_worker=1, processes=True,
@@ -84,7 +86,7 @@ def main():
                 target = os.path.join(folder, "tiled_%d.ply" % tiles)
                 start = time.perf_counter()
                 summary = tiled.run(source, target, "normals", tiles=tiles, client=client, work_dir=folder,
-                                    k=args.k)
+                                    k=args.k, method=args.method)
                 seconds = time.perf_counter() - start
                 worker_peaks = list(client.run(peak_rss).values())
             finally:
@@ -94,12 +96,14 @@ def main():
             equal = all(np.array_equal(written[c], reference[c]) for c in ("nx", "ny", "nz"))
             row = {"tiles": tiles, "seconds": seconds, "time_ratio": seconds / single_seconds,
                    "worker_peak_bytes": max(worker_peaks), "memory_ratio": max(worker_peaks) / single_memory,
-                   "rounds": summary["rounds"], "equal": equal}
+                   "rounds": summary["rounds"], "recomputed": summary["recomputed"], "halo": summary["halo"],
+                   "equal": equal}
             results["tiled"].append(row)
             if not args.json:
-                print("%2d tiles: %.1f s (%.2fx one process), worker peak %.0f MB (%.2fx), %d round(s), %s"
-                      % (tiles, seconds, row["time_ratio"], row["worker_peak_bytes"] / 2**20, row["memory_ratio"],
-                         row["rounds"], "equal" if equal else "DIFFERENT"))
+                print("%2d tiles: %.1f s (%.2fx one process), worker peak %.0f MB (%.2fx), halo %.4g, %d point(s) "
+                      "computed again, %s" % (tiles, seconds, row["time_ratio"], row["worker_peak_bytes"] / 2**20,
+                                              row["memory_ratio"], summary["halo"], summary["recomputed"],
+                                              "equal" if equal else "DIFFERENT"))
         last = results["tiled"][-1]
         met = last["equal"] and last["memory_ratio"] <= MEMORY_FLOOR and last["time_ratio"] <= TIME_FLOOR
         results["floors_met"] = met

@@ -92,12 +92,27 @@ def write_ply(path, properties):
     table = np.empty(count, dtype=dtype)
     for name, column in zip(names, columns):
         table[name] = column
-    lines = ["ply", "format binary_little_endian 1.0", "element vertex %d" % count]
-    lines += ["property %s %s" % (_NAMES[dtype[name].str[1:]], name) for name in names]
-    lines.append("end_header")
     with open(path, "wb") as stream:
-        stream.write(("\n".join(lines) + "\n").encode("ascii"))
+        stream.write(_header(dtype, count))
         table.tofile(stream)
+
+
+def create_ply(path, dtype, count):
+    """Creates a binary little-endian PLY file of `count` vertices of the structured `dtype`
+    (little-endian fields), its data zero until written, e.g. through a memory map, by parts.
+    Returns the offset of the vertex data."""
+    head = _header(np.dtype(dtype), count)
+    with open(path, "wb") as stream:
+        stream.write(head)
+        stream.truncate(len(head) + np.dtype(dtype).itemsize * count)
+    return len(head)
+
+
+def _header(dtype, count):
+    lines = ["ply", "format binary_little_endian 1.0", "element vertex %d" % count]
+    lines += ["property %s %s" % (_NAMES[dtype[name].str[1:]], name) for name in dtype.names]
+    lines.append("end_header")
+    return ("\n".join(lines) + "\n").encode("ascii")
 
 
 def points_of(properties):

@@ -2,11 +2,12 @@
 machine's memory, with results equal to one process's.
 
 Every per-point algorithm of the package is local: a point's result depends on the points within
-its neighborhood's reach. The input is cut into tiles, each carrying a halo at least as wide as
-that reach; a tile is processed anywhere (a Dask worker), and each point's result is taken from
-the tile that owns it. The reach is measured, not assumed: a tile reports the points whose
-neighborhood reaches its halo's edge, and those tiles are processed again with a wider halo, so
-a result never silently differs from one process's.
+its reach (its k nearest, or its neighbors' k nearest as well). The input is cut into tiles, each
+carrying a halo; a tile is processed on any Dask worker, and each point's result is taken from the
+tile that owns it. The reach is measured, not assumed: each result comes with the distance to the
+farthest point it used (the C++ `neighborhood_reach_map`), and a point whose reach crosses its
+tile's halo is computed again on the points around it, gathered from the whole input within a
+radius that bounds its true reach. A result never silently differs from one process's.
 
     import point_set_processing_ext.tiled as tiled
     tiled.run("scan.ply", "normals.ply", "normals", tiles=16, method="pca", k=16)
@@ -16,10 +17,15 @@ or from the shell, with the options of the psx command of the same name:
     python3 -m point_set_processing_ext.tiled normals scan.ply normals.ply --tiles 16 --workers 2 \\
         --method pca --k 16 --orient none
 
-Out of core: the input PLY is read in chunks (a memory map), each tile's points (owned and halo)
-go to numpy files in a work folder, each task reads its tile's files only and writes its owned
-points' results, and the output is assembled in the input's order into a memory-mapped PLY.
-No process holds the whole cloud.
+Out of core: every pass over the input is a set of Dask tasks reading a range of rows of the
+(memory-mapped, binary) input PLY; each tile's points (owned and halo) go to numpy files in a work
+folder; each tile task reads its tile's files only and writes its owned points' rows into the
+output PLY, in the input's order, through a window of the file at a time. No process holds the
+whole cloud: the driver holds the tile plan and the few points to compute again.
+
+Global quantities are computed from all tiles exactly as one process computes them: the robust
+normals' noise scale σ̂ is the median of every point's plane residual (an exact selection over
+the tiles' values) and the mean of every nearest-neighbor distance, summed in the input's order.
 """
 import argparse
 import os
@@ -31,120 +37,207 @@ import numpy as np
 
 from . import _core, ply
 
-# Points read or written per step of the passes over the input and the output.
+# Rows per task of the passes over the input.
 CHUNK = 1 << 20
-# Points of the sample the k-nearest reach is measured on.
-REACH_SAMPLE = 20_000
+# Points of the sample the tiles are planned on and the first halo is estimated from.
+SAMPLE = 20_000
+# Bytes of a file mapped at once while a task scatters its rows into it.
+WINDOW = 1 << 25
+# The first halo, in units of the median reach estimated from the sample: a narrower one leaves
+# more points to compute again, a wider one more halo points in every tile.
+HALO_SAFETY = 2.0
+# A point computed again is safe when its reach stays this much inside the gathered radius.
+RADIUS_SLACK = 1.0 + 1e-9
 
+
+# --- where rows go ---------------------------------------------------------------------------
+
+class Table:
+    """`count` rows of the structured `dtype` at byte `offset` of the file `path`: the vertices of
+    the output PLY, or a work array. Tasks write disjoint rows of it concurrently."""
+
+    def __init__(self, path, offset, dtype, count):
+        self.path, self.offset, self.dtype, self.count = path, offset, np.dtype(dtype), count
+
+    @classmethod
+    def create_ply(cls, path, dtype, count):
+        return cls(path, ply.create_ply(path, dtype, count), dtype, count)
+
+    @classmethod
+    def create(cls, path, dtype, count):
+        with open(path, "wb") as stream:
+            stream.truncate(np.dtype(dtype).itemsize * count)
+        return cls(path, 0, dtype, count)
+
+    def write(self, index, rows):
+        """rows[j] to row index[j], one window of the file mapped at a time (a task's resident
+        memory stays bounded however its rows are spread over the file)."""
+        order = np.argsort(index, kind="stable")
+        index, rows = index[order], rows[order]
+        per_window = max(1, WINDOW // self.dtype.itemsize)
+        begin = 0
+        while begin < len(index):
+            first = int(index[begin])
+            end = int(np.searchsorted(index, first + per_window, side="left"))
+            last = int(index[end - 1])
+            view = np.memmap(self.path, dtype=self.dtype, mode="r+", offset=self.offset + first * self.dtype.itemsize,
+                             shape=(last - first + 1,))
+            view[index[begin:end] - first] = rows[begin:end]
+            # Unmapped without msync: the kernel writes the pages back, and a flush per window
+            # would write every window of the file once per tile.
+            del view
+            begin = end
+
+    def column(self, name, begin, end):
+        view = np.memmap(self.path, dtype=self.dtype, mode="r", offset=self.offset, shape=(self.count,))
+        return np.array(view[name][begin:end])
+
+
+# --- stages ----------------------------------------------------------------------------------
 
 class Stage:
-    """One per-point stage: how to compute it on a tile's points, how far a point's result
-    reaches, and which PLY properties it writes (those of the psx command of the same name)."""
+    """One per-point stage: its passes over the tiles, how far a point's result reaches, and the
+    PLY properties it writes (those of the psx command of the same name).
+
+    A pass computes `compute(phase, points, context)` on each tile: (values by name, reach of
+    each point). `bound(phase, reach)` is a radius that surely holds every point a result
+    depends on, given the reach the point had in a tile (a subset of the input)."""
 
     name = None
 
     def __init__(self, **options):
         self.options = options
 
-    def reach(self, sample):
-        """A first halo width from a sample of the points (units of length)."""
-        raise NotImplementedError
-
-    def compute(self, points):
-        """(results by name: arrays of len(points), reach of each point) on a tile's points."""
+    def first_halo(self, reach_of):
+        """The first halo width, from `reach_of(k)`: the k-nearest reach estimated for the set."""
         raise NotImplementedError
 
     def properties(self):
-        """[(name, dtype)] of the output's per-point properties, besides x y z."""
+        raise NotImplementedError
+
+    def run(self, tiler):
+        raise NotImplementedError
+
+    def compute(self, phase, points, context):
+        raise NotImplementedError
+
+    def bound(self, phase, reach):
         raise NotImplementedError
 
 
 class NormalsStage(Stage):
     """`psx normals`: PCA or robust normals of the k nearest, unoriented (--orient none).
 
-    A PCA normal depends on the point's k nearest; a robust normal also on its neighbors' PCA
-    fits, so it reaches the k nearest of the k nearest: twice as far.
+    A PCA normal depends on the point's k nearest. A robust normal depends on its 2k nearest and
+    on their k nearest (the planes it chooses among), and on σ̂, which is global: a first pass
+    computes every point's share of σ̂ (its plane's residual, its nearest distance), σ̂ is reduced
+    over all tiles exactly as one process computes it, and the second pass gives it to each tile.
     """
 
     name = "normals"
 
     def __init__(self, method="pca", k=16, orient="none"):
-        if method == "robust":
-            # Its noise scale σ̂ is a median over the whole set: tiles would each take their own.
-            raise ValueError("`method` robust is not tiled yet: its noise scale is global")
-        if method != "pca":
-            raise ValueError("`method` must be pca, got %r" % method)
+        if method not in ("pca", "robust"):
+            raise ValueError("`method` must be pca or robust, got %r" % (method,))
         if orient != "none":
             raise ValueError("`orient` must be none in tiles: a consistent orientation is global "
                              "(orient the assembled result with psx normals --orient components)")
+        if int(k) < 2:
+            raise ValueError("`k` must be >= 2, got %r" % (k,))
         super().__init__(method=method, k=int(k), orient=orient)
-        self.hops = 1 if method == "pca" else 2
 
-    def reach(self, sample):
-        _, _, distances = _core.k_nearest_neighbors(sample, self.options["k"])
-        return self.hops * float(np.max(distances)) if distances.size else 0.0
-
-    def compute(self, points):
+    def first_halo(self, reach_of):
         k = self.options["k"]
-        estimate = _core.estimate_pca_normals if self.options["method"] == "pca" else _core.estimate_robust_normals
-        normals = estimate(points, k=k)
-        offsets, indices, distances = _core.k_nearest_neighbors(points, k)
-        own = distances[offsets[1:] - 1] if k > 0 else np.zeros(len(points))
-        if self.hops == 2:
-            # The farthest point the neighbors' own neighborhoods reach.
-            reach = own.copy()
-            rows = np.repeat(np.arange(len(points)), np.diff(offsets))
-            np.maximum.at(reach, rows, distances + own[indices])
-            own = reach
-        return {"nx": normals[:, 0], "ny": normals[:, 1], "nz": normals[:, 2]}, own
+        return reach_of(k) if self.options["method"] == "pca" else reach_of(2 * k) + reach_of(k)
 
     def properties(self):
         return [("nx", np.float64), ("ny", np.float64), ("nz", np.float64)]
+
+    def run(self, tiler):
+        context = {}
+        if self.options["method"] == "robust":
+            terms = Table.create(os.path.join(tiler.folder, "noise_terms.bin"),
+                                 [("residual", "<f8"), ("nearest", "<f8")], tiler.count)
+            tiler.tile_pass("noise_terms", context, terms)
+            context["noise_scale"] = float(_core._robust_noise_scale(
+                median_of(terms, "residual"), sequential_mean(terms, "nearest")))
+        tiler.tile_pass("normals", context, tiler.output)
+        return context
+
+    def compute(self, phase, points, context):
+        k = self.options["k"]
+        if phase == "noise_terms":
+            residual, nearest, reach = _core._robust_noise_terms(points, k=k, threads=1)
+            return {"residual": residual, "nearest": nearest}, reach
+        if self.options["method"] == "pca":
+            normals, reach = _core.estimate_pca_normals(points, k=k, threads=1, reach=True)
+        else:
+            normals, reach = _core.estimate_robust_normals(points, k=k, threads=1, reach=True,
+                                                          noise_scale=context["noise_scale"])
+        return {"nx": normals[:, 0], "ny": normals[:, 1], "nz": normals[:, 2]}, reach
+
+    def bound(self, phase, reach):
+        # k nearest: a tile's points are a subset of the input, so the k-th distance in a tile is
+        # at least the true one. Robust: its reach r' (in a tile) is at least its 2k-th distance
+        # r, and its true reach is at most 3 r: a true neighbor j is within r, and j's k-th
+        # nearest within r + r (the ball around j of radius d_ij + r holds the k nearest of i).
+        if phase == "noise_terms" or self.options["method"] == "pca":
+            return reach
+        return 3.0 * reach
 
 
 STAGES = {"normals": NormalsStage}
 
 
-# --- planning ------------------------------------------------------------------------------
+# --- global quantities, exactly as one process computes them -----------------------------------
 
-def input_points(path):
-    """The input's x y z as memory-mapped columns (binary PLY) and the vertex count."""
-    properties = ply.read_ply(path, mmap=True)
-    return properties, len(properties["x"])
+def median_of(table, name):
+    """The element of rank count // 2 of the column `name` (non-negative doubles) of `table`,
+    as std::nth_element finds it: an exact radix selection on the bits, 16 at a time, reading the
+    column a chunk at a time."""
+    rank = table.count // 2
+    prefix = 0
+    for shift in (48, 32, 16, 0):
+        counts = np.zeros(1 << 16, dtype=np.int64)
+        for begin, end in chunks(table.count):
+            bits = table.column(name, begin, end).view(np.uint64)
+            if shift < 48:
+                bits = bits[(bits >> np.uint64(shift + 16)) == np.uint64(prefix)]
+            counts += np.bincount(((bits >> np.uint64(shift)) & np.uint64(0xFFFF)).astype(np.int64),
+                                  minlength=1 << 16)
+        below = np.cumsum(counts)
+        digit = int(np.searchsorted(below, rank, side="right"))
+        rank -= int(below[digit - 1]) if digit > 0 else 0
+        prefix = (prefix << 16) | digit
+    return float(np.array([prefix], dtype=np.uint64).view(np.float64)[0])
 
+
+def sequential_mean(table, name):
+    """The mean of the column `name`, summed one value after the other in the table's order
+    (the C++ loop's rounding; numpy's sum would pair the values differently)."""
+    total = 0.0
+    for begin, end in chunks(table.count):
+        total = float(np.add.accumulate(np.concatenate([[total], table.column(name, begin, end)]))[-1])
+    return total / table.count
+
+
+# --- planning --------------------------------------------------------------------------------
 
 def chunks(count):
     for begin in range(0, count, CHUNK):
         yield begin, min(count, begin + CHUNK)
 
 
-def positions(properties, begin, end):
+def positions(path, begin, end):
+    """Rows begin:end of the input's x y z, (m, 3) float64."""
+    properties = ply.read_ply(path, mmap=True)
     return np.column_stack([np.asarray(properties[c][begin:end], dtype=np.float64) for c in ("x", "y", "z")])
 
 
-def plan_tiles(properties, count, tiles, seed=1):
-    """Tile boundaries: a grid over the bounding box whose cut planes are quantiles of a sample,
-    so that the tiles hold about as many points each. Returns (cuts per axis, sample)."""
-    rng = np.random.default_rng(seed)
-    picks = np.sort(rng.choice(count, size=min(count, REACH_SAMPLE), replace=False))
-    sample = positions(properties, 0, count)[picks] if count <= CHUNK else np.vstack(
-        [positions(properties, b, e)[picks[(picks >= b) & (picks < e)] - b] for b, e in chunks(count)])
-    low = np.full(3, np.inf)
-    high = np.full(3, -np.inf)
-    for begin, end in chunks(count):
-        block = positions(properties, begin, end)
-        low, high = np.minimum(low, block.min(axis=0)), np.maximum(high, block.max(axis=0))
-    extent = high - low
-    # Split the longest axes first: tiles = product of the counts per axis.
-    counts = [1, 1, 1]
-    for factor in prime_factors(tiles):
-        axis = int(np.argmax(extent / np.array(counts)))
-        counts[axis] *= factor
-    cuts = []
-    for axis in range(3):
-        inner = np.quantile(sample[:, axis], np.arange(1, counts[axis]) / counts[axis]) if counts[axis] > 1 else []
-        cuts.append(np.concatenate([[-np.inf], inner, [np.inf]]))
-    return cuts, sample
+def plan_task(path, begin, end, picks):
+    """One chunk's bounding box and its rows of the sample."""
+    block = positions(path, begin, end)
+    return block.min(axis=0), block.max(axis=0), block[picks - begin]
 
 
 def prime_factors(n):
@@ -157,18 +250,50 @@ def prime_factors(n):
     return factors
 
 
-def tile_of(block, cuts):
-    """The tile (flat index) owning each point of `block`."""
-    index = np.zeros(len(block), dtype=np.int64)
+def plan_cuts(low, high, sample, tiles):
+    """Cut planes of a grid of `tiles` tiles: the longest axes are split first, at quantiles of
+    the sample, so that the tiles hold about as many points each."""
+    extent = high - low
+    counts = [1, 1, 1]
+    for factor in prime_factors(tiles):
+        axis = int(np.argmax(extent / np.array(counts)))
+        counts[axis] *= factor
+    cuts = []
     for axis in range(3):
-        cell = np.searchsorted(cuts[axis], block[:, axis], side="right") - 1
-        cell = np.clip(cell, 0, len(cuts[axis]) - 2)
-        index = index * (len(cuts[axis]) - 1) + cell
-    return index
+        inner = np.quantile(sample[:, axis], np.arange(1, counts[axis]) / counts[axis]) if counts[axis] > 1 else []
+        cuts.append(np.concatenate([[-np.inf], inner, [np.inf]]))
+    return cuts
+
+
+def estimated_reach(sample, count):
+    """reach_of(k): the median k-nearest distance the full set of `count` points will have, from
+    a sample of it. The sample is sparser: its distances scale as (sample / count)^(1/d), d the
+    set's dimension (2 for a scan's surfaces, 3 for a volume), measured by thinning the sample
+    eightfold. A median, not a maximum: outliers and sparse borders would set the halo of every
+    tile, where they only send their own few points to be computed again."""
+    m = len(sample)
+
+    def median_reach(points, k):
+        _, _, distances = _core.k_nearest_neighbors(points, k, threads=1)
+        return float(np.median(distances[k - 1::k]))
+
+    def reach_of(k):
+        k = min(k, m - 1)
+        if k < 1:
+            return 0.0
+        full = median_reach(sample, k)
+        thin = sample[::8]
+        if m >= count or len(thin) <= k:
+            return full
+        ratio = median_reach(thin, k) / full if full > 0 else 1.0
+        inverse_dimension = np.clip(np.log(max(ratio, 1.0)) / np.log(m / len(thin)), 1.0 / 3.0, 1.0)
+        return full * (m / count) ** inverse_dimension
+
+    return reach_of
 
 
 def tile_boxes(cuts):
-    """(low, high) of every tile, in the flat order of tile_of."""
+    """(low, high) of every tile, in the flat order of cells_of."""
     boxes = []
     for i in range(len(cuts[0]) - 1):
         for j in range(len(cuts[1]) - 1):
@@ -178,98 +303,209 @@ def tile_boxes(cuts):
     return boxes
 
 
-def partition(properties, count, boxes, cuts, halo, folder, tiles):
-    """Streams the input once and writes, per chunk and tile of `tiles`, the tile's points inside
-    its box grown by `halo`, with their input indices and whether the tile owns them:
-    folder/tile_T/part_C.npz. Only one chunk is ever in memory."""
-    for t in tiles:
-        os.makedirs(os.path.join(folder, "tile_%d" % t), exist_ok=True)
-    for c, (begin, end) in enumerate(chunks(count)):
-        block = positions(properties, begin, end)
-        owner = tile_of(block, cuts)
-        ids = np.arange(begin, end, dtype=np.int64)
-        for t in tiles:
-            low, high = boxes[t]
-            inside = np.all((block >= low - halo) & (block <= high + halo), axis=1)
-            np.savez(os.path.join(folder, "tile_%d" % t, "part_%d.npz" % c),
-                     points=block[inside], index=ids[inside], owned=owner[inside] == t)
+def cells_of(values, cuts):
+    """The cell of each value along one axis (cells [cut_i, cut_i+1))."""
+    return np.clip(np.searchsorted(cuts, values, side="right") - 1, 0, len(cuts) - 2)
 
 
-def read_tile(folder, t):
-    """A tile's points, input indices and ownership flags, from its parts."""
-    directory = os.path.join(folder, "tile_%d" % t)
-    names = [name for name in os.listdir(directory) if name.startswith("part_")]
-    names.sort(key=lambda name: int(name[len("part_"):-len(".npz")]))  # in input order
+# --- the passes over the input ------------------------------------------------------------------
+
+def save_part(directory, chunk, points, index, owned):
+    """Writes a part of a tile atomically (a retried task rewrites it whole)."""
+    os.makedirs(directory, exist_ok=True)
+    name = os.path.join(directory, "part_%d.npz" % chunk)
+    with open(name + ".partial", "wb") as stream:
+        np.savez(stream, points=points, index=index, owned=owned)
+    os.replace(name + ".partial", name)
+
+
+def partition_task(path, begin, end, chunk, cuts, halo, folder):
+    """Writes the points of rows begin:end into the tiles whose box grown by `halo` holds them:
+    folder/tile_T/part_<chunk>.npz, with their input indices and whether tile T owns them (the
+    points in each part in input order). O(m) per chunk: a point lies in its own tile and, within
+    `halo` of a cut, in its neighbors'."""
+    block = positions(path, begin, end)
+    sizes = [len(c) - 1 for c in cuts]
+    own = [cells_of(block[:, a], cuts[a]) for a in range(3)]
+    low = [cells_of(block[:, a] - halo, cuts[a]) for a in range(3)]
+    high = [cells_of(block[:, a] + halo, cuts[a]) for a in range(3)]
+    rows, tiles, owned = [], [], []
+    spans = [range(int((low[a] - own[a]).min()), int((high[a] - own[a]).max()) + 1) for a in range(3)]
+    for dx in spans[0]:
+        for dy in spans[1]:
+            for dz in spans[2]:
+                cell = [own[0] + dx, own[1] + dy, own[2] + dz]
+                inside = np.ones(len(block), dtype=bool)
+                for a in range(3):
+                    inside &= (cell[a] >= low[a]) & (cell[a] <= high[a])
+                where = np.flatnonzero(inside)
+                rows.append(where)
+                tiles.append((cell[0][where] * sizes[1] + cell[1][where]) * sizes[2] + cell[2][where])
+                owned.append(np.full(len(where), dx == 0 and dy == 0 and dz == 0))
+    rows, tiles, owned = np.concatenate(rows), np.concatenate(tiles), np.concatenate(owned)
+    order = np.lexsort((rows, tiles))  # by tile, then in input order
+    rows, tiles, owned = rows[order], tiles[order], owned[order]
+    starts = np.flatnonzero(np.r_[True, tiles[1:] != tiles[:-1]])
+    for first, last in zip(starts, np.r_[starts[1:], len(tiles)]):
+        picked = rows[first:last]
+        save_part(os.path.join(folder, "tile_%d" % tiles[first]), chunk, block[picked], begin + picked.astype(np.int64),
+                  owned[first:last])
+    return len(rows)
+
+
+def gather_task(path, begin, end, chunk, folder, requests):
+    """The second chance of the points whose reach crossed their tile's halo: writes every point
+    of rows begin:end that lies within the radius of one of them, for each request
+    {tile: (short indices, short points, radii)}, to folder/tile_T/part_<chunk>.npz, with
+    owned = it is one of the short points. A grid of cells as wide as the largest radius finds
+    them (a superset of the balls: the cells their boxes touch)."""
+    block = positions(path, begin, end)
+    written = 0
+    for t, (index, points, radii) in requests.items():
+        width = 2.0 * float(radii.max())  # a box of side 2 r <= width spans at most 2 cells per axis
+        origin = (points - radii[:, None]).min(axis=0)
+        top = (points + radii[:, None]).max(axis=0)
+        near = np.flatnonzero(np.all((block >= origin) & (block <= top), axis=1))
+        if len(near) == 0:
+            continue
+        shape = np.floor((top - origin) / width).astype(np.int64) + 1
+        if float(np.prod(shape.astype(float))) >= 2.0 ** 62:
+            raise RuntimeError("tiled: the gathering grid is too fine")
+
+        def key(cells):
+            return (cells[:, 0] * shape[1] + cells[:, 1]) * shape[2] + cells[:, 2]
+
+        first = np.floor((points - radii[:, None] - origin) / width).astype(np.int64)
+        marked = [key(first + np.array(corner)) for corner in np.ndindex(2, 2, 2)]
+        marked = np.unique(np.concatenate(marked))
+        cells = np.minimum(np.floor((block[near] - origin) / width).astype(np.int64), shape - 1)
+        picked = near[np.isin(key(cells), marked)]
+        ids = begin + picked.astype(np.int64)
+        save_part(os.path.join(folder, "tile_%d" % t), chunk, block[picked], ids, np.isin(ids, index))
+        written += len(picked)
+    return written
+
+
+def read_tile(directory):
+    """A tile's points, input indices and ownership flags, from its parts, in input order."""
+    names = [name for name in os.listdir(directory) if name.startswith("part_") and name.endswith(".npz")]
+    names.sort(key=lambda name: int(name[len("part_"):-len(".npz")]))  # numerically: in input order
     parts = [np.load(os.path.join(directory, name)) for name in names]
-    return (np.vstack([p["points"] for p in parts]), np.concatenate([p["index"] for p in parts]),
+    return (np.concatenate([p["points"] for p in parts]), np.concatenate([p["index"] for p in parts]),
             np.concatenate([p["owned"] for p in parts]))
 
 
-def distance_to_outside(points, low, high, halo):
-    """How far each point is from leaving the tile's box grown by `halo` (inf on open sides)."""
-    return np.minimum(points - (low - halo), (high + halo) - points).min(axis=1)
+def tile_task(stage_name, options, phase, context, directory, check, table):
+    """One tile of one pass: the stage on the tile's points; the owned points whose reach stays
+    inside what the tile holds go to their rows of `table`; the others are returned (input
+    indices, points, the radius to gather around each) to be computed again.
 
-
-def process_tile(stage_name, options, folder, t, low, high, halo):
-    """One task: the stage on tile t's points; writes its owned points' results and the indices
-    of the owned points whose neighborhood reaches the halo's edge (to recompute wider)."""
+    check: ("box", low, high, halo): the tile holds every input point of its box grown by halo;
+    ("radius", indices, radii): it holds every input point within radii[j] of point indices[j]."""
     stage = STAGES[stage_name](**options)
-    points, index, owned = read_tile(folder, t)
-    result = os.path.join(folder, "tile_%d" % t, "result.npz")
-    if len(points) == 0 or not owned.any():
-        np.savez(result, index=np.zeros(0, dtype=np.int64), short=np.zeros(0, dtype=np.int64))
-        return 0
-    values, reach = stage.compute(points)
-    margin = distance_to_outside(points, low, high, halo)
-    # A point is right when every point within its reach is in the tile: its reach stays
-    # inside the grown box (strictly, so that a point on the edge counts as outside).
+    empty = (0, np.zeros(0, np.int64), np.zeros((0, 3)), np.zeros(0))
+    if not os.path.isdir(directory):
+        return empty
+    points, index, owned = read_tile(directory)
+    if not owned.any():
+        return empty
+    values, reach = stage.compute(phase, points, context)
+    if check[0] == "box":
+        _, low, high, halo = check
+        # Strictly inside the grown box: a point on its edge may be outside the tile.
+        margin = np.minimum(points - (low - halo), (high + halo) - points).min(axis=1)
+    else:
+        _, requested, radii = check
+        margin = np.full(len(points), -np.inf)
+        at = np.searchsorted(requested, index[owned])
+        margin[owned] = radii[at]
     short = owned & ~(reach < margin)
     keep = owned & ~short
-    temporary = result + ".partial.npz"
-    np.savez(temporary, index=index[keep], short=index[short], **{k: v[keep] for k, v in values.items()})
-    os.replace(temporary, result)  # atomic: a retried task never leaves half a result
-    return int(short.sum())
+    rows = np.empty(int(keep.sum()), dtype=table.dtype)
+    for name in table.dtype.names:
+        if name in ("x", "y", "z"):
+            rows[name] = points[keep, "xyz".index(name)]
+        else:
+            rows[name] = values[name][keep]
+    table.write(index[keep], rows)
+    return (len(rows), index[short], points[short], stage.bound(phase, reach[short]) * RADIUS_SLACK)
 
 
-# --- running -------------------------------------------------------------------------------
+# --- running ---------------------------------------------------------------------------------
 
-def assemble(output, properties, count, stage, folder, tiles):
-    """The output PLY in the input's order: x y z and the stage's properties, each point's from
-    the tile that owns it, written through a memory map one tile at a time."""
-    names = [("x", np.float64), ("y", np.float64), ("z", np.float64)] + stage.properties()
-    header = ["ply", "format binary_little_endian 1.0", "element vertex %d" % count]
-    header += ["property %s %s" % (ply._NAMES[np.dtype(t).str[1:]], n) for n, t in names]
-    header.append("end_header")
-    head = ("\n".join(header) + "\n").encode("ascii")
-    dtype = np.dtype([(n, "<" + np.dtype(t).str[1:]) for n, t in names])
-    with open(output, "wb") as stream:
-        stream.write(head)
-        stream.truncate(len(head) + dtype.itemsize * count)
-    table = np.memmap(output, dtype=dtype, mode="r+", offset=len(head), shape=(count,))
-    for begin, end in chunks(count):
-        for c in ("x", "y", "z"):
-            table[c][begin:end] = properties[c][begin:end]
-    written = 0
-    for t in range(tiles):
-        result = np.load(os.path.join(folder, "tile_%d" % t, "result.npz"))
-        index = result["index"]
-        for name, _ in stage.properties():
-            table[name][index] = result[name]
-        written += len(index)
-    table.flush()
-    del table
-    if written != count:
-        raise RuntimeError("tiled: %d of %d points have a result" % (written, count))
+class Tiler:
+    """The state of one run: the input, the plan, the work folder and the Dask client."""
+
+    def __init__(self, client, path, count, stage, tiles, folder, output, progress):
+        self.client, self.path, self.count, self.stage, self.folder = client, path, count, stage, folder
+        self.output, self.progress = output, progress
+        self.rounds = 0
+        self.recomputed = 0
+        self.spans = list(chunks(count))
+        picks = np.sort(np.random.default_rng(1).choice(count, size=min(count, SAMPLE), replace=False))
+        planned = self.wait([client.submit(plan_task, path, b, e, picks[(picks >= b) & (picks < e)], pure=False)
+                             for b, e in self.spans])
+        low = np.min([p[0] for p in planned], axis=0)
+        high = np.max([p[1] for p in planned], axis=0)
+        sample = np.vstack([p[2] for p in planned])
+        self.cuts = plan_cuts(low, high, sample, tiles)
+        self.boxes = tile_boxes(self.cuts)
+        self.halo = HALO_SAFETY * stage.first_halo(estimated_reach(sample, count))
+        self.wait([client.submit(partition_task, path, b, e, c, self.cuts, self.halo, folder, pure=False, retries=3)
+                   for c, (b, e) in enumerate(self.spans)])
+
+    def wait(self, futures):
+        if self.progress:
+            import distributed
+            distributed.progress(futures)
+        return self.client.gather(futures)
+
+    def tile_pass(self, phase, context, table):
+        """The stage's `phase` on every tile, then on the points whose reach crossed their
+        tile's halo, until every row of `table` is written."""
+        stage = self.stage
+        results = self.wait([
+            self.client.submit(tile_task, stage.name, stage.options, phase, context,
+                               os.path.join(self.folder, "tile_%d" % t), ("box", low, high, self.halo), table,
+                               pure=False, retries=3)
+            for t, (low, high) in enumerate(self.boxes)])
+        written = sum(r[0] for r in results)
+        requests = {t: r[1:] for t, r in enumerate(results) if len(r[1])}
+        round_number = 0
+        while requests:
+            round_number += 1
+            self.recomputed += sum(len(r[0]) for r in requests.values())
+            folder = os.path.join(self.folder, "%s_again_%d" % (phase, round_number))
+            shared = self.client.scatter([requests])[0]  # sent once, not once per task
+            self.wait([self.client.submit(gather_task, self.path, b, e, c, folder, shared, pure=False, retries=3)
+                       for c, (b, e) in enumerate(self.spans)])
+            tasks = {}
+            for t, (index, _, radii) in requests.items():
+                order = np.argsort(index)
+                tasks[t] = self.client.submit(tile_task, stage.name, stage.options, phase, context,
+                                              os.path.join(folder, "tile_%d" % t), ("radius", index[order], radii[order]),
+                                              table, pure=False, retries=3)
+            again = dict(zip(tasks, self.wait(list(tasks.values()))))
+            written += sum(r[0] for r in again.values())
+            # Not expected (the radius bounds the true reach), but never a silent difference.
+            requests = {t: (r[1], r[2], 2.0 * r[3]) for t, r in again.items() if len(r[1])}
+        self.rounds = max(self.rounds, round_number + 1)
+        if written != self.count:
+            raise RuntimeError("tiled: %d of %d points have a result" % (written, self.count))
 
 
 def run(input, output, stage, tiles=8, client=None, n_workers=2, work_dir=None, progress=False, **parameters):
-    """Runs `stage` ("normals") on the PLY file `input` in `tiles` tiles on Dask and writes the
-    PLY file `output` (x y z and the stage's properties, in the input's order).
+    """Runs `stage` ("normals") on the binary PLY file `input` in `tiles` tiles on Dask and writes
+    the PLY file `output`: x y z and the stage's properties (float64), in the input's order, equal
+    to the single-process result for every point.
 
-    client: a distributed.Client, a scheduler address, or None for a LocalCluster of
-    `n_workers` processes (one thread each). parameters: the stage's options, named as the psx
-    command's (normals: method="pca", k=16, orient="none"). Returns a dict: the tiles, the halo
-    widths used, and how many tiles were recomputed with a wider halo.
+    client: a distributed.Client, a scheduler address, or None for a LocalCluster of `n_workers`
+    processes (one thread each). The work folder (default: the system's temporary folder) and
+    the input must be readable by every worker. parameters: the stage's options, named as the psx
+    command's (normals: method="pca" or "robust", k=16, orient="none"). progress: Dask's progress
+    bar for each pass. Returns a dict: points, tiles, halo (the first width), rounds (1 when no
+    point was computed again), recomputed (points computed again), and the stage's global
+    quantities (robust normals: noise_scale).
     """
     import distributed
 
@@ -278,7 +514,12 @@ def run(input, output, stage, tiles=8, client=None, n_workers=2, work_dir=None, 
     if tiles < 1:
         raise ValueError("`tiles` must be >= 1, got %d" % tiles)
     job = STAGES[stage](**parameters)
-    properties, count = input_points(input)
+    header = ply.PlyHeader(input)
+    if header.format == "ascii":
+        raise ValueError("`input` must be a binary PLY file (an ASCII one cannot be read in slices)")
+    if not all(name in header.dtype.names for name in ("x", "y", "z")):
+        raise ValueError("`input` has no x y z vertex properties")
+    count = header.count
     if count == 0:
         raise ValueError("`input` has no points")
     own_cluster = None
@@ -290,28 +531,14 @@ def run(input, output, stage, tiles=8, client=None, n_workers=2, work_dir=None, 
         client = distributed.Client(client)
     folder = tempfile.mkdtemp(prefix="psx_tiled_", dir=work_dir)
     try:
-        cuts, sample = plan_tiles(properties, count, tiles)
-        boxes = tile_boxes(cuts)
-        # The sample is sparser than the set: its k-nearest reach bounds the set's from above.
-        halo = job.reach(sample)
-        pending = list(range(len(boxes)))
-        halos, rounds = {}, 0
-        while pending:
-            partition(properties, count, boxes, cuts, halo, folder, pending)  # the tiles done keep their result
-            futures = {t: client.submit(process_tile, stage, job.options, folder, t, boxes[t][0], boxes[t][1], halo,
-                                        key="psx-tile-%d-%d" % (rounds, t), retries=3, pure=False)
-                       for t in pending}
-            if progress:
-                distributed.progress(list(futures.values()))
-            shorts = {t: f.result() for t, f in futures.items()}
-            for t in pending:
-                halos[t] = halo
-            pending = [t for t, short in shorts.items() if short > 0]
-            halo *= 2.0
-            rounds += 1
-        assemble(output, properties, count, job, folder, len(boxes))
-        return {"tiles": len(boxes), "halos": [halos[t] for t in range(len(boxes))], "rounds": rounds,
-                "points": count}
+        columns = [("x", np.float64), ("y", np.float64), ("z", np.float64)] + job.properties()
+        table = Table.create_ply(output, [(n, "<" + np.dtype(t).str[1:]) for n, t in columns], count)
+        tiler = Tiler(client, os.path.abspath(input), count, job, tiles, folder, table, progress)
+        quantities = job.run(tiler)
+        summary = {"points": count, "tiles": len(tiler.boxes), "halo": tiler.halo, "rounds": tiler.rounds,
+                   "recomputed": tiler.recomputed}
+        summary.update(quantities)
+        return summary
     finally:
         shutil.rmtree(folder, ignore_errors=True)
         if own_cluster is not None:
@@ -328,18 +555,21 @@ def main(argv=None):
     parser.add_argument("--tiles", type=int, default=8)
     parser.add_argument("--workers", type=int, default=2)
     parser.add_argument("--scheduler", help="address of a Dask scheduler (default: a local cluster)")
-    parser.add_argument("--method", default="pca", help="normals: pca")
+    parser.add_argument("--work", help="the work folder, readable by every worker (default: a temporary one)")
+    parser.add_argument("--progress", action="store_true", help="Dask's progress bar for each pass")
+    parser.add_argument("--method", default="pca", help="normals: pca or robust")
     parser.add_argument("--k", type=int, default=16)
     parser.add_argument("--orient", default="none", help="normals: none (orientation is global)")
     args = parser.parse_args(argv)
     try:
         summary = run(args.input, args.output, args.stage, tiles=args.tiles, client=args.scheduler,
-                      n_workers=args.workers, method=args.method, k=args.k, orient=args.orient)
+                      n_workers=args.workers, work_dir=args.work, progress=args.progress, method=args.method, k=args.k,
+                      orient=args.orient)
     except ValueError as error:
         print("tiled: %s" % error, file=sys.stderr)
         return 2
-    print("wrote %s: %d points in %d tiles, %d rounds" % (args.output, summary["points"], summary["tiles"],
-                                                         summary["rounds"]))
+    print("wrote %s: %d points in %d tiles, %d computed again" % (args.output, summary["points"], summary["tiles"],
+                                                                 summary["recomputed"]))
     return 0
 
 

@@ -31,6 +31,15 @@ def noisy_cube(per_face, noise, seed=7):
     return points + rng.normal(scale=noise, size=points.shape), np.vstack(normals)
 
 
+def scan_like(on_sheet=150_000, outliers=500, seed=5):
+    """A wavy sheet with coordinates on a 5 mm grid, as a scanner quantizes them (exact ties of
+    distances everywhere), and outliers in the volume around it."""
+    rng = np.random.default_rng(seed)
+    u = rng.uniform(size=(on_sheet, 2)) * 3.0
+    sheet = np.column_stack([u, 0.2 * np.sin(3.0 * u[:, 0]) * np.cos(2.0 * u[:, 1])])
+    return np.vstack([np.round(sheet * 200.0) / 200.0, rng.uniform(size=(outliers, 3)) * 3.0])
+
+
 def psx_tool():
     """The psx command of the build (PSX_BINARY_DIR), or None."""
     binary = os.environ.get("PSX_BINARY_DIR")

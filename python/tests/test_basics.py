@@ -6,7 +6,7 @@ import pytest
 
 import psx
 import point_set_processing_ext
-from helpers import psx_tool, run_psx, sphere
+from helpers import psx_tool, run_psx, scan_like, sphere
 
 
 def test_import_names():
@@ -66,6 +66,16 @@ def test_k_nearest_neighbors_against_brute_force():
     assert np.allclose(recomputed, found, rtol=0, atol=1e-12)
 
 
+def test_k_nearest_are_exact_at_the_ties_of_a_quantized_scan():
+    """The k nearest are the first k of the k + 8 nearest: ties at the k-th distance go to the
+    smallest indices, and a point within rounding of the k-th is never missed (CGAL's search
+    missed one at point 17,802 of this set: it returned one an ulp farther instead)."""
+    points = scan_like()
+    offsets, indices, _ = psx.k_nearest_neighbors(points, 16)
+    wider, wider_indices, _ = psx.k_nearest_neighbors(points, 24)
+    assert np.array_equal(indices.reshape(-1, 16), wider_indices.reshape(-1, 24)[:, :16])
+
+
 def test_float32_and_non_contiguous_input_are_converted():
     points = sphere(2000)
     expected = psx.estimate_pca_normals(points)
@@ -110,17 +120,21 @@ def assert_ctrl_c_cancels(name, call, data):
     start = time.monotonic()
     call()
     whole = time.monotonic() - start
-    timer = threading.Timer(0.1 * whole, lambda: os.kill(os.getpid(), signal.SIGINT))
-    start = time.monotonic()
-    timer.start()
-    try:
-        with pytest.raises(KeyboardInterrupt):
-            call()
-    finally:
-        timer.cancel()
-    cancelled = time.monotonic() - start
+    # Two tries: a busy machine can delay one (a handler run only after the return fails both).
+    for attempt in range(2):
+        timer = threading.Timer(0.1 * whole, lambda: os.kill(os.getpid(), signal.SIGINT))
+        start = time.monotonic()
+        timer.start()
+        try:
+            with pytest.raises(KeyboardInterrupt):
+                call()
+        finally:
+            timer.cancel()
+        cancelled = time.monotonic() - start
+        assert np.array_equal(data, original), name
+        if cancelled < 0.6 * whole:
+            break
     assert cancelled < 0.6 * whole, "%s: cancelled after %.2f s of %.2f s" % (name, cancelled, whole)
-    assert np.array_equal(data, original), name
 
 
 def brute_force_ball(points, i, radius):

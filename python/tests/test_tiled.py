@@ -3,27 +3,97 @@ import numpy as np
 import pytest
 
 import psx
+from helpers import scan_like
 
 tiled = pytest.importorskip("point_set_processing_ext.tiled")
-pytest.importorskip("distributed")
+distributed = pytest.importorskip("distributed")
 # Debian's tornado and distributed 2022.12 disagree on event loops, harmlessly.
 pytestmark = pytest.mark.filterwarnings("ignore::DeprecationWarning")
 
 
-def test_tiled_pca_normals_equal_one_process(tmp_path):
+@pytest.fixture(scope="module")
+def client():
+    """One local cluster of 2 worker processes for the module's runs (each start costs seconds)."""
+    cluster = distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True, dashboard_address=None)
+    connection = distributed.Client(cluster)
+    yield connection
+    connection.close()
+    cluster.close()
+
+
+def write_points(path, points):
+    psx.ply.write_ply(str(path), {"x": points[:, 0], "y": points[:, 1], "z": points[:, 2]})
+    return str(path)
+
+
+def test_tiled_pca_normals_equal_one_process(tmp_path, client):
     rng = np.random.default_rng(5)
     points = rng.uniform(size=(200_000, 3)) * np.array([4.0, 2.0, 1.0])
-    source, target = str(tmp_path / "in.ply"), str(tmp_path / "out.ply")
-    psx.ply.write_ply(source, {"x": points[:, 0], "y": points[:, 1], "z": points[:, 2]})
-    summary = tiled.run(source, target, "normals", tiles=8, n_workers=2, work_dir=str(tmp_path), k=16)
+    source, target = write_points(tmp_path / "in.ply", points), str(tmp_path / "out.ply")
+    summary = tiled.run(source, target, "normals", tiles=8, client=client, work_dir=str(tmp_path), k=16)
     assert summary["tiles"] == 8 and summary["points"] == 200_000
     written = psx.ply.read_ply(target)
     assert np.array_equal(psx.ply.points_of(written), points)
     assert np.array_equal(psx.ply.normals_of(written), psx.estimate_pca_normals(points, k=16))
     with pytest.raises(ValueError, match="orient"):
-        tiled.run(source, target, "normals", orient="components")
+        tiled.run(source, target, "normals", client=client, orient="components")
+    with pytest.raises(ValueError, match="method"):
+        tiled.run(source, target, "normals", client=client, method="jet")
     with pytest.raises(ValueError, match="stage"):
-        tiled.run(source, target, "smoothing")
+        tiled.run(source, target, "smoothing", client=client)
+
+
+@pytest.mark.parametrize("method", ["pca", "robust"])
+def test_tiled_normals_of_a_scan_equal_one_process(tmp_path, client, method):
+    """Ties and outliers: the tiles break ties as one process does (by input index), and the
+    robust normals' σ̂ is the whole set's, not each tile's."""
+    points = scan_like(199_400, 600)
+    source, target = write_points(tmp_path / "in.ply", points), str(tmp_path / "out.ply")
+    summary = tiled.run(source, target, "normals", tiles=8, client=client, work_dir=str(tmp_path), k=16,
+                        method=method)
+    estimate = psx.estimate_pca_normals if method == "pca" else psx.estimate_robust_normals
+    written = psx.ply.read_ply(target)
+    assert np.array_equal(psx.ply.points_of(written), points)
+    assert np.array_equal(psx.ply.normals_of(written), estimate(points, k=16))
+    # The outliers' reach crosses any halo sized for the sheet: they are computed again.
+    assert summary["recomputed"] > 0 and summary["rounds"] == 2
+    if method == "robust":
+        assert summary["noise_scale"] > 0
+
+
+def test_points_computed_again_with_a_narrow_halo_are_equal(tmp_path, client, monkeypatch):
+    """A halo far narrower than the reach: many points cross it, and each is computed again on
+    the points gathered around it from the whole input."""
+    monkeypatch.setattr(tiled, "HALO_SAFETY", 0.3)
+    rng = np.random.default_rng(8)
+    points = rng.uniform(size=(100_000, 3)) * np.array([2.0, 2.0, 1.0])
+    source, target = write_points(tmp_path / "in.ply", points), str(tmp_path / "out.ply")
+    summary = tiled.run(source, target, "normals", tiles=8, client=client, work_dir=str(tmp_path), k=16,
+                        method="robust")
+    assert summary["recomputed"] > 1000
+    assert np.array_equal(psx.ply.normals_of(psx.ply.read_ply(target)), psx.estimate_robust_normals(points, k=16))
+
+
+def test_the_global_statistics_are_exact(tmp_path, monkeypatch):
+    """The median by radix selection is np.partition's; the mean sums in order, one at a time;
+    rows scattered through small windows land where they belong."""
+    monkeypatch.setattr(tiled, "CHUNK", 1000)
+    monkeypatch.setattr(tiled, "WINDOW", 4096)
+    rng = np.random.default_rng(9)
+    count = 25_001
+    values = np.concatenate([rng.exponential(size=count - 2000), np.zeros(1000), np.full(1000, 0.5)])
+    table = tiled.Table.create(str(tmp_path / "values.bin"), [("a", "<f8"), ("b", "<f8")], count)
+    order = rng.permutation(count)
+    rows = np.empty(count, dtype=table.dtype)
+    rows["a"], rows["b"] = values[order], -values[order]
+    table.write(order[: count // 2], rows[: count // 2])
+    table.write(order[count // 2:], rows[count // 2:])
+    assert np.array_equal(table.column("a", 0, count), values)
+    assert tiled.median_of(table, "a") == np.partition(values, count // 2)[count // 2]
+    total = 0.0
+    for value in values:
+        total += float(value)
+    assert tiled.sequential_mean(table, "a") == total / count
 
 
 def test_the_command_line_writes_what_psx_normals_writes(tmp_path):
@@ -34,14 +104,13 @@ def test_the_command_line_writes_what_psx_normals_writes(tmp_path):
 
     rng = np.random.default_rng(6)
     points = rng.uniform(size=(60_000, 3))
-    source, target = str(tmp_path / "in.ply"), str(tmp_path / "out.ply")
-    psx.ply.write_ply(source, {"x": points[:, 0], "y": points[:, 1], "z": points[:, 2]})
+    source, target = write_points(tmp_path / "in.ply", points), str(tmp_path / "out.ply")
     done = subprocess.run([sys.executable, "-m", "point_set_processing_ext.tiled", "normals", source, target,
-                           "--tiles", "4", "--workers", "2", "--method", "pca", "--k", "16", "--orient", "none"],
+                           "--tiles", "4", "--workers", "2", "--method", "robust", "--k", "16", "--orient", "none"],
                           capture_output=True, text=True)
     assert done.returncode == 0, done.stderr
     ours = psx.ply.read_ply(target)
-    theirs = run_psx("normals", points, None, "--method", "pca", "--k", "16", "--orient", "none")
+    theirs = run_psx("normals", points, None, "--method", "robust", "--k", "16", "--orient", "none")
     for name in ("x", "y", "z", "nx", "ny", "nz"):
         assert np.array_equal(ours[name], theirs[name]), name
 
@@ -53,34 +122,31 @@ def test_a_killed_worker_loses_no_tile(tmp_path):
     import threading
     import time
 
-    import distributed
-
     rng = np.random.default_rng(7)
     points = rng.uniform(size=(400_000, 3))
-    source, target = str(tmp_path / "in.ply"), str(tmp_path / "out.ply")
-    psx.ply.write_ply(source, {"x": points[:, 0], "y": points[:, 1], "z": points[:, 2]})
+    source, target = write_points(tmp_path / "in.ply", points), str(tmp_path / "out.ply")
     cluster = distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True, dashboard_address=None)
-    client = distributed.Client(cluster)
+    connection = distributed.Client(cluster)
     try:
-        pids = list(client.run(os.getpid).values())
+        pids = list(connection.run(os.getpid).values())
         killed = []
 
         def kill_one():
-            # Once the tiles are being computed (the partition pass comes first).
+            # Once the tiles are being computed (the planning and the partition come first).
             deadline = time.monotonic() + 30
             while time.monotonic() < deadline and not killed:
-                if any(client.processing().values()):
+                if any("tile_task" in key for keys in connection.processing().values() for key in keys):
                     os.kill(pids[0], signal.SIGKILL)
                     killed.append(pids[0])
                 time.sleep(0.01)
 
         killer = threading.Thread(target=kill_one)
         killer.start()
-        tiled.run(source, target, "normals", tiles=16, client=client, work_dir=str(tmp_path), k=16)
+        tiled.run(source, target, "normals", tiles=16, client=connection, work_dir=str(tmp_path), k=16)
         killer.join()
         assert killed, "no worker was killed during the run"
     finally:
-        client.close()
+        connection.close()
         cluster.close()
     written = psx.ply.read_ply(target)
     assert np.array_equal(psx.ply.normals_of(written), psx.estimate_pca_normals(points, k=16))

@@ -7,7 +7,9 @@
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <limits>
+#include <vector>
 
 namespace psx = CGAL::Point_set_processing_ext;
 using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
@@ -114,5 +116,29 @@ TEST_CASE("PCA normals: bad data throws Invalid_input_data, bad parameters inval
     }
     REQUIRE(parameter_error);
     REQUIRE_FALSE(data_error);
+  }
+}
+
+TEST_CASE("PCA normals: the reach map holds each point's k-th neighbor distance", "[pca_normals]")
+{
+  // The reach a tiled run checks its halo with: against all distances sorted, the normals the
+  // same with and without the map.
+  auto sphere = psx::generate_sphere(600, 1., 12);
+  psx::add_gaussian_noise(sphere, 0.3, psx::Noise_direction::random, 12);
+  const unsigned k = 10;
+  Point_set plain = to_point_set(sphere), mapped = to_point_set(sphere);
+  auto reach = mapped.add_property_map<double>("reach", -1.).first;
+  REQUIRE(psx::estimate_pca_normals<CGAL::Sequential_tag>(plain, k, psx::parameters::normal_map(plain.normal_map())));
+  REQUIRE(psx::estimate_pca_normals<CGAL::Parallel_tag>(
+    mapped, k, psx::parameters::normal_map(mapped.normal_map()).neighborhood_reach_map(reach)));
+  for(std::size_t i = 0; i < sphere.size(); ++i) {
+    std::vector<double> distances;
+    for(std::size_t j = 0; j < sphere.size(); ++j)
+      if(j != i)
+        distances.push_back(std::sqrt(CGAL::squared_distance(sphere.points[i], sphere.points[j])));
+    std::nth_element(distances.begin(), distances.begin() + (k - 1), distances.end());
+    const auto index = Point_set::Index(std::uint32_t(i));
+    REQUIRE(reach[index] == Approx(distances[k - 1]).epsilon(1e-14));
+    REQUIRE(plain.normal(index) == mapped.normal(index));
   }
 }

@@ -216,3 +216,53 @@ TEST_CASE("Robust normals: bad input is refused, a cancel writes nothing", "[rob
   CHECK_FALSE(completed);
   CHECK(normals_of(set) == before);
 }
+
+TEST_CASE("Robust normals: a given noise scale, and the reach of each normal", "[robust_normals]")
+{
+  // What a tiled run relies on: σ̂ given as the set's own gives the same normals, another σ̂
+  // other normals; the reach is the farthest of the 2k nearest and of their k nearest (brute
+  // force, ties by index as the layer breaks them).
+  auto sphere = psx::generate_sphere(500, 1., 21);
+  psx::add_gaussian_noise(sphere, 0.3, psx::Noise_direction::along_normal, 21);
+  const unsigned k = 8;
+  const std::size_t n = sphere.size();
+  Point_set plain = without_normals(sphere.points), given = plain, wider = plain;
+  psx::estimate_robust_normals<CGAL::Sequential_tag>(plain, k, psx::parameters::normal_map(plain.normal_map()));
+  const double sigma =
+    psx::internal::plane_noise_scale<CGAL::Sequential_tag>(psx::Kd_tree_search<Kernel>(sphere.points), k, n);
+  auto reach = given.add_property_map<double>("reach", -1.).first;
+  psx::estimate_robust_normals<CGAL::Parallel_tag>(
+    given, k, psx::parameters::normal_map(given.normal_map()).robust_noise_scale(sigma).neighborhood_reach_map(reach));
+  CHECK(normals_of(given) == normals_of(plain));
+  psx::estimate_robust_normals<CGAL::Sequential_tag>(
+    wider, k, psx::parameters::normal_map(wider.normal_map()).robust_noise_scale(20. * sigma));
+  CHECK(normals_of(wider) != normals_of(plain));
+
+  // The m nearest of point i, itself excluded, by distance then index.
+  const auto nearest = [&](std::size_t i, std::size_t m) {
+    std::vector<std::pair<double, std::size_t>> all;
+    for(std::size_t j = 0; j < n; ++j)
+      if(j != i)
+        all.emplace_back(CGAL::squared_distance(sphere.points[i], sphere.points[j]), j);
+    std::sort(all.begin(), all.end());
+    all.resize(m);
+    return all;
+  };
+  std::vector<double> plane_reach(n);
+  for(std::size_t i = 0; i < n; ++i)
+    plane_reach[i] = std::sqrt(nearest(i, k).back().first);
+  for(std::size_t i = 0; i < n; ++i) {
+    double expected = 0.;
+    for(const auto& [squared, j] : nearest(i, 2 * k))
+      expected = std::max(expected, std::sqrt(squared) + plane_reach[j]);
+    REQUIRE(reach[Point_set::Index(std::uint32_t(i))] == Approx(expected).epsilon(1e-14));
+  }
+
+  // A noise scale that is no length is refused, the normals untouched.
+  const std::vector<Vector> before = normals_of(wider);
+  for(double bad : {0., -1., std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity()})
+    REQUIRE_THROWS_WITH(psx::estimate_robust_normals<CGAL::Sequential_tag>(
+                          wider, k, psx::parameters::normal_map(wider.normal_map()).robust_noise_scale(bad)),
+                        Catch::Contains("robust_noise_scale"));
+  CHECK(normals_of(wider) == before);
+}

@@ -195,6 +195,10 @@ private:
     return dx * dx + dy * dy + dz * dz;
   }
 
+  // A relative bound on the rounding of CGAL's incremental box distances (a few ulps per level
+  // of the tree): far above it, and far below any distance gap that matters.
+  static constexpr double boundary_rounding = 1e-12;
+
   // Both queries map tree keys (spatial positions) to input indices before sorting, so that
   // ties are broken by input index.
   void k_nearest_impl(const Point_3& query, std::uint32_t excluded, std::size_t k,
@@ -215,11 +219,15 @@ private:
       if(it->first != excluded)
         out.push_back(Neighbor{m_order[it->first], it->first, it->second});
     sort_nearly_sorted(out); // already by distance: only ties move
-    if(out.size() > k && out[k].squared_distance == out[k - 1].squared_distance) {
-      // Exact tie at the boundary: the tree chose arbitrarily among the tied points; collect
-      // all of them, and the sort keeps the smallest indices. Both distances are summed the
-      // same way, so the ball holds at least k points; the check guards against a compiler
-      // that contracts one of the two sums differently.
+    // CGAL's search skips a node when its distance to the node's box, updated incrementally and
+    // rounded, reaches the worst candidate's: it can miss a point within rounding of that worst,
+    // the (k+1)-th (measured on a quantized scan: a point tied with the k-th missed, one an ulp
+    // farther returned, so the result depended on the tree). Unless the (k+1)-th is clearly
+    // farther than the k-th, the k nearest are settled by the exact ball test, and the sort
+    // keeps the smallest indices among ties.
+    if(out.size() > k && out[k].squared_distance * (1. - boundary_rounding) <= out[k - 1].squared_distance) {
+      // Both distances are summed the same way, so the ball holds at least k points; the check
+      // guards against a compiler that contracts one of the two sums differently.
       thread_local std::vector<Neighbor> tied;
       within_radius_impl(query, excluded, out[k - 1].squared_distance, tied);
       if(tied.size() >= k)

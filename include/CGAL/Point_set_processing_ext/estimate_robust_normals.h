@@ -15,6 +15,7 @@
 #include <CGAL/Point_set_processing_ext/internal/named_parameters.h>
 #include <CGAL/Point_set_processing_ext/internal/parallel_chunks.h>
 #include <CGAL/Point_set_processing_ext/internal/validation.h>
+#include <CGAL/Point_set_processing_ext/internal/vector3.h>
 #include <CGAL/Point_set_processing_ext/internal/weighted_covariance.h>
 #include <CGAL/Point_set_processing_ext/neighborhoods.h>
 #include <CGAL/Point_set_processing_ext/orient_normals.h>
@@ -25,6 +26,7 @@
 #include <array>
 #include <cmath>
 #include <functional>
+#include <optional>
 #include <vector>
 
 namespace CGAL {
@@ -129,9 +131,16 @@ std::array<double, 3> robust_normal(std::size_t i, std::size_t count, NeighborAt
   return refit.eigenvectors[0];
 }
 
-// σ̂ of the estimator: the root of the median of `residuals` (the planes' mean squared residuals,
-// reordered), at least `floor` times the mean of `nearest` (the distances to the nearest
-// neighbors), so that noise-free data keep a positive scale.
+// σ̂ from its statistics: the root of the median plane residual, at least `floor` times the mean
+// distance between nearest neighbors, so that noise-free data keep a positive scale.
+inline double noise_scale_of(double median_residual, double mean_nearest, double floor)
+{
+  return (std::max)(std::sqrt(median_residual), floor * mean_nearest);
+}
+
+// σ̂ of the estimator: `residuals` are the planes' mean squared residuals (reordered here), the
+// median the element of rank n / 2; `nearest` the distances to the nearest neighbors, summed in
+// their order (a tiled run reproduces both exactly).
 inline double noise_scale(std::vector<double>& residuals, const std::vector<double>& nearest, double floor)
 {
   if(residuals.empty())
@@ -142,7 +151,20 @@ inline double noise_scale(std::vector<double>& residuals, const std::vector<doub
   spacing /= double(nearest.size());
   const auto middle = residuals.begin() + std::ptrdiff_t(residuals.size() / 2);
   std::nth_element(residuals.begin(), middle, residuals.end());
-  return (std::max)(std::sqrt(*middle), floor * spacing);
+  return noise_scale_of(*middle, spacing, floor);
+}
+
+// The two terms a point adds to σ̂ (noise_scale()): the mean squared residual of its `plane`
+// and the distance to its nearest neighbor, the first of its `count` neighbors' offsets.
+struct Noise_terms
+{
+  double residual = 0.;
+  double nearest = 0.;
+};
+template <typename OffsetAt>
+Noise_terms noise_terms(const Local_plane& plane, std::size_t count, OffsetAt offset_at)
+{
+  return {plane.residual, count > 0 ? length3(offset_at(0)) : 0.};
 }
 
 // σ̂ of the points of `search` with planes of k neighbors, as `estimate_robust_normals()` finds it:
@@ -159,12 +181,11 @@ double plane_noise_scale(const NeighborSearch& search, unsigned int k, std::size
     std::vector<Neighbor> neighbors;
     for(std::size_t j = begin; j < end; ++j) {
       const std::size_t s = j * n / m; // j < m <= n: exact below 2^32 points
-      const std::size_t i = std::size_t(order[s]);
       search.k_nearest_in_spatial_order(s, k, neighbors);
-      residuals[j] =
-        local_plane(neighbors.size(), [&](std::size_t t) { return offset(search, i, neighbors[t].index); }).residual;
-      if(!neighbors.empty())
-        nearest[j] = std::sqrt(neighbors.front().squared_distance);
+      const auto offset_at = [&](std::size_t t) { return offset(search, std::size_t(order[s]), neighbors[t].index); };
+      const Noise_terms terms = noise_terms(local_plane(neighbors.size(), offset_at), neighbors.size(), offset_at);
+      residuals[j] = terms.residual;
+      nearest[j] = terms.nearest;
     }
   });
   return noise_scale(residuals, nearest, defaults::robust_normal_noise_floor);
@@ -172,10 +193,14 @@ double plane_noise_scale(const NeighborSearch& search, unsigned int k, std::size
 
 // The estimator over all points of `search`, normals in input order. The neighborhoods (the
 // reach × k nearest, stored once: the planes read their first k) take the first half of the
-// progress, the planes and the normals a quarter each. Returns false if `callback` cancelled.
+// progress, the planes and the normals a quarter each. `given_sigma`, when set, is σ̂ (a tiled
+// run computes the median over all tiles); `reach`, when not null, receives each point's reach:
+// the farthest point its normal depends on, its own neighbors or theirs (the planes it chooses
+// among). Returns false if `callback` cancelled.
 template <typename ConcurrencyTag, typename NeighborSearch>
 bool robust_normals(const NeighborSearch& search, unsigned int k, const Robust_normal_options& options,
-                    const std::function<bool(double)>& callback, std::vector<std::array<double, 3>>& normals)
+                    std::optional<double> given_sigma, const std::function<bool(double)>& callback,
+                    std::vector<std::array<double, 3>>& normals, std::vector<double>* reach = nullptr)
 {
   const std::size_t n = search.size();
   normals.assign(n, {0., 0., 0.});
@@ -184,42 +209,55 @@ bool robust_normals(const NeighborSearch& search, unsigned int k, const Robust_n
       return {};
     return [&callback, start, width](double fraction) { return callback(start + width * fraction); };
   };
-  const std::size_t reach = std::size_t(std::ceil(options.reach * double(k)));
+  const std::size_t candidates = std::size_t(std::ceil(options.reach * double(k)));
   const Neighborhoods neighborhoods = compute_neighborhoods<ConcurrencyTag>(
-    search, Neighborhood::k_nearest((std::max)(reach, std::size_t(k))), part(0., 0.5), Neighbor_distances::dropped);
+    search, Neighborhood::k_nearest((std::max)(candidates, std::size_t(k))), part(0., 0.5),
+    Neighbor_distances::dropped);
   if(neighborhoods.empty() && n > 0)
     return false;
   const auto& rows = neighborhoods.order();
   std::vector<Local_plane> planes(n);
   std::vector<double> residuals(n, 0.), nearest(n, 0.);
+  // The reach of each plane: the distance to the k-th of its neighbors.
+  std::vector<double> plane_reach(reach ? n : 0, 0.);
   if(!for_each_chunk<ConcurrencyTag>(
        n,
        [&](std::size_t begin, std::size_t end) {
          for(std::size_t row = begin; row < end; ++row) {
            const std::size_t i = rows[row];
            const auto nbrs = neighborhoods.neighbors(i);
+           const std::size_t count = (std::min)(nbrs.size(), std::size_t(k));
            const auto offset_at = [&](std::size_t j) { return offset(search, i, nbrs.index(j)); };
-           planes[i] = local_plane((std::min)(nbrs.size(), std::size_t(k)), offset_at);
-           residuals[i] = planes[i].residual;
-           if(!nbrs.empty()) {
-             const std::array<double, 3> d = offset_at(0);
-             nearest[i] = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
-           }
+           planes[i] = local_plane(count, offset_at);
+           const Noise_terms terms = noise_terms(planes[i], count, offset_at);
+           residuals[i] = terms.residual;
+           nearest[i] = terms.nearest;
+           if(reach && count > 0)
+             plane_reach[i] = length3(offset_at(count - 1));
          }
        },
        part(0.5, 0.25)))
     return false;
-  const double sigma = noise_scale(residuals, nearest, options.noise_floor);
+  const double sigma = given_sigma ? *given_sigma : noise_scale(residuals, nearest, options.noise_floor);
+  if(reach)
+    reach->assign(n, 0.);
   return for_each_chunk<ConcurrencyTag>(
     n,
     [&](std::size_t begin, std::size_t end) {
       for(std::size_t row = begin; row < end; ++row) {
         const std::size_t i = rows[row];
         const auto nbrs = neighborhoods.neighbors(i);
+        const std::size_t count = (std::min)(nbrs.size(), candidates);
         normals[i] = robust_normal(
-          i, (std::min)(nbrs.size(), reach), [&](std::size_t j) { return nbrs.index(j); },
+          i, count, [&](std::size_t j) { return nbrs.index(j); },
           [&](std::size_t j) { return offset(search, i, nbrs.index(j)); },
           [&](std::size_t j) -> const Local_plane& { return planes[j]; }, sigma, options);
+        if(reach) {
+          double farthest = plane_reach[i];
+          for(std::size_t j = 0; j < count; ++j)
+            farthest = (std::max)(farthest, length3(offset(search, i, nbrs.index(j))) + plane_reach[nbrs.index(j)]);
+          (*reach)[i] = farthest;
+        }
       }
     },
     part(0.75, 0.25));
@@ -256,13 +294,19 @@ bool robust_normals(const NeighborSearch& search, unsigned int k, const Robust_n
 /// \param points the input; only the normals are written
 /// \param k number of neighbors of each plane (>= 2; 16 as `defaults::pca_k`)
 /// \param np `point_map`, `normal_map` (required), `geom_traits`, `callback` (progress in
-///        [0, 1]; returning false cancels, and then no normal is written).
+///        [0, 1]; returning false cancels, and then no normal is written),
+///        `robust_noise_scale` (σ̂ itself, a length > 0, instead of the median over the points:
+///        a tiled run gives every tile the σ̂ of the whole set), `neighborhood_reach_map`
+///        (optional output, a writable property map from the point to `double`: the farthest
+///        point the normal depends on for a given σ̂, its own ⌈reach k⌉ nearest or the k nearest
+///        of those, whose planes it chooses among).
 ///
 /// Points none of whose candidate neighborhoods spans a plane (fewer than 3 distinct points)
 /// get the zero vector, as with `estimate_pca_normals()`. Normals come out with arbitrary signs.
 /// \returns false if cancelled (the normals are then unchanged).
-/// \throws std::invalid_argument if `k < 2`; `Invalid_input_data` (a `std::invalid_argument`) if
-///         the range is empty, a coordinate is not finite or a `Point_set_3` has no normal map.
+/// \throws std::invalid_argument if `k < 2` or `robust_noise_scale` is not positive and finite;
+///         `Invalid_input_data` (a `std::invalid_argument`) if the range is empty, a coordinate
+///         is not finite or a `Point_set_3` has no normal map.
 ///
 /// Complexity: one k-d tree query of 2k neighbors per point, two covariance fits per point.
 template <typename ConcurrencyTag, typename PointRange,
@@ -291,10 +335,18 @@ bool estimate_robust_normals(PointRange& points, const NeighborSearch& search, u
   internal::check_normal_estimation_input(points, np, k, search);
   const std::function<bool(double)> callback =
     internal::parameter_or(np, CGAL::internal_np::callback, std::function<bool(double)>());
+  std::optional<double> sigma;
+  if(internal::has_parameter(np, internal_np::robust_noise_scale)) {
+    sigma = double(internal::parameter_or(np, internal_np::robust_noise_scale, 0.));
+    internal::require(*sigma > 0. && std::isfinite(*sigma), "robust_noise_scale", "positive and finite", *sigma);
+  }
   std::vector<std::array<double, 3>> normals;
-  if(!internal::robust_normals<ConcurrencyTag>(search, k, internal::Robust_normal_options(), callback, normals))
+  std::vector<double> reach;
+  if(!internal::robust_normals<ConcurrencyTag>(search, k, internal::Robust_normal_options(), sigma, callback, normals,
+                                               internal::wants_reach<NamedParameters>() ? &reach : nullptr))
     return false;
   internal::put_normals(points, np, normals);
+  internal::put_reach(points, np, reach);
   return true;
 }
 

@@ -54,3 +54,5 @@ PSX_add_named_parameter(vsa_reconstruction_t, vsa_reconstruction, vsa_reconstruc
 PSX_add_named_parameter(vsa_mip_solver_t, vsa_mip_solver, vsa_mip_solver)
 PSX_add_named_parameter(vsa_mip_time_limit_t, vsa_mip_time_limit, vsa_mip_time_limit)
 PSX_add_named_parameter(vsa_polyfit_max_planes_t, vsa_polyfit_max_planes, vsa_polyfit_max_planes)
+PSX_add_named_parameter(neighborhood_reach_map_t, neighborhood_reach_map, neighborhood_reach_map)
+PSX_add_named_parameter(robust_noise_scale_t, robust_noise_scale, robust_noise_scale)
