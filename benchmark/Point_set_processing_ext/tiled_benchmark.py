@@ -1,9 +1,8 @@
 """Tiled processing on Dask against one process (issue 28's floors): peak memory and time.
 
 Writes `--points` uniform random points as a binary PLY, then runs the stage once in a single
-process (`python3 -m` of this script with --single, its peak resident memory read from the
-child's rusage) and tiled on a LocalCluster of `--workers` processes for each tile count of
-`--tiles` (each worker's peak resident memory from its own rusage). Prints the ratios and the
+process (this script with --single) and tiled on a LocalCluster of `--workers` processes for
+each tile count of `--tiles`; each process reports its own peak resident memory (VmHWM). Prints the ratios and the
 floors: each worker's peak <= 0.25x the single process's, total time <= 1.5x, at 16 tiles.
 
     PYTHONPATH=build/python /usr/bin/python3 benchmark/Point_set_processing_ext/tiled_benchmark.py \
@@ -12,7 +11,6 @@ floors: each worker's peak <= 0.25x the single process's, total time <= 1.5x, at
 import argparse
 import json
 import os
-import resource
 import shutil
 import subprocess
 import sys
@@ -35,10 +33,18 @@ def single(path, output, k, method):
     normals = estimate(points, k=k)
     psx.ply.write_ply(output, {"x": points[:, 0], "y": points[:, 1], "z": points[:, 2],
                                "nx": normals[:, 0], "ny": normals[:, 1], "nz": normals[:, 2]})
+    print(json.dumps({"peak_bytes": peak_rss()}))
 
 
 def peak_rss():
-    return resource.getrusage(resource.RUSAGE_SELF).ru_maxrss * 1024  # bytes (Linux: KiB)
+    """This process's peak resident memory in bytes: VmHWM, the high-water mark of its own
+    address space. Not getrusage's ru_maxrss, which Linux carries across execve: a worker
+    spawned by a large driver would report the driver's size."""
+    with open("/proc/self/status") as status:
+        for line in status:
+            if line.startswith("VmHWM:"):
+                return int(line.split()[1]) * 1024
+    raise RuntimeError("no VmHWM in /proc/self/status")
 
 
 def main():
@@ -70,17 +76,17 @@ def main():
         del points
 
         start = time.perf_counter()
-        subprocess.run([sys.executable, __file__, "--single", source, os.path.join(folder, "single.ply"),
-                        "--k", str(args.k), "--method", args.method], check=True)
+        done = subprocess.run([sys.executable, __file__, "--single", source, os.path.join(folder, "single.ply"),
+                               "--k", str(args.k), "--method", args.method], check=True, capture_output=True,
+                              text=True)
         single_seconds = time.perf_counter() - start
-        single_memory = resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss * 1024
+        single_memory = json.loads(done.stdout.strip().splitlines()[-1])["peak_bytes"]
         reference = psx.ply.read_ply(os.path.join(folder, "single.ply"), mmap=True)
 
         results = {"points": args.points, "workers": args.workers, "k": args.k, "method": args.method,
                    "single_seconds": single_seconds, "single_peak_bytes": single_memory, "tiled": []}
         for tiles in [int(t) for t in args.tiles.split(",")]:
-            cluster = distributed.LocalCluster(n_workers=args.workers, threads_per_worker=1, processes=True,
-                                               dashboard_address=None)
+            cluster = tiled.local_cluster(args.workers)
             client = distributed.Client(cluster)
             try:
                 target = os.path.join(folder, "tiled_%d.ply" % tiles)

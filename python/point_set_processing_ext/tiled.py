@@ -41,7 +41,7 @@ from . import _core, ply
 CHUNK = 1 << 20
 # Points of the sample the tiles are planned on and the first halo is estimated from.
 SAMPLE = 20_000
-# Bytes of a file mapped at once while a task scatters its rows into it.
+# Bytes of the output one assembly task writes at once.
 WINDOW = 1 << 25
 # The first halo, in units of the median reach estimated from the sample: a narrower one leaves
 # more points to compute again, a wider one more halo points in every tile.
@@ -54,43 +54,93 @@ RADIUS_SLACK = 1.0 + 1e-9
 
 class Table:
     """`count` rows of the structured `dtype` at byte `offset` of the file `path`: the vertices of
-    the output PLY, or a work array. Tasks write disjoint rows of it concurrently."""
+    the output PLY, or a work array. Tasks do not write into it directly: each stages its rows
+    as pieces, one per window of WINDOW bytes of the file (`stage()`), and one task per window
+    assembles them with the input's x y z and writes the window at once (`assemble()`).
+    Scattering rows through a memory map instead faults in every page of the file once per tile
+    when the input is not in spatial order."""
 
-    def __init__(self, path, offset, dtype, count):
-        self.path, self.offset, self.dtype, self.count = path, offset, np.dtype(dtype), count
+    def __init__(self, path, offset, dtype, count, pieces):
+        self.path, self.offset, self.dtype, self.count, self.pieces = path, offset, np.dtype(dtype), count, pieces
+        self.rows_per_window = max(1, WINDOW // self.dtype.itemsize)
+        self.values = [name for name in self.dtype.names if name not in ("x", "y", "z")]
+        types = {self.dtype[name] for name in self.values}
+        # The pieces hold the values as one matrix, of their common type.
+        self.value_type = types.pop() if len(types) == 1 else np.dtype("<f8")
+        # Rows of one type throughout are written as a matrix, fields as its columns.
+        self.uniform = len({self.dtype[name] for name in self.dtype.names}) == 1
 
     @classmethod
-    def create_ply(cls, path, dtype, count):
-        return cls(path, ply.create_ply(path, dtype, count), dtype, count)
+    def create_ply(cls, path, dtype, count, pieces):
+        return cls(path, ply.create_ply(path, dtype, count), dtype, count, pieces)
 
     @classmethod
-    def create(cls, path, dtype, count):
+    def create(cls, path, dtype, count, pieces):
         with open(path, "wb") as stream:
             stream.truncate(np.dtype(dtype).itemsize * count)
-        return cls(path, 0, dtype, count)
+        return cls(path, 0, dtype, count, pieces)
 
-    def write(self, index, rows):
-        """rows[j] to row index[j], one window of the file mapped at a time (a task's resident
-        memory stays bounded however its rows are spread over the file)."""
-        order = np.argsort(index, kind="stable")
-        index, rows = index[order], rows[order]
-        per_window = max(1, WINDOW // self.dtype.itemsize)
-        begin = 0
-        while begin < len(index):
-            first = int(index[begin])
-            end = int(np.searchsorted(index, first + per_window, side="left"))
-            last = int(index[end - 1])
-            view = np.memmap(self.path, dtype=self.dtype, mode="r+", offset=self.offset + first * self.dtype.itemsize,
-                             shape=(last - first + 1,))
-            view[index[begin:end] - first] = rows[begin:end]
-            # Unmapped without msync: the kernel writes the pages back, and a flush per window
-            # would write every window of the file once per tile.
-            del view
-            begin = end
+    def windows(self):
+        return range((self.count + self.rows_per_window - 1) // self.rows_per_window)
+
+    def stage(self, name, index, values):
+        """Stages the rows `index` (increasing) with `values` ({field: array}) as pieces `name` of
+        their windows, written whole (a retried task writes the same files)."""
+        bounds = np.searchsorted(index, np.arange(0, self.count + self.rows_per_window, self.rows_per_window))
+        for window in self.windows():
+            first, last = bounds[window], bounds[window + 1]
+            if first == last:
+                continue
+            directory = os.path.join(self.pieces, "window_%d" % window)
+            os.makedirs(directory, exist_ok=True)
+            target = os.path.join(directory, name + ".npz")
+            with open(target + ".partial", "wb") as stream:
+                np.savez(stream, index=index[first:last],
+                         values=np.column_stack([values[f][first:last] for f in self.values]).astype(self.value_type))
+            os.replace(target + ".partial", target)
+
+    def assemble(self, window, source):
+        """Writes window `window` of the table from its pieces and, for x y z, the rows of the
+        input PLY `source`. Returns the number of rows the pieces held."""
+        begin = window * self.rows_per_window
+        end = min(self.count, begin + self.rows_per_window)
+        rows = np.empty(end - begin, dtype=self.dtype)  # every row is written, or the run fails
+        names = list(self.dtype.names)
+        matrix = rows.view(self.dtype[0]).reshape(len(rows), len(names)) if self.uniform else None
+        columns = [names.index(field) for field in self.values]
+        if "x" in names:
+            block = positions(source, begin, end)
+            if matrix is not None and names[:3] == ["x", "y", "z"]:
+                matrix[:, :3] = block
+            else:
+                for axis, name in enumerate("xyz"):
+                    rows[name] = block[:, axis]
+        directory = os.path.join(self.pieces, "window_%d" % window)
+        held = 0
+        for name in sorted(os.listdir(directory)) if os.path.isdir(directory) else []:
+            if name.endswith(".npz"):
+                piece = np.load(os.path.join(directory, name))
+                at, values = piece["index"] - begin, piece["values"]
+                if matrix is not None and columns == list(range(columns[0], columns[0] + len(columns))):
+                    matrix[at, columns[0]:columns[0] + len(columns)] = values
+                else:
+                    for j, field in enumerate(self.values):
+                        rows[field][at] = values[:, j]
+                held += len(at)
+        descriptor = os.open(self.path, os.O_WRONLY)
+        try:
+            os.pwrite(descriptor, memoryview(rows).cast("B"), self.offset + begin * self.dtype.itemsize)
+        finally:
+            os.close(descriptor)
+        return held
 
     def column(self, name, begin, end):
         view = np.memmap(self.path, dtype=self.dtype, mode="r", offset=self.offset, shape=(self.count,))
         return np.array(view[name][begin:end])
+
+
+def assemble_task(table, window, source):
+    return table.assemble(window, source)
 
 
 # --- stages ----------------------------------------------------------------------------------
@@ -157,7 +207,8 @@ class NormalsStage(Stage):
         context = {}
         if self.options["method"] == "robust":
             terms = Table.create(os.path.join(tiler.folder, "noise_terms.bin"),
-                                 [("residual", "<f8"), ("nearest", "<f8")], tiler.count)
+                                 [("residual", "<f8"), ("nearest", "<f8")], tiler.count,
+                                 os.path.join(tiler.folder, "noise_terms"))
             tiler.tile_pass("noise_terms", context, terms)
             context["noise_scale"] = float(_core._robust_noise_scale(
                 median_of(terms, "residual"), sequential_mean(terms, "nearest")))
@@ -304,8 +355,12 @@ def tile_boxes(cuts):
 
 
 def cells_of(values, cuts):
-    """The cell of each value along one axis (cells [cut_i, cut_i+1))."""
-    return np.clip(np.searchsorted(cuts, values, side="right") - 1, 0, len(cuts) - 2)
+    """The cell of each value along one axis (cells [cut_i, cut_i+1); the outer cuts are
+    infinite): a comparison per inner cut, faster than a binary search for a few cuts."""
+    cell = np.zeros(len(values), dtype=np.int64)
+    for cut in cuts[1:-1]:
+        cell += values >= cut
+    return cell
 
 
 # --- the passes over the input ------------------------------------------------------------------
@@ -322,34 +377,46 @@ def save_part(directory, chunk, points, index, owned):
 def partition_task(path, begin, end, chunk, cuts, halo, folder):
     """Writes the points of rows begin:end into the tiles whose box grown by `halo` holds them:
     folder/tile_T/part_<chunk>.npz, with their input indices and whether tile T owns them (the
-    points in each part in input order). O(m) per chunk: a point lies in its own tile and, within
-    `halo` of a cut, in its neighbors'."""
+    points of each part in input order). O(m) per chunk: a point lies in its own tile and, when
+    within `halo` of a cut, in its neighbors' too."""
     block = positions(path, begin, end)
     sizes = [len(c) - 1 for c in cuts]
+
+    def flat(cells):
+        return (cells[0] * sizes[1] + cells[1]) * sizes[2] + cells[2]
+
     own = [cells_of(block[:, a], cuts[a]) for a in range(3)]
-    low = [cells_of(block[:, a] - halo, cuts[a]) for a in range(3)]
-    high = [cells_of(block[:, a] + halo, cuts[a]) for a in range(3)]
-    rows, tiles, owned = [], [], []
-    spans = [range(int((low[a] - own[a]).min()), int((high[a] - own[a]).max()) + 1) for a in range(3)]
-    for dx in spans[0]:
-        for dy in spans[1]:
-            for dz in spans[2]:
-                cell = [own[0] + dx, own[1] + dy, own[2] + dz]
-                inside = np.ones(len(block), dtype=bool)
-                for a in range(3):
-                    inside &= (cell[a] >= low[a]) & (cell[a] <= high[a])
-                where = np.flatnonzero(inside)
-                rows.append(where)
-                tiles.append((cell[0][where] * sizes[1] + cell[1][where]) * sizes[2] + cell[2][where])
-                owned.append(np.full(len(where), dx == 0 and dy == 0 and dz == 0))
-    rows, tiles, owned = np.concatenate(rows), np.concatenate(tiles), np.concatenate(owned)
-    order = np.lexsort((rows, tiles))  # by tile, then in input order
-    rows, tiles, owned = rows[order], tiles[order], owned[order]
+    # Near a cut: within halo of its own cell's sides (the outer sides are infinitely far).
+    near = np.zeros(len(block), dtype=bool)
+    for a in range(3):
+        near |= (block[:, a] - halo < cuts[a][own[a]]) | (block[:, a] + halo >= cuts[a][own[a] + 1])
+    near = np.flatnonzero(near)
+    rows, tiles = [np.arange(len(block))], [flat(own)]
+    if len(near):
+        # The halo copies: the other cells of each near point's range of cells.
+        own_n = [c[near] for c in own]
+        low_n = [cells_of(block[near, a] - halo, cuts[a]) for a in range(3)]
+        high_n = [cells_of(block[near, a] + halo, cuts[a]) for a in range(3)]
+        spans = [range(int((low_n[a] - own_n[a]).min()), int((high_n[a] - own_n[a]).max()) + 1) for a in range(3)]
+        for offset in np.ndindex(*[len(span) for span in spans]):
+            shift = [spans[a][offset[a]] for a in range(3)]
+            if shift == [0, 0, 0]:
+                continue
+            cell = [own_n[a] + shift[a] for a in range(3)]
+            inside = np.ones(len(near), dtype=bool)
+            for a in range(3):
+                inside &= (cell[a] >= low_n[a]) & (cell[a] <= high_n[a])
+            rows.append(near[inside])
+            tiles.append(flat([c[inside] for c in cell]))
+    owner = tiles[0]
+    rows, tiles = np.concatenate(rows), np.concatenate(tiles)
+    order = np.argsort(tiles, kind="stable")  # a radix sort of small integers
+    rows, tiles = rows[order], tiles[order]
     starts = np.flatnonzero(np.r_[True, tiles[1:] != tiles[:-1]])
     for first, last in zip(starts, np.r_[starts[1:], len(tiles)]):
-        picked = rows[first:last]
-        save_part(os.path.join(folder, "tile_%d" % tiles[first]), chunk, block[picked], begin + picked.astype(np.int64),
-                  owned[first:last])
+        picked = np.sort(rows[first:last])  # in input order
+        save_part(os.path.join(folder, "tile_%d" % tiles[first]), chunk, block[picked], begin + picked,
+                  owner[picked] == tiles[first])
     return len(rows)
 
 
@@ -395,10 +462,11 @@ def read_tile(directory):
             np.concatenate([p["owned"] for p in parts]))
 
 
-def tile_task(stage_name, options, phase, context, directory, check, table):
+def tile_task(stage_name, options, phase, context, directory, check, table, piece):
     """One tile of one pass: the stage on the tile's points; the owned points whose reach stays
-    inside what the tile holds go to their rows of `table`; the others are returned (input
-    indices, points, the radius to gather around each) to be computed again.
+    inside what the tile holds are staged for their rows of `table` (pieces named `piece`); the
+    others are returned (input indices, points, the radius to gather around each) to be
+    computed again.
 
     check: ("box", low, high, halo): the tile holds every input point of its box grown by halo;
     ("radius", indices, radii): it holds every input point within radii[j] of point indices[j]."""
@@ -421,14 +489,8 @@ def tile_task(stage_name, options, phase, context, directory, check, table):
         margin[owned] = radii[at]
     short = owned & ~(reach < margin)
     keep = owned & ~short
-    rows = np.empty(int(keep.sum()), dtype=table.dtype)
-    for name in table.dtype.names:
-        if name in ("x", "y", "z"):
-            rows[name] = points[keep, "xyz".index(name)]
-        else:
-            rows[name] = values[name][keep]
-    table.write(index[keep], rows)
-    return (len(rows), index[short], points[short], stage.bound(phase, reach[short]) * RADIUS_SLACK)
+    table.stage(piece, index[keep], {name: values[name][keep] for name in table.values})
+    return (int(keep.sum()), index[short], points[short], stage.bound(phase, reach[short]) * RADIUS_SLACK)
 
 
 # --- running ---------------------------------------------------------------------------------
@@ -467,7 +529,7 @@ class Tiler:
         results = self.wait([
             self.client.submit(tile_task, stage.name, stage.options, phase, context,
                                os.path.join(self.folder, "tile_%d" % t), ("box", low, high, self.halo), table,
-                               pure=False, retries=3)
+                               "tile_%d" % t, pure=False, retries=3)
             for t, (low, high) in enumerate(self.boxes)])
         written = sum(r[0] for r in results)
         requests = {t: r[1:] for t, r in enumerate(results) if len(r[1])}
@@ -484,14 +546,32 @@ class Tiler:
                 order = np.argsort(index)
                 tasks[t] = self.client.submit(tile_task, stage.name, stage.options, phase, context,
                                               os.path.join(folder, "tile_%d" % t), ("radius", index[order], radii[order]),
-                                              table, pure=False, retries=3)
+                                              table, "tile_%d_again_%d" % (t, round_number), pure=False, retries=3)
             again = dict(zip(tasks, self.wait(list(tasks.values()))))
             written += sum(r[0] for r in again.values())
             # Not expected (the radius bounds the true reach), but never a silent difference.
             requests = {t: (r[1], r[2], 2.0 * r[3]) for t, r in again.items() if len(r[1])}
         self.rounds = max(self.rounds, round_number + 1)
-        if written != self.count:
-            raise RuntimeError("tiled: %d of %d points have a result" % (written, self.count))
+        held = sum(self.wait([self.client.submit(assemble_task, table, w, self.path, pure=False, retries=3)
+                              for w in table.windows()]))
+        if written != self.count or held != self.count:
+            raise RuntimeError("tiled: %d of %d points have a result (%d assembled)" % (written, self.count, held))
+
+
+def local_cluster(n_workers):
+    """A distributed.LocalCluster of `n_workers` processes of one thread each, as run() starts.
+
+    Without Dask's MALLOC_TRIM_THRESHOLD_ for its workers: setting it turns glibc's adaptive mmap
+    threshold off, every large numpy temporary is then mapped and faulted in afresh, and the
+    partition pass took 2.3 times as long."""
+    import dask
+    import distributed
+
+    environment = dict(dask.config.get("distributed.nanny.pre-spawn-environ", {}))
+    environment.pop("MALLOC_TRIM_THRESHOLD_", None)
+    with dask.config.set({"distributed.nanny.pre-spawn-environ": environment}):
+        return distributed.LocalCluster(n_workers=n_workers, threads_per_worker=1, processes=True,
+                                        dashboard_address=None)
 
 
 def run(input, output, stage, tiles=8, client=None, n_workers=2, work_dir=None, progress=False, **parameters):
@@ -524,15 +604,15 @@ def run(input, output, stage, tiles=8, client=None, n_workers=2, work_dir=None, 
         raise ValueError("`input` has no points")
     own_cluster = None
     if client is None:
-        own_cluster = distributed.LocalCluster(n_workers=n_workers, threads_per_worker=1, processes=True,
-                                               dashboard_address=None)
+        own_cluster = local_cluster(n_workers)
         client = distributed.Client(own_cluster)
     elif isinstance(client, str):
         client = distributed.Client(client)
     folder = tempfile.mkdtemp(prefix="psx_tiled_", dir=work_dir)
     try:
         columns = [("x", np.float64), ("y", np.float64), ("z", np.float64)] + job.properties()
-        table = Table.create_ply(output, [(n, "<" + np.dtype(t).str[1:]) for n, t in columns], count)
+        table = Table.create_ply(output, [(n, "<" + np.dtype(t).str[1:]) for n, t in columns], count,
+                                 os.path.join(folder, "output"))
         tiler = Tiler(client, os.path.abspath(input), count, job, tiles, folder, table, progress)
         quantities = job.run(tiler)
         summary = {"points": count, "tiles": len(tiler.boxes), "halo": tiler.halo, "rounds": tiler.rounds,

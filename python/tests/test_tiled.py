@@ -14,7 +14,7 @@ pytestmark = pytest.mark.filterwarnings("ignore::DeprecationWarning")
 @pytest.fixture(scope="module")
 def client():
     """One local cluster of 2 worker processes for the module's runs (each start costs seconds)."""
-    cluster = distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True, dashboard_address=None)
+    cluster = tiled.local_cluster(2)
     connection = distributed.Client(cluster)
     yield connection
     connection.close()
@@ -76,19 +76,21 @@ def test_points_computed_again_with_a_narrow_halo_are_equal(tmp_path, client, mo
 
 def test_the_global_statistics_are_exact(tmp_path, monkeypatch):
     """The median by radix selection is np.partition's; the mean sums in order, one at a time;
-    rows scattered through small windows land where they belong."""
+    rows staged in pieces by two tasks land where they belong, window by window."""
     monkeypatch.setattr(tiled, "CHUNK", 1000)
     monkeypatch.setattr(tiled, "WINDOW", 4096)
     rng = np.random.default_rng(9)
     count = 25_001
     values = np.concatenate([rng.exponential(size=count - 2000), np.zeros(1000), np.full(1000, 0.5)])
-    table = tiled.Table.create(str(tmp_path / "values.bin"), [("a", "<f8"), ("b", "<f8")], count)
-    order = rng.permutation(count)
-    rows = np.empty(count, dtype=table.dtype)
-    rows["a"], rows["b"] = values[order], -values[order]
-    table.write(order[: count // 2], rows[: count // 2])
-    table.write(order[count // 2:], rows[count // 2:])
+    table = tiled.Table.create(str(tmp_path / "values.bin"), [("a", "<f8"), ("b", "<f8")], count,
+                               str(tmp_path / "pieces"))
+    first = np.sort(rng.choice(count, size=count // 2, replace=False))
+    second = np.setdiff1d(np.arange(count), first)
+    for name, index in (("one", first), ("two", second)):
+        table.stage(name, index, {"a": values[index], "b": -values[index]})
+    assert sum(table.assemble(window, None) for window in table.windows()) == count
     assert np.array_equal(table.column("a", 0, count), values)
+    assert np.array_equal(table.column("b", 0, count), -values)
     assert tiled.median_of(table, "a") == np.partition(values, count // 2)[count // 2]
     total = 0.0
     for value in values:
@@ -125,7 +127,7 @@ def test_a_killed_worker_loses_no_tile(tmp_path):
     rng = np.random.default_rng(7)
     points = rng.uniform(size=(400_000, 3))
     source, target = write_points(tmp_path / "in.ply", points), str(tmp_path / "out.ply")
-    cluster = distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True, dashboard_address=None)
+    cluster = tiled.local_cluster(2)
     connection = distributed.Client(cluster)
     try:
         pids = list(connection.run(os.getpid).values())
