@@ -158,8 +158,12 @@ class Stage:
     def __init__(self, **options):
         self.options = options
 
-    def first_halo(self, reach_of):
-        """The first halo width, from `reach_of(k)`: the k-nearest reach estimated for the set."""
+    phases = ()
+
+    def first_halo(self, phase, reach_of):
+        """The first halo width of `phase`, from `reach_of(k)`: the k-nearest reach estimated
+        for the set. The tiles are cut once, with the widest; a phase that reaches less reads
+        only its own halo of them."""
         raise NotImplementedError
 
     def properties(self):
@@ -196,9 +200,15 @@ class NormalsStage(Stage):
             raise ValueError("`k` must be >= 2, got %r" % (k,))
         super().__init__(method=method, k=int(k), orient=orient)
 
-    def first_halo(self, reach_of):
+    @property
+    def phases(self):
+        return ("normals",) if self.options["method"] == "pca" else ("noise_terms", "normals")
+
+    def first_halo(self, phase, reach_of):
         k = self.options["k"]
-        return reach_of(k) if self.options["method"] == "pca" else reach_of(2 * k) + reach_of(k)
+        if phase == "noise_terms" or self.options["method"] == "pca":
+            return reach_of(k)
+        return reach_of(2 * k) + reach_of(k)
 
     def properties(self):
         return [("nx", np.float64), ("ny", np.float64), ("nz", np.float64)]
@@ -475,11 +485,15 @@ def tile_task(stage_name, options, phase, context, directory, check, table, piec
     if not os.path.isdir(directory):
         return empty
     points, index, owned = read_tile(directory)
+    if check[0] == "box":
+        _, low, high, halo = check
+        # The tile was cut with the widest halo of the stage's phases: this phase's is enough.
+        inside = np.all((points >= low - halo) & (points <= high + halo), axis=1)
+        points, index, owned = points[inside], index[inside], owned[inside]
     if not owned.any():
         return empty
     values, reach = stage.compute(phase, points, context)
     if check[0] == "box":
-        _, low, high, halo = check
         # Strictly inside the grown box: a point on its edge may be outside the tile.
         margin = np.minimum(points - (low - halo), (high + halo) - points).min(axis=1)
     else:
@@ -512,7 +526,9 @@ class Tiler:
         sample = np.vstack([p[2] for p in planned])
         self.cuts = plan_cuts(low, high, sample, tiles)
         self.boxes = tile_boxes(self.cuts)
-        self.halo = HALO_SAFETY * stage.first_halo(estimated_reach(sample, count))
+        reach_of = estimated_reach(sample, count)
+        self.halos = {phase: HALO_SAFETY * stage.first_halo(phase, reach_of) for phase in stage.phases}
+        self.halo = max(self.halos.values())
         self.wait([client.submit(partition_task, path, b, e, c, self.cuts, self.halo, folder, pure=False, retries=3)
                    for c, (b, e) in enumerate(self.spans)])
 
@@ -528,7 +544,7 @@ class Tiler:
         stage = self.stage
         results = self.wait([
             self.client.submit(tile_task, stage.name, stage.options, phase, context,
-                               os.path.join(self.folder, "tile_%d" % t), ("box", low, high, self.halo), table,
+                               os.path.join(self.folder, "tile_%d" % t), ("box", low, high, self.halos[phase]), table,
                                "tile_%d" % t, pure=False, retries=3)
             for t, (low, high) in enumerate(self.boxes)])
         written = sum(r[0] for r in results)
@@ -583,9 +599,9 @@ def run(input, output, stage, tiles=8, client=None, n_workers=2, work_dir=None, 
     processes (one thread each). The work folder (default: the system's temporary folder) and
     the input must be readable by every worker. parameters: the stage's options, named as the psx
     command's (normals: method="pca" or "robust", k=16, orient="none"). progress: Dask's progress
-    bar for each pass. Returns a dict: points, tiles, halo (the first width), rounds (1 when no
-    point was computed again), recomputed (points computed again), and the stage's global
-    quantities (robust normals: noise_scale).
+    bar for each pass. Returns a dict: points, tiles, halo (the first width, the widest of the
+    stage's phases), rounds (1 when no point was computed again), recomputed (points computed
+    again), and the stage's global quantities (robust normals: noise_scale).
     """
     import distributed
 
