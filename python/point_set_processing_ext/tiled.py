@@ -238,10 +238,11 @@ class NormalsStage(Stage):
         return {"nx": normals[:, 0], "ny": normals[:, 1], "nz": normals[:, 2]}, reach
 
     def bound(self, phase, reach):
-        # k nearest: a tile's points are a subset of the input, so the k-th distance in a tile is
-        # at least the true one. Robust: its reach r' (in a tile) is at least its 2k-th distance
-        # r, and its true reach is at most 3 r: a true neighbor j is within r, and j's k-th
-        # nearest within r + r (the ball around j of radius d_ij + r holds the k nearest of i).
+        # k nearest: a tile's points are a subset of the input, so a point's k-th distance in a
+        # tile is at least its true one. Robust: with r the true 2k-th distance of point i, a
+        # true candidate j lies within r, and j's k-th nearest within d_ij + r_k(i) <= 2 r (that
+        # ball around j holds i and i's k nearest), so the true reach is at most 3 r; and r is
+        # at most the 2k-th distance in the tile, which is at most the reach the tile measured.
         if phase == "noise_terms" or self.options["method"] == "pca":
             return reach
         return 3.0 * reach
