@@ -620,12 +620,15 @@ def run(input, output, stage, tiles=8, client=None, n_workers=2, work_dir=None, 
     if count == 0:
         raise ValueError("`input` has no points")
     own_cluster = None
+    if os.path.exists(output) and os.path.samefile(input, output):
+        raise ValueError("`output` must not be the input file")
     if client is None:
         own_cluster = local_cluster(n_workers)
         client = distributed.Client(own_cluster)
     elif isinstance(client, str):
         client = distributed.Client(client)
     folder = tempfile.mkdtemp(prefix="psx_tiled_", dir=work_dir)
+    table = None
     try:
         columns = [("x", np.float64), ("y", np.float64), ("z", np.float64)] + job.properties()
         table = Table.create_ply(output, [(n, "<" + np.dtype(t).str[1:]) for n, t in columns], count,
@@ -636,6 +639,10 @@ def run(input, output, stage, tiles=8, client=None, n_workers=2, work_dir=None, 
                    "recomputed": tiler.recomputed}
         summary.update(quantities)
         return summary
+    except BaseException:
+        if table is not None and os.path.exists(output):
+            os.remove(output)  # no half-written result
+        raise
     finally:
         shutil.rmtree(folder, ignore_errors=True)
         if own_cluster is not None:

@@ -43,6 +43,27 @@ def test_tiled_pca_normals_equal_one_process(tmp_path, client):
         tiled.run(source, target, "smoothing", client=client)
 
 
+def test_bad_input_is_refused_and_left_as_it_was(tmp_path, client):
+    points = np.random.default_rng(4).uniform(size=(1000, 3))
+    source = write_points(tmp_path / "in.ply", points)
+    before = open(source, "rb").read()
+    with pytest.raises(ValueError, match="output"):
+        tiled.run(source, source, "normals", client=client)
+    ascii_source = tmp_path / "ascii.ply"
+    ascii_source.write_text("ply\nformat ascii 1.0\nelement vertex 1\nproperty double x\nproperty double y\n"
+                            "property double z\nend_header\n0 0 0\n")
+    with pytest.raises(ValueError, match="binary"):
+        tiled.run(str(ascii_source), str(tmp_path / "out.ply"), "normals", client=client)
+    with pytest.raises(ValueError, match="k"):
+        tiled.run(source, str(tmp_path / "out.ply"), "normals", client=client, k=1)
+    assert open(source, "rb").read() == before
+    # A coordinate that is not finite: the tile holding it fails, and no half-written output stays.
+    points[10, 2] = np.nan
+    with pytest.raises(ValueError, match="finite"):
+        tiled.run(write_points(tmp_path / "nan.ply", points), str(tmp_path / "out.ply"), "normals", client=client)
+    assert not (tmp_path / "out.ply").exists()
+
+
 @pytest.mark.parametrize("method", ["pca", "robust"])
 def test_tiled_normals_of_a_scan_equal_one_process(tmp_path, client, method):
     """Ties and outliers: the tiles break ties as one process does (by input index), and the
