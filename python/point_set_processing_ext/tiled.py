@@ -19,9 +19,10 @@ or from the shell, with the options of the psx command of the same name:
 
 Out of core: every pass over the input is a set of Dask tasks reading a range of rows of the
 (memory-mapped, binary) input PLY; each tile's points (owned and halo) go to numpy files in a work
-folder; each tile task reads its tile's files only and writes its owned points' rows into the
-output PLY, in the input's order, through a window of the file at a time. No process holds the
-whole cloud: the driver holds the tile plan and the few points to compute again.
+folder; each tile task reads its tile's files only and stages its owned points' results in
+pieces, one per window of the output PLY; one task per window writes the window whole, in the
+input's order. No process holds the whole cloud: the driver holds the tile plan and the few
+points to compute again.
 
 Global quantities are computed from all tiles exactly as one process computes them: the robust
 normals' noise scale σ̂ is the median of every point's plane residual (an exact selection over
