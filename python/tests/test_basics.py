@@ -120,20 +120,26 @@ def assert_ctrl_c_cancels(name, call, data):
     start = time.monotonic()
     call()
     whole = time.monotonic() - start
-    # Two tries: a busy machine can delay one (a handler run only after the return fails both).
-    for attempt in range(2):
-        timer = threading.Timer(0.1 * whole, lambda: os.kill(os.getpid(), signal.SIGINT))
-        start = time.monotonic()
-        timer.start()
-        try:
-            with pytest.raises(KeyboardInterrupt):
-                call()
-        finally:
-            timer.cancel()
-        cancelled = time.monotonic() - start
-        assert np.array_equal(data, original), name
-        if cancelled < 0.6 * whole:
-            break
+    # Python's own handler, whatever the launcher left: a shell that starts a job in the background
+    # without job control ignores SIGINT for it, and Python then installs no handler at all.
+    previous = signal.signal(signal.SIGINT, signal.default_int_handler)
+    try:
+        # Two tries: a busy machine can delay one (a handler run only after the return fails both).
+        for attempt in range(2):
+            timer = threading.Timer(0.1 * whole, lambda: os.kill(os.getpid(), signal.SIGINT))
+            start = time.monotonic()
+            timer.start()
+            try:
+                with pytest.raises(KeyboardInterrupt):
+                    call()
+            finally:
+                timer.cancel()
+            cancelled = time.monotonic() - start
+            assert np.array_equal(data, original), name
+            if cancelled < 0.6 * whole:
+                break
+    finally:
+        signal.signal(signal.SIGINT, previous)
     assert cancelled < 0.6 * whole, "%s: cancelled after %.2f s of %.2f s" % (name, cancelled, whole)
 
 
