@@ -43,6 +43,15 @@ def test_tiled_pca_normals_equal_one_process(tmp_path, client):
         tiled.run(source, target, "smoothing", client=client)
 
 
+def test_progress_shows_dasks_bar_for_each_pass(tmp_path, client, capsys):
+    points = np.random.default_rng(3).uniform(size=(20_000, 3))
+    source, target = write_points(tmp_path / "in.ply", points), str(tmp_path / "out.ply")
+    tiled.run(source, target, "normals", tiles=4, client=client, work_dir=str(tmp_path), progress=True)
+    # Planning, partition, tiles, assembly.
+    assert capsys.readouterr().out.count("100% Completed") == 4
+    assert np.array_equal(psx.ply.normals_of(psx.ply.read_ply(target)), psx.estimate_pca_normals(points))
+
+
 def test_bad_input_is_refused_and_left_as_it_was(tmp_path, client):
     points = np.random.default_rng(4).uniform(size=(1000, 3))
     source = write_points(tmp_path / "in.ply", points)
