@@ -29,6 +29,7 @@ normals' noise scale σ̂ is the median of every point's plane residual (an exac
 the tiles' values) and the mean of every nearest-neighbor distance, summed in the input's order.
 """
 import argparse
+import ctypes
 import os
 import shutil
 import sys
@@ -68,8 +69,14 @@ class Table:
         types = {self.dtype[name] for name in self.values}
         # The pieces hold the values as one matrix, of their common type.
         self.value_type = types.pop() if len(types) == 1 else np.dtype("<f8")
-        # Rows of one type throughout are written as a matrix, fields as its columns.
-        self.uniform = len({self.dtype[name] for name in self.dtype.names}) == 1
+        # Rows of one type throughout are written as a matrix, fields as its columns: x y z as
+        # its first three and the values as a block of columns, when they are laid out so.
+        names = list(self.dtype.names)
+        self.uniform = len({self.dtype[name] for name in names}) == 1
+        first = names.index(self.values[0]) if self.values else 0
+        self.xyz_columns = self.uniform and names[:3] == ["x", "y", "z"]
+        self.value_columns = (slice(first, first + len(self.values))
+                              if self.uniform and names[first:first + len(self.values)] == self.values else None)
 
     @classmethod
     def create_ply(cls, path, dtype, count, pieces):
@@ -106,12 +113,10 @@ class Table:
         begin = window * self.rows_per_window
         end = min(self.count, begin + self.rows_per_window)
         rows = np.empty(end - begin, dtype=self.dtype)  # every row is written, or the run fails
-        names = list(self.dtype.names)
-        matrix = rows.view(self.dtype[0]).reshape(len(rows), len(names)) if self.uniform else None
-        columns = [names.index(field) for field in self.values]
-        if "x" in names:
+        matrix = rows.view(self.dtype[0]).reshape(len(rows), len(self.dtype.names)) if self.uniform else None
+        if "x" in self.dtype.names:
             block = positions(source, begin, end)
-            if matrix is not None and names[:3] == ["x", "y", "z"]:
+            if self.xyz_columns:
                 matrix[:, :3] = block
             else:
                 for axis, name in enumerate("xyz"):
@@ -122,8 +127,8 @@ class Table:
             if name.endswith(".npz"):
                 piece = np.load(os.path.join(directory, name))
                 at, values = piece["index"] - begin, piece["values"]
-                if matrix is not None and columns == list(range(columns[0], columns[0] + len(columns))):
-                    matrix[at, columns[0]:columns[0] + len(columns)] = values
+                if self.value_columns is not None:
+                    matrix[at, self.value_columns] = values
                 else:
                     for j, field in enumerate(self.values):
                         rows[field][at] = values[:, j]
@@ -205,11 +210,13 @@ class NormalsStage(Stage):
     def phases(self):
         return ("normals",) if self.options["method"] == "pca" else ("noise_terms", "normals")
 
+    def reaches_k_nearest_only(self, phase):
+        """PCA normals and the noise terms depend on the k nearest alone."""
+        return phase == "noise_terms" or self.options["method"] == "pca"
+
     def first_halo(self, phase, reach_of):
         k = self.options["k"]
-        if phase == "noise_terms" or self.options["method"] == "pca":
-            return reach_of(k)
-        return reach_of(2 * k) + reach_of(k)
+        return reach_of(k) if self.reaches_k_nearest_only(phase) else reach_of(2 * k) + reach_of(k)
 
     def properties(self):
         return [("nx", np.float64), ("ny", np.float64), ("nz", np.float64)]
@@ -244,9 +251,7 @@ class NormalsStage(Stage):
         # true candidate j lies within r, and j's k-th nearest within d_ij + r_k(i) <= 2 r (that
         # ball around j holds i and i's k nearest), so the true reach is at most 3 r; and r is
         # at most the 2k-th distance in the tile, which is at most the reach the tile measured.
-        if phase == "noise_terms" or self.options["method"] == "pca":
-            return reach
-        return 3.0 * reach
+        return reach if self.reaches_k_nearest_only(phase) else 3.0 * reach
 
 
 STAGES = {"normals": NormalsStage}
@@ -459,7 +464,7 @@ def gather_task(path, begin, end, chunk, folder, requests):
         marked = np.unique(np.concatenate(marked))
         cells = np.minimum(np.floor((block[near] - origin) / width).astype(np.int64), shape - 1)
         picked = near[np.isin(key(cells), marked)]
-        ids = begin + picked.astype(np.int64)
+        ids = begin + picked
         save_part(os.path.join(folder, "tile_%d" % t), chunk, block[picked], ids, np.isin(ids, index))
         written += len(picked)
     return written
@@ -472,6 +477,15 @@ def read_tile(directory):
     parts = [np.load(os.path.join(directory, name)) for name in names]
     return (np.concatenate([p["points"] for p in parts]), np.concatenate([p["index"] for p in parts]),
             np.concatenate([p["owned"] for p in parts]))
+
+
+def release_freed_memory():
+    """Returns the memory freed by a task to the system (glibc's malloc_trim), so that a worker's
+    peak is one task's, not the sum of what the heaps of its tasks kept; a no-op elsewhere."""
+    try:
+        ctypes.CDLL("libc.so.6").malloc_trim(0)
+    except (OSError, AttributeError):
+        pass
 
 
 def tile_task(stage_name, options, phase, context, directory, check, table, piece):
@@ -489,24 +503,30 @@ def tile_task(stage_name, options, phase, context, directory, check, table, piec
     points, index, owned = read_tile(directory)
     if check[0] == "box":
         _, low, high, halo = check
-        # The tile was cut with the widest halo of the stage's phases: this phase's is enough.
+        # The tile was cut with the widest halo of the stage's phases; this phase reads only its
+        # own (no copy when they are the same). The margins are computed after the stage: held
+        # through it, they and their temporaries raised a worker's peak by 40-50 MB at 10^7.
         inside = np.all((points >= low - halo) & (points <= high + halo), axis=1)
-        points, index, owned = points[inside], index[inside], owned[inside]
+        if not inside.all():
+            points, index, owned = points[inside], index[inside], owned[inside]
     if not owned.any():
         return empty
     values, reach = stage.compute(phase, points, context)
     if check[0] == "box":
-        # Strictly inside the grown box: a point on its edge may be outside the tile.
+        # How far each point is from leaving the grown box; strictly inside, since a point on
+        # its edge may be outside the tile.
         margin = np.minimum(points - (low - halo), (high + halo) - points).min(axis=1)
     else:
         _, requested, radii = check
         margin = np.full(len(points), -np.inf)
-        at = np.searchsorted(requested, index[owned])
-        margin[owned] = radii[at]
+        margin[owned] = radii[np.searchsorted(requested, index[owned])]
     short = owned & ~(reach < margin)
     keep = owned & ~short
     table.stage(piece, index[keep], {name: values[name][keep] for name in table.values})
-    return (int(keep.sum()), index[short], points[short], stage.bound(phase, reach[short]) * RADIUS_SLACK)
+    result = (int(keep.sum()), index[short], points[short], stage.bound(phase, reach[short]) * RADIUS_SLACK)
+    del points, index, owned, values, reach, margin
+    release_freed_memory()
+    return result
 
 
 # --- running ---------------------------------------------------------------------------------
