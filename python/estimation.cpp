@@ -17,7 +17,7 @@ using Grid = psx::Grid_search<Kernel>;
 using Weights = psx::Directional_density_weights;
 
 py::dict shape_aware_sizes(const Coordinates& points, const Coordinates& normals, long k_min, long k_max,
-                           double sigmoid_a, double sigmoid_b, long thread_count)
+                           double sigmoid_a, double sigmoid_b, long thread_count, bool with_reach)
 {
   const double* rows = rows_of(points, "points");
   const std::size_t n = std::size_t(points.shape(0));
@@ -25,17 +25,25 @@ py::dict shape_aware_sizes(const Coordinates& points, const Coordinates& normals
   const Threads threads(thread_count);
   const std::vector<std::size_t> range = index_range(n);
   psx::Shape_aware_neighborhood_sizes sizes;
+  py::array_t<double> reach = package_array<double>({py::ssize_t(with_reach ? n : 0)});
+  double* reach_rows = reach.mutable_data();
   run_released(threads, [&](auto tag, const auto& callback) {
-    sizes = psx::select_shape_aware_neighborhood_sizes<decltype(tag)>(
-      range, psx::parameters::point_map(Array_point_map{rows})
-               .normal_map(Array_vector_input_map{normal_rows})
-               .sigmoid_a(sigmoid_a)
-               .sigmoid_b(sigmoid_b)
-               .k_min(non_negative(k_min, "k_min"))
-               .k_max(non_negative(k_max, "k_max"))
-               .callback(callback));
+    const auto np = psx::parameters::point_map(Array_point_map{rows})
+                      .normal_map(Array_vector_input_map{normal_rows})
+                      .sigmoid_a(sigmoid_a)
+                      .sigmoid_b(sigmoid_b)
+                      .k_min(non_negative(k_min, "k_min"))
+                      .k_max(non_negative(k_max, "k_max"))
+                      .callback(callback);
+    if(with_reach)
+      sizes = psx::select_shape_aware_neighborhood_sizes<decltype(tag)>(
+        range, np.neighborhood_reach_map(Array_value_map<double>{reach_rows}));
+    else
+      sizes = psx::select_shape_aware_neighborhood_sizes<decltype(tag)>(range, np);
   });
   py::dict result;
+  if(with_reach)
+    result["reach"] = reach;
   result["k_dim"] = array_of(sizes.k_dim);
   result["k_lambda"] = array_of(sizes.k_lambda);
   result["e_dim"] = array_of(sizes.e_dim);
@@ -210,13 +218,15 @@ void bind_estimation(py::module_& m)
   m.def("select_shape_aware_neighborhood_sizes", &shape_aware_sizes, py::arg("points"), py::arg("normals"),
         py::arg("k_min") = long(psx::defaults::k_min), py::arg("k_max") = long(psx::defaults::k_max),
         py::arg("sigmoid_a") = psx::defaults::sigmoid_a, py::arg("sigmoid_b") = psx::defaults::sigmoid_b,
-        py::arg("threads") = 0,
+        py::arg("threads") = 0, py::arg("reach") = false,
         "The shape-aware neighborhood size of every point (§1.4-§1.5): the k in [k_min, k_max]\n"
         "minimizing the eigen-entropies E^dim (1.11) and E^λ (1.12) of the covariance weighted by the\n"
         "sigmoid w^sig(a, b) (1.13) of the normals. points, normals: (n, 3) float64 (normals unit,\n"
         "sign free). Returns a dict: k_dim, k_lambda (n,) uint32, e_dim, e_lambda (n,) float64, and\n"
-        "failed_points (int64 indices: no non-degenerate k; k 0, measures NaN). Equals `psx\n"
-        "neighborhoods --normals input`. ValueError names a bad parameter; Ctrl-C cancels.");
+        "failed_points (int64 indices: no non-degenerate k; k 0, measures NaN); with reach=True also\n"
+        "reach (n,) float64, each point's k_max-th neighbor distance (`neighborhood_reach_map`;\n"
+        "infinite when the points are fewer than k_max + 1). Equals `psx neighborhoods --normals\n"
+        "input`. ValueError names a bad parameter; Ctrl-C cancels.");
 
   py::enum_<psx::Density_weight>(m, "DensityWeight", "Which directional density weight σ of §6.2.")
     .value("uniform", psx::Density_weight::uniform)

@@ -4,6 +4,7 @@
 // without the GIL. One file per family binds its functions (see bindings.h).
 #include "bindings.h"
 
+#include <CGAL/Point_set_processing_ext/defaults.h>
 #include <CGAL/Point_set_processing_ext/version.h>
 
 PYBIND11_MODULE(_core, m)
@@ -18,4 +19,15 @@ PYBIND11_MODULE(_core, m)
   psx_python::bind_vsa(m);
   psx_python::bind_metrics(m);
   psx_python::bind_reference_timing(m);
+  // The defaults the Python side needs as values (a tiled run's halo and its command's options),
+  // read from defaults.h rather than written a second time.
+  namespace defaults = CGAL::Point_set_processing_ext::defaults;
+  pybind11::dict values;
+  values["pca_k"] = defaults::pca_k;
+  values["k_min"] = defaults::k_min;
+  values["k_max"] = defaults::k_max;
+  values["sigmoid_a"] = defaults::sigmoid_a;
+  values["sigmoid_b"] = defaults::sigmoid_b;
+  values["density_k"] = defaults::density_k;
+  m.attr("_defaults") = values;
 }

@@ -109,7 +109,7 @@ py::tuple robust_noise_terms(const Coordinates& points, long k, long thread_coun
           psx::internal::local_plane(neighbors.size(), offset_at), neighbors.size(), offset_at);
         r[i] = terms.residual;
         d[i] = terms.nearest;
-        h[i] = neighbors.empty() ? 0. : std::sqrt(neighbors.back().squared_distance);
+        h[i] = psx::internal::k_nearest_reach(neighbors, std::size_t(k));
       },
       callback);
   });
@@ -132,7 +132,8 @@ void bind_normals(py::module_& m)
     "points: (n, 3) float64 (other dtypes are converted). k: neighbors, >= 2 (default 16).\n"
     "Returns (n, 3) float64 in input order; zero where the neighborhood is degenerate. With\n"
     "reach=True, returns (normals, reach): reach (n,) float64 is each point's k-th neighbor\n"
-    "distance, the farthest point its normal depends on (`neighborhood_reach_map`).\n"
+    "distance, the farthest point its normal depends on (`neighborhood_reach_map`; infinite when\n"
+    "the points are fewer than k + 1).\n"
     "Raises ValueError naming the parameter for k < 2 or a bad shape, and for empty or\n"
     "non-finite input; Ctrl-C cancels it (KeyboardInterrupt). threads: 0 every core (TBB),\n"
     "1 sequential, n at most n. Equals `psx normals --method pca --k K --orient none`.");
@@ -167,7 +168,8 @@ void bind_normals(py::module_& m)
   m.def("_robust_noise_terms", &robust_noise_terms, py::arg("points"), py::arg("k") = psx::defaults::pca_k,
         py::arg("threads") = 0,
         "For tiled runs: (residual, nearest, reach), float64 (n,) each: the mean squared residual of each\n"
-        "point's PCA plane, its nearest neighbor's distance, and its k-th neighbor's distance.");
+        "point's PCA plane, its nearest neighbor's distance, and its k-th neighbor's distance (infinite\n"
+        "when the points are fewer than k + 1).");
   m.def(
     "_robust_noise_scale",
     [](double median_residual, double mean_nearest) {

@@ -6,7 +6,11 @@ each tile count of `--tiles`; each process reports its own peak resident memory 
 floors: each worker's peak <= 0.25x the single process's, total time <= 1.5x, at 16 tiles.
 
     PYTHONPATH=build/python /usr/bin/python3 benchmark/Point_set_processing_ext/tiled_benchmark.py \
-        [--points 10000000] [--tiles 4,16] [--workers 2] [--k 16] [--method pca|robust] [--work /tmp] [--json]
+        [--points 10000000] [--tiles 4,16] [--workers 2] [--stage normals|neighborhoods] [--k 16]
+        [--method pca|robust] [--work /tmp] [--json]
+
+The neighborhoods stage (the shape-aware sizes, k_max = 20) reads the input's normals: the
+points get (0, 0, 1), which weighs every neighbor 1 and costs what any normals cost.
 """
 import argparse
 import json
@@ -23,17 +27,28 @@ MEMORY_FLOOR = 0.25
 TIME_FLOOR = 1.5
 
 
-def single(path, output, k, method):
+def single(path, output, stage, k, method):
     """The stage in this process: the whole cloud in memory."""
     import point_set_processing_ext as psx
     properties = psx.ply.read_ply(path)
     points = psx.ply.points_of(properties)
-    del properties
-    estimate = psx.estimate_pca_normals if method == "pca" else psx.estimate_robust_normals
-    normals = estimate(points, k=k)
-    psx.ply.write_ply(output, {"x": points[:, 0], "y": points[:, 1], "z": points[:, 2],
-                               "nx": normals[:, 0], "ny": normals[:, 1], "nz": normals[:, 2]})
+    if stage == "normals":
+        del properties
+        estimate = psx.estimate_pca_normals if method == "pca" else psx.estimate_robust_normals
+        normals = estimate(points, k=k)
+        values = {"nx": normals[:, 0], "ny": normals[:, 1], "nz": normals[:, 2]}
+    else:
+        normals = psx.ply.normals_of(properties)
+        del properties
+        sizes = psx.select_shape_aware_neighborhood_sizes(points, normals)
+        values = {name: sizes[name] for name in compared(stage)}
+    psx.ply.write_ply(output, {"x": points[:, 0], "y": points[:, 1], "z": points[:, 2], **values})
     print(json.dumps({"peak_bytes": peak_rss()}))
+
+
+def compared(stage):
+    """The properties the stage computes."""
+    return ("nx", "ny", "nz") if stage == "normals" else ("k_dim", "k_lambda", "e_dim", "e_lambda")
 
 
 def peak_rss():
@@ -52,14 +67,15 @@ def main():
     parser.add_argument("--points", type=int, default=10_000_000)
     parser.add_argument("--tiles", default="4,16")
     parser.add_argument("--workers", type=int, default=2)
-    parser.add_argument("--k", type=int, default=16)
+    parser.add_argument("--stage", default="normals", choices=["normals", "neighborhoods"])
+    parser.add_argument("--k", type=int, default=16, help="normals: k")
     parser.add_argument("--method", default="pca", choices=["pca", "robust"])
     parser.add_argument("--work", default=None, help="folder of the files (default: a temporary one)")
     parser.add_argument("--json", action="store_true")
     parser.add_argument("--single", nargs=2, metavar=("IN", "OUT"), help=argparse.SUPPRESS)
     args = parser.parse_args()
     if args.single:
-        single(args.single[0], args.single[1], args.k, args.method)
+        single(args.single[0], args.single[1], args.stage, args.k, args.method)
         return
 
     import distributed
@@ -72,18 +88,23 @@ def main():
         source = os.path.join(folder, "input.ply")
         rng = np.random.default_rng(1)
         points = rng.uniform(size=(args.points, 3)) * np.array([4.0, 2.0, 1.0])
-        psx.ply.write_ply(source, {"x": points[:, 0], "y": points[:, 1], "z": points[:, 2]})
-        del points
+        columns = {"x": points[:, 0], "y": points[:, 1], "z": points[:, 2]}
+        if args.stage == "neighborhoods":
+            columns.update({"nx": np.zeros(args.points), "ny": np.zeros(args.points), "nz": np.ones(args.points)})
+        psx.ply.write_ply(source, columns)
+        del points, columns
 
         start = time.perf_counter()
         done = subprocess.run([sys.executable, __file__, "--single", source, os.path.join(folder, "single.ply"),
-                               "--k", str(args.k), "--method", args.method], check=True, capture_output=True,
+                               "--stage", args.stage, "--k", str(args.k), "--method", args.method], check=True,
+                              capture_output=True,
                               text=True)
         single_seconds = time.perf_counter() - start
         single_memory = json.loads(done.stdout.strip().splitlines()[-1])["peak_bytes"]
         reference = psx.ply.read_ply(os.path.join(folder, "single.ply"), mmap=True)
 
-        results = {"points": args.points, "workers": args.workers, "k": args.k, "method": args.method,
+        options = {"k": args.k, "method": args.method} if args.stage == "normals" else {}
+        results = {"points": args.points, "workers": args.workers, "stage": args.stage, **options,
                    "single_seconds": single_seconds, "single_peak_bytes": single_memory, "tiled": []}
         for tiles in [int(t) for t in args.tiles.split(",")]:
             cluster = tiled.local_cluster(args.workers)
@@ -91,15 +112,15 @@ def main():
             try:
                 target = os.path.join(folder, "tiled_%d.ply" % tiles)
                 start = time.perf_counter()
-                summary = tiled.run(source, target, "normals", tiles=tiles, client=client, work_dir=folder,
-                                    k=args.k, method=args.method)
+                summary = tiled.run(source, target, args.stage, tiles=tiles, client=client, work_dir=folder,
+                                    **options)
                 seconds = time.perf_counter() - start
                 worker_peaks = list(client.run(peak_rss).values())
             finally:
                 client.close()
                 cluster.close()
             written = psx.ply.read_ply(target, mmap=True)
-            equal = all(np.array_equal(written[c], reference[c]) for c in ("nx", "ny", "nz"))
+            equal = all(np.array_equal(written[c], reference[c], equal_nan=True) for c in compared(args.stage))
             row = {"tiles": tiles, "seconds": seconds, "time_ratio": seconds / single_seconds,
                    "worker_peak_bytes": max(worker_peaks), "memory_ratio": max(worker_peaks) / single_memory,
                    "rounds": summary["rounds"], "recomputed": summary["recomputed"], "halo": summary["halo"],

@@ -6,6 +6,7 @@
 #include <CGAL/Point_set_3.h>
 #include <CGAL/Point_set_3/IO.h>
 
+#include <algorithm>
 #include <iostream>
 
 namespace psx = CGAL::Point_set_processing_ext;
@@ -29,8 +30,14 @@ int main(int argc, char** argv)
   }
   // a: neighbors whose normals differ more than (2a - 1) in cosine get weight 0 (a = 0.75:
   // beyond 60 degrees); b: how softly the weight rises to 1 (b = 1 softest, infinity = a step).
+  // The reach (the k_max-th neighbor's distance) goes to a property: how far each choice looks.
+  auto reach = points.add_property_map<double>("reach", 0.).first;
   const auto sizes = psx::select_shape_aware_neighborhood_sizes<CGAL::Parallel_tag>(
-    points, psx::parameters::normal_map(points.normal_map()).sigmoid_a(0.75).sigmoid_b(1.));
+    points,
+    psx::parameters::normal_map(points.normal_map()).sigmoid_a(0.75).sigmoid_b(1.).neighborhood_reach_map(reach));
+  double farthest = 0.;
+  for(const auto item : points)
+    farthest = std::max(farthest, reach[item]);
 
   auto k_dim = points.add_property_map<int>("k_dim", 0).first;
   std::size_t i = 0;
@@ -38,6 +45,7 @@ int main(int argc, char** argv)
     k_dim[*it] = int(sizes.k_dim[i]);
   const auto e = sizes.e_dim_statistics();
   std::cout << "E_dim min " << e.min << " max " << e.max << " avg (1.15) " << e.mean << " sd "
-            << e.standard_deviation << "; " << sizes.failed_points.size() << " failed points\n";
+            << e.standard_deviation << "; " << sizes.failed_points.size() << " failed points; farthest reach "
+            << farthest << "\n";
   return sizes.failed_points.empty() ? 0 : 1;
 }

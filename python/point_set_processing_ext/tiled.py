@@ -62,25 +62,29 @@ class Table:
     Scattering rows through a memory map instead faults in every page of the file once per tile
     when the input is not in spatial order."""
 
-    def __init__(self, path, offset, dtype, count, pieces):
+    def __init__(self, path, offset, dtype, count, pieces, copied=()):
         self.path, self.offset, self.dtype, self.count, self.pieces = path, offset, np.dtype(dtype), count, pieces
         self.rows_per_window = max(1, WINDOW // self.dtype.itemsize)
-        self.values = [name for name in self.dtype.names if name not in ("x", "y", "z")]
+        # Fields copied from the input's vertex properties of the same names (x y z, and the
+        # normals a stage reads), and the values the tiles stage.
+        self.copied = list(copied)
+        self.values = [name for name in self.dtype.names if name not in self.copied]
         types = {self.dtype[name] for name in self.values}
-        # The pieces hold the values as one matrix, of their common type.
+        # The pieces hold the values as one matrix, of their common type (exact for the int32
+        # sizes too).
         self.value_type = types.pop() if len(types) == 1 else np.dtype("<f8")
-        # Rows of one type throughout are written as a matrix, fields as its columns: x y z as
-        # its first three and the values as a block of columns, when they are laid out so.
+        # Rows of one type throughout are written as a matrix, fields as its columns: the copied
+        # fields as its first columns and the values as a block of columns, when laid out so.
         names = list(self.dtype.names)
         self.uniform = len({self.dtype[name] for name in names}) == 1
         first = names.index(self.values[0]) if self.values else 0
-        self.xyz_columns = self.uniform and names[:3] == ["x", "y", "z"]
+        self.copied_columns = self.uniform and names[:len(self.copied)] == self.copied
         self.value_columns = (slice(first, first + len(self.values))
                               if self.uniform and names[first:first + len(self.values)] == self.values else None)
 
     @classmethod
-    def create_ply(cls, path, dtype, count, pieces):
-        return cls(path, ply.create_ply(path, dtype, count), dtype, count, pieces)
+    def create_ply(cls, path, dtype, count, pieces, copied):
+        return cls(path, ply.create_ply(path, dtype, count), dtype, count, pieces, copied)
 
     @classmethod
     def create(cls, path, dtype, count, pieces):
@@ -108,19 +112,19 @@ class Table:
             os.replace(target + ".partial", target)
 
     def assemble(self, window, source):
-        """Writes window `window` of the table from its pieces and, for x y z, the rows of the
-        input PLY `source`. Returns the number of rows the pieces held."""
+        """Writes window `window` of the table from its pieces and, for the copied fields, the
+        rows of the input PLY `source`. Returns the number of rows the pieces held."""
         begin = window * self.rows_per_window
         end = min(self.count, begin + self.rows_per_window)
         rows = np.empty(end - begin, dtype=self.dtype)  # every row is written, or the run fails
         matrix = rows.view(self.dtype[0]).reshape(len(rows), len(self.dtype.names)) if self.uniform else None
-        if "x" in self.dtype.names:
-            block = positions(source, begin, end)
-            if self.xyz_columns:
-                matrix[:, :3] = block
+        if self.copied:
+            block = vertex_columns(source, self.copied, begin, end)
+            if self.copied_columns:
+                matrix[:, :len(self.copied)] = block
             else:
-                for axis, name in enumerate("xyz"):
-                    rows[name] = block[:, axis]
+                for j, name in enumerate(self.copied):
+                    rows[name] = block[:, j]
         directory = os.path.join(self.pieces, "window_%d" % window)
         held = 0
         for name in sorted(os.listdir(directory)) if os.path.isdir(directory) else []:
@@ -155,16 +159,24 @@ class Stage:
     """One per-point stage: its passes over the tiles, how far a point's result reaches, and the
     PLY properties it writes (those of the psx command of the same name).
 
-    A pass computes `compute(phase, points, context)` on each tile: (values by name, reach of
-    each point). `bound(phase, reach)` is a radius that surely holds every point a result
-    depends on, given the reach the point had in a tile (a subset of the input)."""
+    A pass computes `compute(phase, points, attributes, context)` on each tile: (values by name,
+    reach of each point); `attributes` are the tile's rows of the input properties `inputs`
+    (None if none), which the output carries too, after x y z. `bound(phase, reach)` is a radius
+    that surely holds every point a result depends on, given the reach the point had in a tile
+    (a subset of the input)."""
 
     name = None
+    inputs = ()
 
     def __init__(self, **options):
         self.options = options
 
     phases = ()
+
+    @staticmethod
+    def add_arguments(parser):
+        """The stage's options on the command line, as the psx command's."""
+        raise NotImplementedError
 
     def first_halo(self, phase, reach_of):
         """The first halo width of `phase`, from `reach_of(k)`: the k-nearest reach estimated
@@ -178,7 +190,7 @@ class Stage:
     def run(self, tiler):
         raise NotImplementedError
 
-    def compute(self, phase, points, context):
+    def compute(self, phase, points, attributes, context):
         raise NotImplementedError
 
     def bound(self, phase, reach):
@@ -196,7 +208,7 @@ class NormalsStage(Stage):
 
     name = "normals"
 
-    def __init__(self, method="pca", k=16, orient="none"):
+    def __init__(self, method="pca", k=_core._defaults["pca_k"], orient="none"):
         if method not in ("pca", "robust"):
             raise ValueError("`method` must be pca or robust, got %r" % (method,))
         if orient != "none":
@@ -205,6 +217,12 @@ class NormalsStage(Stage):
         if int(k) < 2:
             raise ValueError("`k` must be >= 2, got %r" % (k,))
         super().__init__(method=method, k=int(k), orient=orient)
+
+    @staticmethod
+    def add_arguments(parser):
+        parser.add_argument("--method", default="pca", help="pca or robust")
+        parser.add_argument("--k", type=int, default=_core._defaults["pca_k"])
+        parser.add_argument("--orient", default="none", help="none (orientation is global)")
 
     @property
     def phases(self):
@@ -233,7 +251,7 @@ class NormalsStage(Stage):
         tiler.tile_pass("normals", context, tiler.output)
         return context
 
-    def compute(self, phase, points, context):
+    def compute(self, phase, points, attributes, context):
         k = self.options["k"]
         if phase == "noise_terms":
             residual, nearest, reach = _core._robust_noise_terms(points, k=k, threads=1)
@@ -254,7 +272,61 @@ class NormalsStage(Stage):
         return reach if self.reaches_k_nearest_only(phase) else 3.0 * reach
 
 
-STAGES = {"normals": NormalsStage}
+class NeighborhoodsStage(Stage):
+    """`psx neighborhoods --normals input`: the shape-aware neighborhood sizes k_dim, k_lambda and
+    their eigen-entropies e_dim, e_lambda, from the input's normals. A point's choice depends on
+    its k_max nearest and their normals, which the tiles carry; nothing is global."""
+
+    name = "neighborhoods"
+    inputs = ("nx", "ny", "nz")
+
+    def __init__(self, normals="input", k_min=_core._defaults["k_min"], k_max=_core._defaults["k_max"],
+                 sigmoid_a=_core._defaults["sigmoid_a"], sigmoid_b=_core._defaults["sigmoid_b"]):
+        if normals != "input":
+            raise ValueError("`normals` must be input in tiles: the mesh's vertex normals need the mesh, "
+                             "and PCA normals can be tiled first (stage normals) and given as the input's")
+        super().__init__(normals=normals, k_min=int(k_min), k_max=int(k_max), sigmoid_a=float(sigmoid_a),
+                         sigmoid_b=float(sigmoid_b))
+        # The C++ layer checks the parameters (ValueError naming one) on three points, before
+        # any task starts.
+        corner = np.eye(3)
+        self.sizes(corner, corner)
+
+    @staticmethod
+    def add_arguments(parser):
+        parser.add_argument("--normals", default="input", help="input (the input's nx ny nz)")
+        parser.add_argument("--k-min", type=int, default=_core._defaults["k_min"])
+        parser.add_argument("--k-max", type=int, default=_core._defaults["k_max"])
+        parser.add_argument("--sigmoid-a", type=float, default=_core._defaults["sigmoid_a"])
+        parser.add_argument("--sigmoid-b", type=float, default=_core._defaults["sigmoid_b"])
+
+    phases = ("sizes",)
+
+    def sizes(self, points, normals):
+        o = self.options
+        return _core.select_shape_aware_neighborhood_sizes(points, normals, k_min=o["k_min"], k_max=o["k_max"],
+                                                           sigmoid_a=o["sigmoid_a"], sigmoid_b=o["sigmoid_b"],
+                                                           threads=1, reach=True)
+
+    def first_halo(self, phase, reach_of):
+        return reach_of(self.options["k_max"])
+
+    def properties(self):
+        return [("k_dim", np.int32), ("k_lambda", np.int32), ("e_dim", np.float64), ("e_lambda", np.float64)]
+
+    def run(self, tiler):
+        tiler.tile_pass("sizes", {}, tiler.output)
+        return {}
+
+    def compute(self, phase, points, attributes, context):
+        result = self.sizes(points, attributes)
+        return {name: result[name] for name in ("k_dim", "k_lambda", "e_dim", "e_lambda")}, result["reach"]
+
+    def bound(self, phase, reach):
+        return reach  # the k_max nearest: as NormalsStage.bound
+
+
+STAGES = {stage.name: stage for stage in (NormalsStage, NeighborhoodsStage)}
 
 
 # --- global quantities, exactly as one process computes them -----------------------------------
@@ -296,10 +368,15 @@ def chunks(count):
         yield begin, min(count, begin + CHUNK)
 
 
+def vertex_columns(path, names, begin, end):
+    """Rows begin:end of the input's vertex properties `names`, (m, len(names)) float64."""
+    properties = ply.read_ply(path, mmap=True)
+    return np.column_stack([np.asarray(properties[c][begin:end], dtype=np.float64) for c in names])
+
+
 def positions(path, begin, end):
     """Rows begin:end of the input's x y z, (m, 3) float64."""
-    properties = ply.read_ply(path, mmap=True)
-    return np.column_stack([np.asarray(properties[c][begin:end], dtype=np.float64) for c in ("x", "y", "z")])
+    return vertex_columns(path, ("x", "y", "z"), begin, end)
 
 
 def plan_task(path, begin, end, picks):
@@ -382,21 +459,24 @@ def cells_of(values, cuts):
 
 # --- the passes over the input ------------------------------------------------------------------
 
-def save_part(directory, chunk, points, index, owned):
-    """Writes a part of a tile atomically (a retried task rewrites it whole)."""
+def save_part(directory, chunk, points, attributes, index, owned):
+    """Writes a part of a tile atomically (a retried task rewrites it whole); `attributes`, the
+    rows of the input properties the stage reads, or None."""
     os.makedirs(directory, exist_ok=True)
     name = os.path.join(directory, "part_%d.npz" % chunk)
+    extra = {} if attributes is None else {"attributes": attributes}
     with open(name + ".partial", "wb") as stream:
-        np.savez(stream, points=points, index=index, owned=owned)
+        np.savez(stream, points=points, index=index, owned=owned, **extra)
     os.replace(name + ".partial", name)
 
 
-def partition_task(path, begin, end, chunk, cuts, halo, folder):
+def partition_task(path, inputs, begin, end, chunk, cuts, halo, folder):
     """Writes the points of rows begin:end into the tiles whose box grown by `halo` holds them:
-    folder/tile_T/part_<chunk>.npz, with their input indices and whether tile T owns them (the
-    points of each part in input order). O(m) per chunk: a point lies in its own tile and, when
-    within `halo` of a cut, in its neighbors' too."""
+    folder/tile_T/part_<chunk>.npz, with their input properties `inputs`, their input indices
+    and whether tile T owns them (the points of each part in input order). O(m) per chunk: a
+    point lies in its own tile and, when within `halo` of a cut, in its neighbors' too."""
     block = positions(path, begin, end)
+    attributes = vertex_columns(path, inputs, begin, end) if inputs else None
     sizes = [len(c) - 1 for c in cuts]
 
     def flat(cells):
@@ -432,20 +512,32 @@ def partition_task(path, begin, end, chunk, cuts, halo, folder):
     starts = np.flatnonzero(np.r_[True, tiles[1:] != tiles[:-1]])
     for first, last in zip(starts, np.r_[starts[1:], len(tiles)]):
         picked = np.sort(rows[first:last])  # in input order
-        save_part(os.path.join(folder, "tile_%d" % tiles[first]), chunk, block[picked], begin + picked,
-                  owner[picked] == tiles[first])
+        save_part(os.path.join(folder, "tile_%d" % tiles[first]), chunk, block[picked],
+                  None if attributes is None else attributes[picked], begin + picked, owner[picked] == tiles[first])
     return len(rows)
 
 
-def gather_task(path, begin, end, chunk, folder, requests):
+def gather_task(path, inputs, begin, end, chunk, folder, requests):
     """The second chance of the points whose reach crossed their tile's halo: writes every point
     of rows begin:end that lies within the radius of one of them, for each request
     {tile: (short indices, short points, radii)}, to folder/tile_T/part_<chunk>.npz, with
     owned = it is one of the short points. A grid of cells as wide as the largest radius finds
-    them (a superset of the balls: the cells their boxes touch)."""
+    them (a superset of the balls: the cells their boxes touch). An infinite radius (a result
+    computed on fewer points than its neighborhood asks for) gathers every point."""
     block = positions(path, begin, end)
+    attributes = vertex_columns(path, inputs, begin, end) if inputs else None
     written = 0
+
+    def save(t, picked, index):
+        ids = begin + picked
+        save_part(os.path.join(folder, "tile_%d" % t), chunk, block[picked],
+                  None if attributes is None else attributes[picked], ids, np.isin(ids, index))
+        return len(picked)
+
     for t, (index, points, radii) in requests.items():
+        if not np.isfinite(radii).all():
+            written += save(t, np.arange(len(block)), index)
+            continue
         width = 2.0 * float(radii.max())  # a box of side 2 r <= width spans at most 2 cells per axis
         origin = (points - radii[:, None]).min(axis=0)
         top = (points + radii[:, None]).max(axis=0)
@@ -463,19 +555,18 @@ def gather_task(path, begin, end, chunk, folder, requests):
         marked = [key(first + np.array(corner)) for corner in np.ndindex(2, 2, 2)]
         marked = np.unique(np.concatenate(marked))
         cells = np.minimum(np.floor((block[near] - origin) / width).astype(np.int64), shape - 1)
-        picked = near[np.isin(key(cells), marked)]
-        ids = begin + picked
-        save_part(os.path.join(folder, "tile_%d" % t), chunk, block[picked], ids, np.isin(ids, index))
-        written += len(picked)
+        written += save(t, near[np.isin(key(cells), marked)], index)
     return written
 
 
 def read_tile(directory):
-    """A tile's points, input indices and ownership flags, from its parts, in input order."""
+    """A tile's points, input attributes (None if the stage reads none), input indices and
+    ownership flags, from its parts, in input order."""
     names = [name for name in os.listdir(directory) if name.startswith("part_") and name.endswith(".npz")]
     names.sort(key=lambda name: int(name[len("part_"):-len(".npz")]))  # numerically: in input order
     parts = [np.load(os.path.join(directory, name)) for name in names]
-    return (np.concatenate([p["points"] for p in parts]), np.concatenate([p["index"] for p in parts]),
+    attributes = np.concatenate([p["attributes"] for p in parts]) if "attributes" in parts[0] else None
+    return (np.concatenate([p["points"] for p in parts]), attributes, np.concatenate([p["index"] for p in parts]),
             np.concatenate([p["owned"] for p in parts]))
 
 
@@ -500,7 +591,7 @@ def tile_task(stage_name, options, phase, context, directory, check, table, piec
     empty = (0, np.zeros(0, np.int64), np.zeros((0, 3)), np.zeros(0))
     if not os.path.isdir(directory):
         return empty
-    points, index, owned = read_tile(directory)
+    points, attributes, index, owned = read_tile(directory)
     if check[0] == "box":
         _, low, high, halo = check
         # The tile was cut with the widest halo of the stage's phases; this phase reads only its
@@ -509,9 +600,10 @@ def tile_task(stage_name, options, phase, context, directory, check, table, piec
         inside = np.all((points >= low - halo) & (points <= high + halo), axis=1)
         if not inside.all():
             points, index, owned = points[inside], index[inside], owned[inside]
+            attributes = None if attributes is None else attributes[inside]
     if not owned.any():
         return empty
-    values, reach = stage.compute(phase, points, context)
+    values, reach = stage.compute(phase, points, attributes, context)
     if check[0] == "box":
         # How far each point is from leaving the grown box; strictly inside, since a point on
         # its edge may be outside the tile.
@@ -520,11 +612,13 @@ def tile_task(stage_name, options, phase, context, directory, check, table, piec
         _, requested, radii = check
         margin = np.full(len(points), -np.inf)
         margin[owned] = radii[np.searchsorted(requested, index[owned])]
-    short = owned & ~(reach < margin)
+    # Exact: the reach stays strictly inside what the tile holds, or the tile holds every point
+    # (an infinite margin: a single tile, or an infinite radius gathered).
+    short = owned & ~((reach < margin) | (margin == np.inf))
     keep = owned & ~short
     table.stage(piece, index[keep], {name: values[name][keep] for name in table.values})
     result = (int(keep.sum()), index[short], points[short], stage.bound(phase, reach[short]) * RADIUS_SLACK)
-    del points, index, owned, values, reach, margin
+    del points, attributes, index, owned, values, reach, margin
     release_freed_memory()
     return result
 
@@ -551,7 +645,8 @@ class Tiler:
         reach_of = estimated_reach(sample, count)
         self.halos = {phase: HALO_SAFETY * stage.first_halo(phase, reach_of) for phase in stage.phases}
         self.halo = max(self.halos.values())
-        self.wait([client.submit(partition_task, path, b, e, c, self.cuts, self.halo, folder, pure=False, retries=3)
+        self.wait([client.submit(partition_task, path, stage.inputs, b, e, c, self.cuts, self.halo, folder,
+                                 pure=False, retries=3)
                    for c, (b, e) in enumerate(self.spans)])
 
     def wait(self, futures):
@@ -577,7 +672,8 @@ class Tiler:
             self.recomputed += sum(len(r[0]) for r in requests.values())
             folder = os.path.join(self.folder, "%s_again_%d" % (phase, round_number))
             shared = self.client.scatter([requests])[0]  # sent once, not once per task
-            self.wait([self.client.submit(gather_task, self.path, b, e, c, folder, shared, pure=False, retries=3)
+            self.wait([self.client.submit(gather_task, self.path, stage.inputs, b, e, c, folder, shared, pure=False,
+                                          retries=3)
                        for c, (b, e) in enumerate(self.spans)])
             tasks = {}
             for t, (index, _, radii) in requests.items():
@@ -613,14 +709,20 @@ def local_cluster(n_workers):
 
 
 def run(input, output, stage, tiles=8, client=None, n_workers=2, work_dir=None, progress=False, **parameters):
-    """Runs `stage` ("normals") on the binary PLY file `input` in `tiles` tiles on Dask and writes
-    the PLY file `output`: x y z and the stage's properties (float64), in the input's order, equal
-    to the single-process result for every point.
+    """Runs `stage` on the binary PLY file `input` in `tiles` tiles on Dask and writes the PLY
+    file `output`: x y z, the input properties the stage reads and the stage's properties, as
+    the psx command of the same name writes them, in the input's order and equal to the
+    single-process result for every point. Stages:
+
+    - "normals": nx ny nz (float64), PCA or robust, unoriented;
+    - "neighborhoods": nx ny nz (the input's), k_dim k_lambda (int32), e_dim e_lambda (float64),
+      the shape-aware sizes from the input's normals.
 
     client: a distributed.Client, a scheduler address, or None for a LocalCluster of `n_workers`
     processes (one thread each). The work folder (default: the system's temporary folder) and
     the input must be readable by every worker. parameters: the stage's options, named as the psx
-    command's (normals: method="pca" or "robust", k=16, orient="none"). progress: Dask's progress
+    command's (normals: method="pca" or "robust", k=16, orient="none"; neighborhoods:
+    normals="input", k_min=6, k_max=20, sigmoid_a=0.75, sigmoid_b=1). progress: Dask's progress
     bar for each pass. Returns a dict: points, tiles, halo (the first width, the widest of the
     stage's phases), rounds (1 when no point was computed again), recomputed (points computed
     again), and the stage's global quantities (robust normals: noise_scale).
@@ -637,6 +739,8 @@ def run(input, output, stage, tiles=8, client=None, n_workers=2, work_dir=None, 
         raise ValueError("`input` must be a binary PLY file (an ASCII one cannot be read in slices)")
     if not all(name in header.dtype.names for name in ("x", "y", "z")):
         raise ValueError("`input` has no x y z vertex properties")
+    if not all(name in header.dtype.names for name in job.inputs):
+        raise ValueError("`input` has no %s vertex properties (the %s stage reads them)" % (" ".join(job.inputs), stage))
     count = header.count
     if count == 0:
         raise ValueError("`input` has no points")
@@ -651,9 +755,10 @@ def run(input, output, stage, tiles=8, client=None, n_workers=2, work_dir=None, 
     folder = tempfile.mkdtemp(prefix="psx_tiled_", dir=work_dir)
     table = None
     try:
-        columns = [("x", np.float64), ("y", np.float64), ("z", np.float64)] + job.properties()
+        copied = ["x", "y", "z"] + list(job.inputs)
+        columns = [(name, np.float64) for name in copied] + job.properties()
         table = Table.create_ply(output, [(n, "<" + np.dtype(t).str[1:]) for n, t in columns], count,
-                                 os.path.join(folder, "output"))
+                                 os.path.join(folder, "output"), copied)
         tiler = Tiler(client, os.path.abspath(input), count, job, tiles, folder, table, progress)
         quantities = job.run(tiler)
         summary = {"points": count, "tiles": len(tiler.boxes), "halo": tiler.halo, "rounds": tiler.rounds,
@@ -674,27 +779,29 @@ def run(input, output, stage, tiles=8, client=None, n_workers=2, work_dir=None, 
 def main(argv=None):
     parser = argparse.ArgumentParser(prog="python3 -m point_set_processing_ext.tiled",
                                      description="A per-point stage of psx, tiled with halos on Dask.")
-    parser.add_argument("stage", choices=sorted(STAGES))
-    parser.add_argument("input")
-    parser.add_argument("output")
-    parser.add_argument("--tiles", type=int, default=8)
-    parser.add_argument("--workers", type=int, default=2)
-    parser.add_argument("--scheduler", help="address of a Dask scheduler (default: a local cluster)")
-    parser.add_argument("--work", help="the work folder, readable by every worker (default: a temporary one)")
-    parser.add_argument("--progress", action="store_true", help="Dask's progress bar for each pass")
-    parser.add_argument("--method", default="pca", help="normals: pca or robust")
-    parser.add_argument("--k", type=int, default=16)
-    parser.add_argument("--orient", default="none", help="normals: none (orientation is global)")
-    args = parser.parse_args(argv)
+    stages = parser.add_subparsers(dest="stage", required=True, metavar="STAGE")
+    for name in sorted(STAGES):
+        sub = stages.add_parser(name, help="as psx %s" % name)
+        sub.add_argument("input")
+        sub.add_argument("output")
+        sub.add_argument("--tiles", type=int, default=8)
+        sub.add_argument("--workers", type=int, default=2)
+        sub.add_argument("--scheduler", help="address of a Dask scheduler (default: a local cluster)")
+        sub.add_argument("--work", help="the work folder, readable by every worker (default: a temporary one)")
+        sub.add_argument("--progress", action="store_true", help="Dask's progress bar for each pass")
+        STAGES[name].add_arguments(sub)
+    args = vars(parser.parse_args(argv))
+    run_options = {key: args.pop(key) for key in ("input", "output", "stage", "tiles", "workers", "scheduler",
+                                                  "work", "progress")}
     try:
-        summary = run(args.input, args.output, args.stage, tiles=args.tiles, client=args.scheduler,
-                      n_workers=args.workers, work_dir=args.work, progress=args.progress, method=args.method, k=args.k,
-                      orient=args.orient)
+        summary = run(run_options["input"], run_options["output"], run_options["stage"], tiles=run_options["tiles"],
+                      client=run_options["scheduler"], n_workers=run_options["workers"], work_dir=run_options["work"],
+                      progress=run_options["progress"], **args)
     except ValueError as error:
         print("tiled: %s" % error, file=sys.stderr)
         return 2
-    print("wrote %s: %d points in %d tiles, %d computed again" % (args.output, summary["points"], summary["tiles"],
-                                                                 summary["recomputed"]))
+    print("wrote %s: %d points in %d tiles, %d computed again" % (run_options["output"], summary["points"],
+                                                                 summary["tiles"], summary["recomputed"]))
     return 0
 
 

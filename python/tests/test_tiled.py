@@ -21,9 +21,23 @@ def client():
     cluster.close()
 
 
-def write_points(path, points):
-    psx.ply.write_ply(str(path), {"x": points[:, 0], "y": points[:, 1], "z": points[:, 2]})
+def write_points(path, points, normals=None):
+    properties = {"x": points[:, 0], "y": points[:, 1], "z": points[:, 2]}
+    if normals is not None:
+        properties.update({"nx": normals[:, 0], "ny": normals[:, 1], "nz": normals[:, 2]})
+    psx.ply.write_ply(str(path), properties)
     return str(path)
+
+
+def unit_normals_of(points):
+    """PCA normals, with a fixed normal where the neighborhood is degenerate (the sizes refuse
+    a zero normal)."""
+    normals = psx.estimate_pca_normals(points, k=16)
+    normals[~normals.any(axis=1)] = (0.0, 0.0, 1.0)
+    return normals
+
+
+SIZES = ("k_dim", "k_lambda", "e_dim", "e_lambda")
 
 
 def test_tiled_pca_normals_equal_one_process(tmp_path, client):
@@ -41,6 +55,57 @@ def test_tiled_pca_normals_equal_one_process(tmp_path, client):
         tiled.run(source, target, "normals", client=client, method="jet")
     with pytest.raises(ValueError, match="stage"):
         tiled.run(source, target, "smoothing", client=client)
+
+
+def test_tiled_neighborhood_sizes_of_a_scan_equal_one_process(tmp_path, client):
+    """The shape-aware sizes read the input's normals: the tiles carry them with the points."""
+    points = scan_like(199_400, 600)
+    normals = unit_normals_of(points)
+    source, target = write_points(tmp_path / "in.ply", points, normals), str(tmp_path / "out.ply")
+    summary = tiled.run(source, target, "neighborhoods", tiles=8, client=client, work_dir=str(tmp_path), k_max=18)
+    written = psx.ply.read_ply(target)
+    expected = psx.select_shape_aware_neighborhood_sizes(points, normals, k_max=18)
+    assert list(written) == ["x", "y", "z", "nx", "ny", "nz", *SIZES]
+    assert written["k_dim"].dtype == np.int32
+    assert np.array_equal(psx.ply.points_of(written), points)
+    assert np.array_equal(psx.ply.normals_of(written), normals)
+    for name in SIZES:
+        assert np.array_equal(written[name], expected[name], equal_nan=True), name
+    assert summary["recomputed"] > 0  # the outliers
+    with pytest.raises(ValueError, match="nx ny nz"):
+        tiled.run(write_points(tmp_path / "bare.ply", points[:1000]), target, "neighborhoods", client=client)
+    with pytest.raises(ValueError, match="normals"):
+        tiled.run(source, target, "neighborhoods", client=client, normals="pca")
+    with pytest.raises(ValueError, match="k_max"):
+        tiled.run(source, target, "neighborhoods", client=client, k_min=8, k_max=7)
+    with pytest.raises(ValueError, match="sigmoid_a"):
+        tiled.run(source, target, "neighborhoods", client=client, sigmoid_a=1.5)
+
+
+@pytest.mark.parametrize("count, tiles", [(12, 2), (300, 16)])
+def test_tiles_of_fewer_points_than_a_neighborhood_are_not_taken_as_exact(tmp_path, client, monkeypatch, count,
+                                                                          tiles):
+    """A tile holding fewer points than a neighborhood asks for: its results would change with
+    any point added, however far, so their reach is infinite and they are computed again on
+    every point (with 12 points, the whole set is smaller than the 16 nearest)."""
+    monkeypatch.setattr(tiled, "HALO_SAFETY", 0.05)
+    points = np.random.default_rng(count).uniform(size=(count, 3)) * np.array([8.0, 1.0, 1.0])
+    normals = unit_normals_of(points)
+    source = write_points(tmp_path / "in.ply", points, normals)
+    def as_normals(normals):
+        return dict(zip(("nx", "ny", "nz"), normals.T))
+
+    sizes = psx.select_shape_aware_neighborhood_sizes(points, normals)
+    for stage, options, expected in [
+            ("normals", {"k": 16}, as_normals(psx.estimate_pca_normals(points, k=16))),
+            ("normals", {"k": 8, "method": "robust"}, as_normals(psx.estimate_robust_normals(points, k=8))),
+            ("neighborhoods", {}, {name: sizes[name] for name in SIZES})]:
+        target = str(tmp_path / "out.ply")
+        summary = tiled.run(source, target, stage, tiles=tiles, client=client, work_dir=str(tmp_path), **options)
+        assert summary["recomputed"] > 0
+        written = psx.ply.read_ply(target)
+        for name, values in expected.items():
+            assert np.array_equal(written[name], values, equal_nan=True), (stage, options, name)
 
 
 def test_progress_shows_dasks_bar_for_each_pass(tmp_path, client, capsys):
@@ -145,6 +210,30 @@ def test_the_command_line_writes_what_psx_normals_writes(tmp_path):
     theirs = run_psx("normals", points, None, "--method", "robust", "--k", "16", "--orient", "none")
     for name in ("x", "y", "z", "nx", "ny", "nz"):
         assert np.array_equal(ours[name], theirs[name]), name
+
+
+def test_the_command_line_writes_what_psx_neighborhoods_writes(tmp_path):
+    import subprocess
+    import sys
+
+    from helpers import run_psx
+
+    points = scan_like(40_000, 100, seed=8)
+    normals = unit_normals_of(points)
+    source, target = write_points(tmp_path / "in.ply", points, normals), str(tmp_path / "out.ply")
+    options = ["--k-min", "5", "--k-max", "16", "--sigmoid-a", "0.5", "--sigmoid-b", "2"]
+    done = subprocess.run([sys.executable, "-m", "point_set_processing_ext.tiled", "neighborhoods", source, target,
+                           "--tiles", "4", "--normals", "input", *options], capture_output=True, text=True)
+    assert done.returncode == 0, done.stderr
+    ours = psx.ply.read_ply(target)
+    theirs = run_psx("neighborhoods", points, normals, "--normals", "input", *options)
+    assert list(ours) == list(theirs)
+    for name in ours:
+        assert ours[name].dtype == theirs[name].dtype, name
+        assert np.array_equal(ours[name], theirs[name], equal_nan=True), name
+    refused = subprocess.run([sys.executable, "-m", "point_set_processing_ext.tiled", "neighborhoods", source, target,
+                              "--normals", "mesh"], capture_output=True, text=True)
+    assert refused.returncode == 2 and "normals" in refused.stderr
 
 
 def test_a_killed_worker_loses_no_tile(tmp_path):

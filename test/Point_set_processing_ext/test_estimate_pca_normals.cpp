@@ -141,4 +141,14 @@ TEST_CASE("PCA normals: the reach map holds each point's k-th neighbor distance"
     REQUIRE(reach[index] == Approx(distances[k - 1]).epsilon(1e-14));
     REQUIRE(plain.normal(index) == mapped.normal(index));
   }
+  // k points hold k - 1 others each: the normal would change with any point added, however far.
+  Point_set few;
+  few.add_normal_map();
+  for(std::size_t i = 0; i < k; ++i)
+    few.insert(sphere.points[i]);
+  auto few_reach = few.add_property_map<double>("reach", -1.).first;
+  REQUIRE(psx::estimate_pca_normals<CGAL::Sequential_tag>(
+    few, k, psx::parameters::normal_map(few.normal_map()).neighborhood_reach_map(few_reach)));
+  for(const auto item : few)
+    REQUIRE(few_reach[item] == std::numeric_limits<double>::infinity());
 }

@@ -257,6 +257,14 @@ TEST_CASE("Robust normals: a given noise scale, and the reach of each normal", "
       expected = std::max(expected, std::sqrt(squared) + plane_reach[j]);
     REQUIRE(reach[Point_set::Index(std::uint32_t(i))] == Approx(expected).epsilon(1e-14));
   }
+  // 2k points hold 2k - 1 candidates each: the reach is infinite (the normal would change with
+  // any point added).
+  Point_set few = without_normals(std::vector<Point>(sphere.points.begin(), sphere.points.begin() + 2 * k));
+  auto few_reach = few.add_property_map<double>("reach", -1.).first;
+  psx::estimate_robust_normals<CGAL::Sequential_tag>(
+    few, k, psx::parameters::normal_map(few.normal_map()).robust_noise_scale(sigma).neighborhood_reach_map(few_reach));
+  for(const auto item : few)
+    REQUIRE(few_reach[item] == std::numeric_limits<double>::infinity());
 
   // A noise scale that is no length is refused, the normals untouched.
   const std::vector<Vector> before = normals_of(wider);

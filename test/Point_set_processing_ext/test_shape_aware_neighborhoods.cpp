@@ -6,6 +6,7 @@
 #include <CGAL/Point_set_3.h>
 #include <CGAL/Polygon_mesh_processing/IO/polygon_mesh_io.h>
 #include <CGAL/Surface_mesh.h>
+#include <CGAL/property_map.h>
 
 #include <Eigen/Dense>
 #include <catch2/catch.hpp>
@@ -202,6 +203,47 @@ TEST_CASE("range overload on Point_set_3 equals the search overload and the docu
   REQUIRE(one_face > 0);
   REQUIRE(across > 0);
   CHECK(across_changed > across / 2);
+}
+
+TEST_CASE("the reach map holds each point's k_max-th neighbor distance, infinite in too small a set",
+          "[shape_aware]")
+{
+  // What a tiled run checks its halos with. Brute force on a noisy sphere, through both
+  // overloads (the search's map is keyed by the index); the sizes do not change with the map.
+  auto sphere = psx::generate_sphere(400, 1., 31);
+  psx::add_gaussian_noise(sphere, 0.2, psx::Noise_direction::random, 31);
+  const std::size_t k_max = 12, n = sphere.size();
+  CGAL::Point_set_3<Point> points;
+  points.add_normal_map();
+  for(std::size_t i = 0; i < n; ++i)
+    points.insert(sphere.points[i], sphere.normals[i]);
+  auto by_item = points.add_property_map<double>("reach", -1.).first;
+  const auto from_range = psx::select_shape_aware_neighborhood_sizes<CGAL::Parallel_tag>(
+    points, psx::parameters::normal_map(points.normal_map()).k_max(k_max).neighborhood_reach_map(by_item));
+  const psx::Kd_tree_search<Kernel> search(sphere.points);
+  std::vector<double> by_index(n, -1.);
+  const auto from_search = psx::select_shape_aware_neighborhood_sizes<CGAL::Sequential_tag>(
+    search, sphere.normals, psx::parameters::k_max(k_max).neighborhood_reach_map(CGAL::make_property_map(by_index)));
+  const auto plain = psx::select_shape_aware_neighborhood_sizes<CGAL::Sequential_tag>(
+    search, sphere.normals, psx::parameters::k_max(k_max));
+  REQUIRE(from_range.k_dim == plain.k_dim);
+  REQUIRE(from_search.e_lambda == plain.e_lambda);
+  for(std::size_t i = 0; i < n; ++i) {
+    std::vector<double> distances;
+    for(std::size_t j = 0; j < n; ++j)
+      if(j != i)
+        distances.push_back(std::sqrt(CGAL::squared_distance(sphere.points[i], sphere.points[j])));
+    std::nth_element(distances.begin(), distances.begin() + std::ptrdiff_t(k_max - 1), distances.end());
+    REQUIRE(by_index[i] == Approx(distances[k_max - 1]).epsilon(1e-14));
+    REQUIRE(by_item[CGAL::Point_set_3<Point>::Index(std::uint32_t(i))] == by_index[i]);
+  }
+  // k_max points hold k_max - 1 others: the choice would change with any point added.
+  std::vector<Point> few(sphere.points.begin(), sphere.points.begin() + std::ptrdiff_t(k_max));
+  std::vector<double> few_reach(k_max, -1.);
+  psx::select_shape_aware_neighborhood_sizes<CGAL::Sequential_tag>(
+    psx::Kd_tree_search<Kernel>(few), std::vector<Vector>(sphere.normals.begin(), sphere.normals.begin() + std::ptrdiff_t(k_max)),
+    psx::parameters::k_max(k_max).neighborhood_reach_map(CGAL::make_property_map(few_reach)));
+  REQUIRE(std::all_of(few_reach.begin(), few_reach.end(), [](double r) { return r == inf; }));
 }
 
 TEST_CASE("points whose neighborhoods all degenerate are reported", "[shape_aware][degenerate]")

@@ -10,6 +10,7 @@
 
 #include <CGAL/Point_set_processing_ext/Kd_tree_search.h>
 #include <CGAL/Point_set_processing_ext/internal/named_parameters.h>
+#include <CGAL/Point_set_processing_ext/internal/neighborhood_reach.h>
 #include <CGAL/Point_set_processing_ext/internal/weighted_covariance.h>
 
 #include <CGAL/boost/graph/named_params_helper.h>
@@ -69,25 +70,6 @@ void put_normals(PointRange& points, const NamedParameters& np, const std::vecto
   }
 }
 
-// Whether the caller asked for the reach of each point's result (`neighborhood_reach_map`).
-template <typename NamedParameters>
-constexpr bool wants_reach()
-{
-  return !CGAL::parameters::is_default_parameter<NamedParameters, internal_np::neighborhood_reach_map_t>::value;
-}
-
-// Writes `reach` (input order) into the `neighborhood_reach_map` of `np`, if it has one.
-template <typename PointRange, typename NamedParameters>
-void put_reach(const PointRange& points, const NamedParameters& np, const std::vector<double>& reach)
-{
-  if constexpr(wants_reach<NamedParameters>()) {
-    const auto reach_map = CGAL::parameters::get_parameter(np, internal_np::neighborhood_reach_map);
-    std::size_t i = 0;
-    for(const auto& item : points)
-      put(reach_map, item, reach[i++]);
-  }
-}
-
 } // namespace internal
 /// \endcond
 
@@ -104,7 +86,8 @@ void put_reach(const PointRange& points, const NamedParameters& np, const std::v
 ///        [0, 1]; returning false cancels, and then no normal is written),
 ///        `neighborhood_reach_map` (optional output, a writable property map from the point to
 ///        `double`: the distance to the k-th nearest neighbor, the farthest point the normal
-///        depends on; a tiled run checks its halo with it).
+///        depends on, infinite when the set holds fewer than k other points; a tiled run checks
+///        its halo with it).
 ///
 /// Degenerate neighborhoods (all k points at one spot) get the zero vector. Normals come out
 /// with arbitrary signs: orient them with `orient_normals()`.
@@ -145,8 +128,8 @@ bool estimate_pca_normals(PointRange& points, const NeighborSearch& search, unsi
   const bool complete = internal::for_each_neighborhood_in_spatial_order<ConcurrencyTag>(
     search, Neighborhood::k_nearest(k),
     [&](std::size_t s, std::size_t i, const std::vector<Neighbor>& neighbors) {
-      if(internal::wants_reach<NamedParameters>() && !neighbors.empty())
-        reach[i] = std::sqrt(neighbors.back().squared_distance);
+      if(internal::wants_reach<NamedParameters>())
+        reach[i] = internal::k_nearest_reach(neighbors, k);
       // The point itself (offset 0) and its k nearest neighbors, as CGAL's estimator.
       normals[i] = internal::pca_normal(neighbors.size() + 1, internal::with_origin_first([&](std::size_t j) {
                                           return internal::offset_in_spatial_order(search, s, neighbors[j].position);

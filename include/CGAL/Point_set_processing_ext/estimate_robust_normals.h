@@ -26,6 +26,7 @@
 #include <array>
 #include <cmath>
 #include <functional>
+#include <limits>
 #include <optional>
 #include <vector>
 
@@ -232,8 +233,8 @@ bool robust_normals(const NeighborSearch& search, unsigned int k, const Robust_n
            const Noise_terms terms = noise_terms(planes[i], count, offset_at);
            residuals[i] = terms.residual;
            nearest[i] = terms.nearest;
-           if(reach && count > 0)
-             plane_reach[i] = length3(offset_at(count - 1));
+           if(reach) // infinite when the set holds fewer than k other points
+             plane_reach[i] = nbrs.size() < k ? std::numeric_limits<double>::infinity() : length3(offset_at(count - 1));
          }
        },
        part(0.5, 0.25)))
@@ -253,7 +254,7 @@ bool robust_normals(const NeighborSearch& search, unsigned int k, const Robust_n
           [&](std::size_t j) { return offset(search, i, nbrs.index(j)); },
           [&](std::size_t j) -> const Local_plane& { return planes[j]; }, sigma, options);
         if(reach) {
-          double farthest = plane_reach[i];
+          double farthest = count < candidates ? std::numeric_limits<double>::infinity() : plane_reach[i];
           for(std::size_t j = 0; j < count; ++j)
             farthest = (std::max)(farthest, length3(offset(search, i, nbrs.index(j))) + plane_reach[nbrs.index(j)]);
           (*reach)[i] = farthest;
@@ -299,7 +300,8 @@ bool robust_normals(const NeighborSearch& search, unsigned int k, const Robust_n
 ///        a tiled run gives every tile the σ̂ of the whole set), `neighborhood_reach_map`
 ///        (optional output, a writable property map from the point to `double`: the farthest
 ///        point the normal depends on for a given σ̂, its own ⌈reach k⌉ nearest or the k nearest
-///        of those, whose planes it chooses among).
+///        of those, whose planes it chooses among; infinite when the set holds fewer points
+///        than these neighborhoods ask for).
 ///
 /// Points none of whose candidate neighborhoods spans a plane (fewer than 3 distinct points)
 /// get the zero vector, as with `estimate_pca_normals()`. Normals come out with arbitrary signs.

@@ -11,6 +11,7 @@
 #include <CGAL/Point_set_processing_ext/defaults.h>
 #include <CGAL/Point_set_processing_ext/Kd_tree_search.h>
 #include <CGAL/Point_set_processing_ext/internal/named_parameters.h>
+#include <CGAL/Point_set_processing_ext/internal/neighborhood_reach.h>
 #include <CGAL/Point_set_processing_ext/internal/symmetric_eigenvalues.h>
 #include <CGAL/Point_set_processing_ext/internal/weighted_covariance.h>
 #include <CGAL/Point_set_processing_ext/internal/validation.h>
@@ -306,51 +307,39 @@ Size_choice choose_neighborhood_size(std::size_t nb_neighbors, PointAt point_at,
   return choice;
 }
 
-
-} // namespace internal
-/// \endcond
-
-/// \ingroup PkgPointSetProcessingExtShapeAware
-/// Chooses, for every point, the neighborhood sizes k_i^dim and k_i^λ in [k_min, k_max] that
-/// minimize E^dim (1.11) and E^λ (1.12) of the shape-aware covariance (1.14) of its k nearest
-/// neighbors (§1.4), on a search built beforehand (reuse it across calls).
-///
-/// \param search the neighbor search over the points (`Kd_tree_search` or another back end)
-/// \param normals one normal per point, in the search's index order (normalized internally)
-/// \param np named parameters: `sigmoid_a`, `sigmoid_b`, `k_min`, `k_max`, `callback`, as in the
-///        range overload.
-///
-/// Complexity: one k_max-nearest query per point, then O(k_max) work: O(n k_max log n) expected.
-template <typename ConcurrencyTag, typename NeighborSearch, typename Vector_3,
-          typename NamedParameters = parameters::Default_named_parameters>
-Shape_aware_neighborhood_sizes
-select_shape_aware_neighborhood_sizes(const NeighborSearch& search,
-                                      const std::vector<Vector_3>& normals,
-                                      const NamedParameters& np = parameters::default_values())
+// The selection on `search`. `reach`, when not null, receives each point's reach: its k_max-th
+// neighbor's distance, the farthest point its choice depends on (infinite when the set holds
+// fewer than k_max other points).
+template <typename ConcurrencyTag, typename NeighborSearch, typename Vector_3>
+Shape_aware_neighborhood_sizes shape_aware_sizes(const NeighborSearch& search, const std::vector<Vector_3>& normals,
+                                                 const Shape_aware_params& params, std::vector<double>* reach)
 {
-  const internal::Shape_aware_params params = internal::shape_aware_params(np);
   const std::size_t n = search.size();
-  internal::require(normals.size() == n, "normals", "one per point", normals.size());
+  require(normals.size() == n, "normals", "one per point", normals.size());
   // Normals and points are read once per neighbor, both by position in spatial order (which the
   // neighbors carry): they share cache lines the way the neighbors do, with no scattered read.
   const auto& order = search.spatial_order();
   std::vector<std::array<double, 3>> unit_normals(n); // by position in spatial order
   for(std::size_t s = 0; s < n; ++s)
-    unit_normals[s] = internal::unit_normal(normals[order[s]], order[s]);
+    unit_normals[s] = unit_normal(normals[order[s]], order[s]);
 
   // Choices are stored by position in spatial order, where the loop is, and scattered to input
   // order afterwards in one pass: four scattered writes per point inside the loop cost 15 %.
-  std::vector<internal::Size_choice> choices(n);
-  const bool complete = internal::for_each_neighborhood_in_spatial_order<ConcurrencyTag>(
+  std::vector<Size_choice> choices(n);
+  if(reach)
+    reach->assign(n, 0.);
+  const bool complete = for_each_neighborhood_in_spatial_order<ConcurrencyTag>(
     search, Neighborhood::k_nearest(params.k_max),
-    [&](std::size_t s, std::size_t, const std::vector<Neighbor>& neighbors) {
+    [&](std::size_t s, std::size_t i, const std::vector<Neighbor>& neighbors) {
+      if(reach)
+        (*reach)[i] = k_nearest_reach(neighbors, params.k_max);
       const auto& ni = unit_normals[s];
-      choices[s] = internal::choose_neighborhood_size(
+      choices[s] = choose_neighborhood_size(
         neighbors.size(),
-        [&](std::size_t j) { return internal::offset_in_spatial_order(search, s, neighbors[j].position); },
+        [&](std::size_t j) { return offset_in_spatial_order(search, s, neighbors[j].position); },
         [&](std::size_t j) {
           const auto& nj = unit_normals[neighbors[j].position];
-          return internal::shape_aware_weight_of_dot(ni[0] * nj[0] + ni[1] * nj[1] + ni[2] * nj[2], params.a, params.b);
+          return shape_aware_weight_of_dot(ni[0] * nj[0] + ni[1] * nj[1] + ni[2] * nj[2], params.a, params.b);
         },
         params.k_min, params.k_max);
     },
@@ -372,6 +361,35 @@ select_shape_aware_neighborhood_sizes(const NeighborSearch& search,
   for(std::size_t i = 0; i < n; ++i)
     if(result.k_dim[i] == 0)
       result.failed_points.push_back(i);
+  return result;
+}
+
+} // namespace internal
+/// \endcond
+
+/// \ingroup PkgPointSetProcessingExtShapeAware
+/// Chooses, for every point, the neighborhood sizes k_i^dim and k_i^λ in [k_min, k_max] that
+/// minimize E^dim (1.11) and E^λ (1.12) of the shape-aware covariance (1.14) of its k nearest
+/// neighbors (§1.4), on a search built beforehand (reuse it across calls).
+///
+/// \param search the neighbor search over the points (`Kd_tree_search` or another back end)
+/// \param normals one normal per point, in the search's index order (normalized internally)
+/// \param np named parameters: `sigmoid_a`, `sigmoid_b`, `k_min`, `k_max`, `callback`, as in the
+///        range overload; `neighborhood_reach_map` keyed by the point's index (`std::size_t`).
+///
+/// Complexity: one k_max-nearest query per point, then O(k_max) work: O(n k_max log n) expected.
+template <typename ConcurrencyTag, typename NeighborSearch, typename Vector_3,
+          typename NamedParameters = parameters::Default_named_parameters>
+Shape_aware_neighborhood_sizes
+select_shape_aware_neighborhood_sizes(const NeighborSearch& search,
+                                      const std::vector<Vector_3>& normals,
+                                      const NamedParameters& np = parameters::default_values())
+{
+  std::vector<double> reach;
+  Shape_aware_neighborhood_sizes result = internal::shape_aware_sizes<ConcurrencyTag>(
+    search, normals, internal::shape_aware_params(np), internal::wants_reach<NamedParameters>() ? &reach : nullptr);
+  if(!result.k_dim.empty())
+    internal::put_reach_by_index(np, reach);
   return result;
 }
 
@@ -401,6 +419,11 @@ select_shape_aware_neighborhood_sizes(const NeighborSearch& search,
 ///     \cgalParamType{std::size_t >= k_min} \cgalParamDefault{20} \cgalParamNEnd
 ///   \cgalParamNBegin{callback} \cgalParamDescription{progress in [0, 1]; return false to cancel,
 ///     then an empty result is returned} \cgalParamType{std::function<bool(double)>}
+///     \cgalParamDefault{none} \cgalParamNEnd
+///   \cgalParamNBegin{neighborhood_reach_map} \cgalParamDescription{optional output: each
+///     point's k_max-th neighbor distance, the farthest point its choice depends on (infinite
+///     when the set holds fewer than k_max other points); a tiled run checks its halo with it}
+///     \cgalParamType{a writable property map from the point to `double`}
 ///     \cgalParamDefault{none} \cgalParamNEnd
 /// \cgalNamedParamsEnd
 ///
@@ -434,7 +457,12 @@ select_shape_aware_neighborhood_sizes(const PointRange& points,
   for(const auto& item : points)
     normals.push_back(get(normal_map, item));
   const auto search = make_kd_tree_search<ConcurrencyTag>(points, np);
-  return select_shape_aware_neighborhood_sizes<ConcurrencyTag>(search, normals, np);
+  std::vector<double> reach;
+  Shape_aware_neighborhood_sizes result = internal::shape_aware_sizes<ConcurrencyTag>(
+    search, normals, internal::shape_aware_params(np), internal::wants_reach<NamedParameters>() ? &reach : nullptr);
+  if(!result.k_dim.empty())
+    internal::put_reach(points, np, reach);
+  return result;
 }
 
 } // namespace Point_set_processing_ext
