@@ -7,6 +7,7 @@
 #include <CGAL/Point_set_processing_ext/Grid_search.h>
 #include <CGAL/Point_set_processing_ext/Kd_tree_search.h>
 #include <CGAL/Point_set_processing_ext/shape_aware_neighborhoods.h>
+#include <CGAL/Point_set_processing_ext/internal/neighborhood_reach.h>
 
 namespace psx_python {
 
@@ -275,6 +276,15 @@ void bind_estimation(py::module_& m)
         return result;
       },
       "(n,) bool: no tangent plane (uniform weights there)");
+  m.def(
+    "_neighborhood_reach",
+    [](const Weights& weights, const psx::Neighborhood& neighborhood) {
+      return array_of(psx::internal::neighborhood_reaches(weights.neighborhoods, neighborhood));
+    },
+    py::arg("weights"), py::arg("neighborhood"),
+    "For tiled runs: (n,) float64, the reach of each point's neighborhood in `weights`, computed\n"
+    "with `neighborhood`: the radius of the ball that holds every point it depends on (infinite\n"
+    "for a k-nearest kind with fewer than k neighbors).");
   bind_weighted<Kd_search>(m);
   bind_weighted<Grid>(m);
 }

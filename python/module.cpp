@@ -5,6 +5,8 @@
 #include "bindings.h"
 
 #include <CGAL/Point_set_processing_ext/defaults.h>
+#include <CGAL/Point_set_processing_ext/density_weighted_operators.h>
+#include <CGAL/Point_set_processing_ext/directional_density_weights.h>
 #include <CGAL/Point_set_processing_ext/version.h>
 
 PYBIND11_MODULE(_core, m)
@@ -29,5 +31,8 @@ PYBIND11_MODULE(_core, m)
   values["sigmoid_a"] = defaults::sigmoid_a;
   values["sigmoid_b"] = defaults::sigmoid_b;
   values["density_k"] = defaults::density_k;
+  values["density_weight"] = defaults::density_weight; // the enums, bound by bind_estimation()
+  values["curvature_weight"] = defaults::curvature_weight;
+  values["curvature_fit"] = defaults::curvature_fit;
   m.attr("_defaults") = values;
 }

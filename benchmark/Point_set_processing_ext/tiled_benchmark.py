@@ -6,11 +6,12 @@ each tile count of `--tiles`; each process reports its own peak resident memory 
 floors: each worker's peak <= 0.25x the single process's, total time <= 1.5x, at 16 tiles.
 
     PYTHONPATH=build/python /usr/bin/python3 benchmark/Point_set_processing_ext/tiled_benchmark.py \
-        [--points 10000000] [--tiles 4,16] [--workers 2] [--stage normals|neighborhoods] [--k 16]
-        [--method pca|robust] [--work /tmp] [--json]
+        [--points 10000000] [--tiles 4,16] [--workers 2] [--stage normals|neighborhoods|density|curvature]
+        [--k 16] [--method pca|robust] [--work /tmp] [--json]
 
-The neighborhoods stage (the shape-aware sizes, k_max = 20) reads the input's normals: the
-points get (0, 0, 1), which weighs every neighbor 1 and costs what any normals cost.
+The stages other than normals run with their defaults and read the input's normals: the points
+get (0, 0, 1), which costs what any normals cost. One process runs the tiles' own code on the
+whole set, on every core.
 """
 import argparse
 import json
@@ -38,17 +39,23 @@ def single(path, output, stage, k, method):
         normals = estimate(points, k=k)
         values = {"nx": normals[:, 0], "ny": normals[:, 1], "nz": normals[:, 2]}
     else:
+        import point_set_processing_ext.tiled as tiled
         normals = psx.ply.normals_of(properties)
         del properties
-        sizes = psx.select_shape_aware_neighborhood_sizes(points, normals)
-        values = {name: sizes[name] for name in compared(stage)}
+        job = tiled.STAGES[stage]()
+        job.threads = 0
+        values, _ = job.compute(job.phases[0], points, normals, {})
+        values = {name: values[name] for name in compared(stage)}
     psx.ply.write_ply(output, {"x": points[:, 0], "y": points[:, 1], "z": points[:, 2], **values})
     print(json.dumps({"peak_bytes": peak_rss()}))
 
 
 def compared(stage):
     """The properties the stage computes."""
-    return ("nx", "ny", "nz") if stage == "normals" else ("k_dim", "k_lambda", "e_dim", "e_lambda")
+    if stage == "normals":
+        return ("nx", "ny", "nz")
+    import point_set_processing_ext.tiled as tiled
+    return tuple(name for name, _ in tiled.STAGES[stage]().properties())
 
 
 def peak_rss():
@@ -67,7 +74,7 @@ def main():
     parser.add_argument("--points", type=int, default=10_000_000)
     parser.add_argument("--tiles", default="4,16")
     parser.add_argument("--workers", type=int, default=2)
-    parser.add_argument("--stage", default="normals", choices=["normals", "neighborhoods"])
+    parser.add_argument("--stage", default="normals", choices=["normals", "neighborhoods", "density", "curvature"])
     parser.add_argument("--k", type=int, default=16, help="normals: k")
     parser.add_argument("--method", default="pca", choices=["pca", "robust"])
     parser.add_argument("--work", default=None, help="folder of the files (default: a temporary one)")
@@ -89,7 +96,7 @@ def main():
         rng = np.random.default_rng(1)
         points = rng.uniform(size=(args.points, 3)) * np.array([4.0, 2.0, 1.0])
         columns = {"x": points[:, 0], "y": points[:, 1], "z": points[:, 2]}
-        if args.stage == "neighborhoods":
+        if args.stage != "normals":
             columns.update({"nx": np.zeros(args.points), "ny": np.zeros(args.points), "nz": np.ones(args.points)})
         psx.ply.write_ply(source, columns)
         del points, columns

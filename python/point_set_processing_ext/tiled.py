@@ -167,9 +167,17 @@ class Stage:
 
     name = None
     inputs = ()
+    # Threads of the C++ calls: one per task (a worker runs one task per core); a single
+    # process on the whole set may take every core (0).
+    threads = 1
 
     def __init__(self, **options):
         self.options = options
+
+    def copied(self):
+        """The output's fields copied from the input: x y z and the properties the stage reads
+        (a stage that rewrites one, as density does the normals, leaves it out)."""
+        return ["x", "y", "z"] + list(self.inputs)
 
     phases = ()
 
@@ -254,12 +262,12 @@ class NormalsStage(Stage):
     def compute(self, phase, points, attributes, context):
         k = self.options["k"]
         if phase == "noise_terms":
-            residual, nearest, reach = _core._robust_noise_terms(points, k=k, threads=1)
+            residual, nearest, reach = _core._robust_noise_terms(points, k=k, threads=self.threads)
             return {"residual": residual, "nearest": nearest}, reach
         if self.options["method"] == "pca":
-            normals, reach = _core.estimate_pca_normals(points, k=k, threads=1, reach=True)
+            normals, reach = _core.estimate_pca_normals(points, k=k, threads=self.threads, reach=True)
         else:
-            normals, reach = _core.estimate_robust_normals(points, k=k, threads=1, reach=True,
+            normals, reach = _core.estimate_robust_normals(points, k=k, threads=self.threads, reach=True,
                                                           noise_scale=context["noise_scale"])
         return {"nx": normals[:, 0], "ny": normals[:, 1], "nz": normals[:, 2]}, reach
 
@@ -306,7 +314,7 @@ class NeighborhoodsStage(Stage):
         o = self.options
         return _core.select_shape_aware_neighborhood_sizes(points, normals, k_min=o["k_min"], k_max=o["k_max"],
                                                            sigmoid_a=o["sigmoid_a"], sigmoid_b=o["sigmoid_b"],
-                                                           threads=1, reach=True)
+                                                           threads=self.threads, reach=True)
 
     def first_halo(self, phase, reach_of):
         return reach_of(self.options["k_max"])
@@ -326,7 +334,143 @@ class NeighborhoodsStage(Stage):
         return reach  # the k_max nearest: as NormalsStage.bound
 
 
-STAGES = {stage.name: stage for stage in (NormalsStage, NeighborhoodsStage)}
+def density_weight_of(name):
+    """psx's weight names: the DensityWeight of that name, and tau (Taubin's) for uniform."""
+    members = _core.DensityWeight.__members__
+    if name == "tau":
+        return members["uniform"]
+    if name not in members:
+        raise ValueError("`weights` must be one of uniform, tau, cov, arc, rbf, got %r" % (name,))
+    return members[name]
+
+
+def check_k(k):
+    if int(k) < 2:
+        raise ValueError("`k` must be >= 2, got %r" % (k,))
+    return int(k)
+
+
+class WeightedStage(Stage):
+    """The stages on the directional density weights of the relaxed k nearest (thesis ch. 6): a
+    point's weights, tangent frame and curvature depend on its own relaxed neighborhood and its
+    neighbors' input normals, which the tiles carry; nothing is global."""
+
+    inputs = ("nx", "ny", "nz")
+    phases = ("weighted",)
+
+    def neighborhood(self):
+        return _core.Neighborhood.relaxed_k_nearest(self.options["k"])
+
+    def weights(self, points):
+        search = _core.KdTreeSearch(points, threads=self.threads)
+        weights = _core.compute_directional_density_weights(
+            search, neighborhood=self.neighborhood(), density_weight=density_weight_of(self.options["weights"]),
+            threads=self.threads)
+        return search, weights, _core._neighborhood_reach(weights, self.neighborhood())
+
+    def first_halo(self, phase, reach_of):
+        return reach_of(self.options["k"])
+
+    def run(self, tiler):
+        tiler.tile_pass("weighted", {}, tiler.output)
+        return {}
+
+    def bound(self, phase, reach):
+        # A tile's relaxed neighborhood starts at its k-th distance, at least the true one.
+        return reach
+
+
+class DensityStage(WeightedStage):
+    """`psx density`: the directional density weights, Taubin's principal curvatures k1 k2 on
+    them (max_curvature = k1), each point's mean |σ_ij - 1| and the weighted PCA normals, turned
+    to the side of the input's (kept where the weighted points span less than a plane)."""
+
+    name = "density"
+
+    def __init__(self, weights=_core._defaults["density_weight"].name, k=_core._defaults["density_k"]):
+        density_weight_of(weights)
+        super().__init__(weights=weights, k=check_k(k))
+
+    @staticmethod
+    def add_arguments(parser):
+        parser.add_argument("--weights", default=_core._defaults["density_weight"].name,
+                            help="uniform, tau (the same), cov, arc or rbf")
+        parser.add_argument("--k", type=int, default=_core._defaults["density_k"])
+
+    def copied(self):
+        return ["x", "y", "z"]  # the normals written are the weighted ones
+
+    def properties(self):
+        return [(name, np.float64) for name in ("nx", "ny", "nz", "k1", "k2", "max_curvature", "mean_weight_deviation")]
+
+    def compute(self, phase, points, attributes, context):
+        search, weights, reach = self.weights(points)
+        curvatures = _core.estimate_principal_curvatures(search, weights, normals=attributes, threads=self.threads)
+        weighted = _core.estimate_weighted_pca_normals(search, weights, threads=self.threads)
+        offsets, _, sigma = weights.csr
+        # Σ_j |σ_ij - 1| / |N_i|, summed in the neighbors' order as psx's loop does.
+        sizes = np.diff(offsets)
+        total = np.zeros(len(points))
+        for j in range(int(sizes.max()) if len(sizes) else 0):
+            rows = np.flatnonzero(sizes > j)
+            total[rows] += np.abs(sigma[offsets[rows] + j] - 1.0)
+        deviation = np.where(sizes > 0, total / np.maximum(sizes, 1), 0.0)
+        side = weighted[:, 0] * attributes[:, 0] + weighted[:, 1] * attributes[:, 1] + weighted[:, 2] * attributes[:, 2]
+        normals = np.where((side < 0.0)[:, None], -weighted, weighted)
+        normals = np.where(weighted.any(axis=1)[:, None], normals, attributes)
+        values = {"nx": normals[:, 0], "ny": normals[:, 1], "nz": normals[:, 2], "k1": curvatures["k1"],
+                  "k2": curvatures["k2"], "max_curvature": curvatures["k1"], "mean_weight_deviation": deviation}
+        return values, reach
+
+
+class CurvatureStage(WeightedStage):
+    """`psx curvature`: principal curvatures max_curvature >= min_curvature by the fit of the
+    second fundamental form (fit), Taubin's shape operator (taubin) or CGAL's Monge jet fit
+    (monge), on the relaxed k nearest weighted by σ."""
+
+    name = "curvature"
+    METHODS = ("fit", "taubin", "monge")
+    FITS = {"noise-tolerant": "noise_tolerant", "through-point": "through_point"}
+
+    def __init__(self, method="fit", fit=None, weights=_core._defaults["curvature_weight"].name,
+                 k=_core._defaults["density_k"]):
+        if method not in self.METHODS:
+            raise ValueError("`method` must be fit, taubin or monge, got %r" % (method,))
+        if fit is not None and method != "fit":
+            raise ValueError("`fit` applies to method fit only")
+        if method == "fit":
+            fit = fit or _core._defaults["curvature_fit"].name.replace("_", "-")
+            if fit not in self.FITS:
+                raise ValueError("`fit` must be noise-tolerant or through-point, got %r" % (fit,))
+        if weights == "tau" or weights not in _core.DensityWeight.__members__:
+            raise ValueError("`weights` must be one of uniform, cov, arc, rbf, got %r" % (weights,))
+        super().__init__(method=method, fit=fit, weights=weights, k=check_k(k))
+
+    @staticmethod
+    def add_arguments(parser):
+        parser.add_argument("--method", default="fit", help="fit, taubin or monge")
+        parser.add_argument("--fit", default=None, help="with --method fit: noise-tolerant or through-point")
+        parser.add_argument("--weights", default=_core._defaults["curvature_weight"].name,
+                            help="uniform, cov, arc or rbf")
+        parser.add_argument("--k", type=int, default=_core._defaults["density_k"])
+
+    def properties(self):
+        return [("max_curvature", np.float64), ("min_curvature", np.float64)]
+
+    def compute(self, phase, points, attributes, context):
+        search, weights, reach = self.weights(points)
+        method, given = self.options["method"], {"normals": attributes, "threads": self.threads}
+        if method == "fit":
+            fit = _core.CurvatureFit.__members__[self.FITS[self.options["fit"]]]
+            curvatures = _core.fit_principal_curvatures(search, weights, fit=fit, **given)
+        elif method == "taubin":
+            curvatures = _core.estimate_principal_curvatures(search, weights, **given)
+        else:
+            curvatures = _core.estimate_monge_principal_curvatures(search, weights, **given)
+        return {"max_curvature": curvatures["k1"], "min_curvature": curvatures["k2"]}, reach
+
+
+STAGES = {stage.name: stage for stage in (NormalsStage, NeighborhoodsStage, DensityStage, CurvatureStage)}
 
 
 # --- global quantities, exactly as one process computes them -----------------------------------
@@ -716,13 +860,17 @@ def run(input, output, stage, tiles=8, client=None, n_workers=2, work_dir=None, 
 
     - "normals": nx ny nz (float64), PCA or robust, unoriented;
     - "neighborhoods": nx ny nz (the input's), k_dim k_lambda (int32), e_dim e_lambda (float64),
-      the shape-aware sizes from the input's normals.
+      the shape-aware sizes from the input's normals;
+    - "density": nx ny nz (the weighted PCA normals, on the input normals' side), k1 k2
+      max_curvature mean_weight_deviation (float64);
+    - "curvature": nx ny nz (the input's), max_curvature min_curvature (float64).
 
     client: a distributed.Client, a scheduler address, or None for a LocalCluster of `n_workers`
     processes (one thread each). The work folder (default: the system's temporary folder) and
     the input must be readable by every worker. parameters: the stage's options, named as the psx
     command's (normals: method="pca" or "robust", k=16, orient="none"; neighborhoods:
-    normals="input", k_min=6, k_max=20, sigmoid_a=0.75, sigmoid_b=1). progress: Dask's progress
+    normals="input", k_min=6, k_max=20, sigmoid_a=0.75, sigmoid_b=1; density: weights="rbf",
+    k=12; curvature: method="fit", fit="noise-tolerant", weights="uniform", k=12). progress: Dask's progress
     bar for each pass. Returns a dict: points, tiles, halo (the first width, the widest of the
     stage's phases), rounds (1 when no point was computed again), recomputed (points computed
     again), and the stage's global quantities (robust normals: noise_scale).
@@ -740,7 +888,8 @@ def run(input, output, stage, tiles=8, client=None, n_workers=2, work_dir=None, 
     if not all(name in header.dtype.names for name in ("x", "y", "z")):
         raise ValueError("`input` has no x y z vertex properties")
     if not all(name in header.dtype.names for name in job.inputs):
-        raise ValueError("`input` has no %s vertex properties (the %s stage reads them)" % (" ".join(job.inputs), stage))
+        raise ValueError("`input` has no %s vertex properties (the %s stage reads them)"
+                         % (" ".join(job.inputs), stage))
     count = header.count
     if count == 0:
         raise ValueError("`input` has no points")
@@ -755,7 +904,7 @@ def run(input, output, stage, tiles=8, client=None, n_workers=2, work_dir=None, 
     folder = tempfile.mkdtemp(prefix="psx_tiled_", dir=work_dir)
     table = None
     try:
-        copied = ["x", "y", "z"] + list(job.inputs)
+        copied = job.copied()
         columns = [(name, np.float64) for name in copied] + job.properties()
         table = Table.create_ply(output, [(n, "<" + np.dtype(t).str[1:]) for n, t in columns], count,
                                  os.path.join(folder, "output"), copied)

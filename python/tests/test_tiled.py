@@ -82,6 +82,30 @@ def test_tiled_neighborhood_sizes_of_a_scan_equal_one_process(tmp_path, client):
         tiled.run(source, target, "neighborhoods", client=client, sigmoid_a=1.5)
 
 
+@pytest.mark.parametrize("stage, options", [("density", {}), ("curvature", {"method": "fit", "weights": "rbf"})])
+def test_tiled_density_weights_and_curvatures_of_a_scan_equal_one_process(tmp_path, client, stage, options):
+    """The stages on the directional density weights of the relaxed 12 nearest: the tiles carry
+    the input's normals, which give the curvatures' signs (and density's normals their side)."""
+    points = scan_like(199_400, 600)
+    normals = unit_normals_of(points)
+    source, target = write_points(tmp_path / "in.ply", points, normals), str(tmp_path / "out.ply")
+    summary = tiled.run(source, target, stage, tiles=8, client=client, work_dir=str(tmp_path), **options)
+    job = tiled.STAGES[stage](**options)
+    expected, _ = job.compute("weighted", points, normals, {})
+    written = psx.ply.read_ply(target)
+    assert list(written) == job.copied() + [name for name, _ in job.properties()]
+    assert np.array_equal(psx.ply.points_of(written), points)
+    for name, values in expected.items():
+        assert np.array_equal(written[name], values, equal_nan=True), name
+    if stage == "curvature":
+        assert np.array_equal(psx.ply.normals_of(written), normals)
+    assert summary["recomputed"] > 0  # the outliers
+    with pytest.raises(ValueError, match="weights"):
+        tiled.run(source, target, stage, client=client, weights="sharp")
+    with pytest.raises(ValueError, match="k"):
+        tiled.run(source, target, stage, client=client, k=1)
+
+
 @pytest.mark.parametrize("count, tiles", [(12, 2), (300, 16)])
 def test_tiles_of_fewer_points_than_a_neighborhood_are_not_taken_as_exact(tmp_path, client, monkeypatch, count,
                                                                           tiles):
@@ -96,10 +120,12 @@ def test_tiles_of_fewer_points_than_a_neighborhood_are_not_taken_as_exact(tmp_pa
         return dict(zip(("nx", "ny", "nz"), normals.T))
 
     sizes = psx.select_shape_aware_neighborhood_sizes(points, normals)
+    curvatures, _ = tiled.CurvatureStage().compute("weighted", points, normals, {})
     for stage, options, expected in [
             ("normals", {"k": 16}, as_normals(psx.estimate_pca_normals(points, k=16))),
             ("normals", {"k": 8, "method": "robust"}, as_normals(psx.estimate_robust_normals(points, k=8))),
-            ("neighborhoods", {}, {name: sizes[name] for name in SIZES})]:
+            ("neighborhoods", {}, {name: sizes[name] for name in SIZES}),
+            ("curvature", {}, curvatures)]:
         target = str(tmp_path / "out.ply")
         summary = tiled.run(source, target, stage, tiles=tiles, client=client, work_dir=str(tmp_path), **options)
         assert summary["recomputed"] > 0
@@ -234,6 +260,28 @@ def test_the_command_line_writes_what_psx_neighborhoods_writes(tmp_path):
     refused = subprocess.run([sys.executable, "-m", "point_set_processing_ext.tiled", "neighborhoods", source, target,
                               "--normals", "mesh"], capture_output=True, text=True)
     assert refused.returncode == 2 and "normals" in refused.stderr
+
+
+@pytest.mark.parametrize("stage, options", [("density", ["--weights", "cov", "--k", "10"]),
+                                            ("curvature", ["--method", "monge", "--weights", "arc"]),
+                                            ("curvature", ["--method", "fit", "--fit", "through-point"])])
+def test_the_command_line_writes_what_psx_density_and_curvature_write(tmp_path, stage, options):
+    import subprocess
+    import sys
+
+    from helpers import run_psx
+
+    points = scan_like(30_000, 100, seed=9)
+    normals = unit_normals_of(points)
+    source, target = write_points(tmp_path / "in.ply", points, normals), str(tmp_path / "out.ply")
+    done = subprocess.run([sys.executable, "-m", "point_set_processing_ext.tiled", stage, source, target,
+                           "--tiles", "4", *options], capture_output=True, text=True)
+    assert done.returncode == 0, done.stderr
+    ours = psx.ply.read_ply(target)
+    theirs = run_psx(stage, points, normals, *options)
+    assert list(ours) == list(theirs)
+    for name in ours:
+        assert np.array_equal(ours[name], theirs[name], equal_nan=True), name
 
 
 def test_a_killed_worker_loses_no_tile(tmp_path):

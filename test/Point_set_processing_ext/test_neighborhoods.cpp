@@ -2,6 +2,7 @@
 #include <CGAL/Point_set_processing_ext/Grid_search.h>
 #include <CGAL/Point_set_processing_ext/Kd_tree_search.h>
 #include <CGAL/Point_set_processing_ext/neighborhoods.h>
+#include <CGAL/Point_set_processing_ext/internal/neighborhood_reach.h>
 #include <CGAL/Point_set_processing_ext/internal/spatial_order.h>
 
 #include <catch2/catch.hpp>
@@ -225,6 +226,64 @@ TEST_CASE("combined and relaxed neighborhoods follow their definitions", "[neigh
           expected.push_back(n.index);
     REQUIRE(indices_of(found) == expected);
   }
+}
+
+TEST_CASE("a neighborhood's reach: any set holding that ball gives the same list", "[neighborhoods]")
+{
+  // What a tiled run relies on: the points within a point's reach (and a hair more, the tile's
+  // strict margin) give it the same neighborhood as the whole set, for every kind; inside a
+  // ball slightly smaller, some points of a random set get another list (the reach is not
+  // loose; on a lattice the relaxation may reach past every member). Lattice points tie
+  // everywhere; random ones do not.
+  const std::vector<psx::Neighborhood> kinds{
+    psx::Neighborhood::k_nearest(8), psx::Neighborhood::radius(0.45), psx::Neighborhood::k_nearest_in_radius(8, 0.3),
+    psx::Neighborhood::relaxed_k_nearest(8, 0.05, 1e-9), psx::Neighborhood::relaxed_radius(0.3, 0.05, 1e-9)};
+  for(const bool lattice : {false, true}) {
+    const std::vector<Point> points = lattice ? lattice_points(300, 17, 6) : random_points(400, 17);
+    const psx::Kd_tree_search<Kernel> search(points);
+    for(const auto& kind : kinds) {
+      INFO("kind " << int(kind.kind()));
+      const psx::Neighborhoods lists = psx::compute_neighborhoods<CGAL::Sequential_tag>(search, kind);
+      const std::vector<double> reach = psx::internal::neighborhood_reaches(lists, kind);
+      std::size_t changed_inside_less = 0;
+      for(std::size_t i = 0; i < points.size(); i += 7) {
+        REQUIRE(std::isfinite(reach[i]));
+        const auto list_within = [&](double radius) {
+          std::vector<Point> ball;
+          std::vector<std::uint32_t> index_of;
+          std::size_t query = 0;
+          for(std::size_t j = 0; j < points.size(); ++j)
+            if(std::sqrt(CGAL::squared_distance(points[i], points[j])) <= radius) {
+              if(j == i)
+                query = ball.size();
+              ball.push_back(points[j]);
+              index_of.push_back(std::uint32_t(j));
+            }
+          std::vector<psx::Neighbor> found;
+          psx::find_neighbors(psx::Kd_tree_search<Kernel>(ball), query, kind, found);
+          std::vector<std::uint32_t> indices;
+          for(const auto& n : found)
+            indices.push_back(index_of[n.index]);
+          return indices;
+        };
+        const psx::Neighborhoods::Range whole = lists.neighbors(i);
+        const std::vector<std::uint32_t> expected(whole.begin(), whole.end());
+        REQUIRE(list_within(reach[i] * (1. + 1e-12)) == expected);
+        changed_inside_less += list_within(reach[i] * 0.98) != expected;
+      }
+      if(!lattice)
+        CHECK(changed_inside_less > 0);
+    }
+  }
+  // Fewer points than k: the k-nearest kinds' lists would change with any point added.
+  const auto few = random_points(5, 3);
+  const psx::Kd_tree_search<Kernel> small(few);
+  for(const auto& kind : {psx::Neighborhood::k_nearest(8), psx::Neighborhood::relaxed_k_nearest(8)})
+    for(const double r : psx::internal::neighborhood_reaches(psx::compute_neighborhoods<CGAL::Sequential_tag>(small, kind), kind))
+      REQUIRE(r == std::numeric_limits<double>::infinity());
+  const auto within = psx::Neighborhood::k_nearest_in_radius(8, 0.5);
+  for(const double r : psx::internal::neighborhood_reaches(psx::compute_neighborhoods<CGAL::Sequential_tag>(small, within), within))
+    REQUIRE(r == 0.5); // fewer than k within r: the ball of r decides
 }
 
 TEST_CASE("relaxed k nearest keeps k neighbors when duplicates hide among the nearest", "[neighborhoods]")
