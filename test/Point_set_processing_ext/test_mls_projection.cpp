@@ -439,6 +439,73 @@ TEST_CASE("mls_project_point_set equals the surface's projections, in parallel t
   }
 }
 
+TEST_CASE("MLS reach: the samples within it, with the set's radius and noise level given, project a point the same",
+          "[mls]")
+{
+  // What a tiled run relies on. A noisy torus with a few points pushed off it (their foot
+  // points drift, so step one re-queries): each point's projection computed on the samples
+  // within its reach alone, given the whole set's automatic radius and noise level, is the
+  // whole set's, bit for bit, with the adaptive radius and without.
+  auto torus = psx::generate_torus(2500, 1., 0.4, 13);
+  psx::add_gaussian_noise(torus, 0.2, psx::Noise_direction::along_normal, 13);
+  for(std::size_t i = 0; i < torus.size(); i += 97)
+    torus.points[i] = torus.points[i] + 0.08 * torus.normals[i];
+  for(const bool adaptive : {true, false}) {
+    INFO("adaptive " << adaptive);
+    const psx::Mls_surface<Kernel> surface(torus.points, psx::parameters::mls_adaptive_radius(adaptive));
+    Point_set whole = to_point_set(torus.points);
+    auto reach = whole.add_property_map<double>("reach", -1.).first;
+    psx::mls_project_point_set<CGAL::Parallel_tag>(
+      whole, psx::parameters::mls_adaptive_radius(adaptive).neighborhood_reach_map(reach));
+    double farthest = 0.;
+    for(std::size_t i = 0; i < torus.size(); i += 23) {
+      const auto item = Point_set::Index(std::uint32_t(i));
+      REQUIRE(std::isfinite(reach[item]));
+      REQUIRE(reach[item] >= surface.radius(i));
+      farthest = std::max(farthest, reach[item] / surface.radius(i));
+      std::vector<Point> ball;
+      std::size_t at = 0;
+      for(std::size_t j = 0; j < torus.size(); ++j)
+        if(distance(torus.points[i], torus.points[j]) <= reach[item] * (1. + 1e-12)) {
+          if(j == i)
+            at = ball.size();
+          ball.push_back(torus.points[j]);
+        }
+      Point_set part = to_point_set(ball);
+      if(adaptive)
+        psx::mls_project_point_set<CGAL::Sequential_tag>(
+          part, psx::parameters::mls_automatic_radius(surface.radius()).mls_noise_level(surface.noise_level()));
+      else
+        psx::mls_project_point_set<CGAL::Sequential_tag>(
+          part, psx::parameters::mls_automatic_radius(surface.radius()).mls_adaptive_radius(false));
+      REQUIRE(part.point(Point_set::Index(std::uint32_t(at))) == whole.point(item));
+    }
+    // The pushed points' foot points drift: some reach beyond the largest radius tried.
+    CHECK(farthest > (adaptive ? psx::defaults::mls_adaptive_radius_factors.back() : 1.));
+  }
+  // Fewer samples than mls_min_neighbors + 1: the radius would change with any sample added.
+  Point_set few = to_point_set(std::vector<Point>(torus.points.begin(), torus.points.begin() + 20));
+  auto few_reach = few.add_property_map<double>("reach", -1.).first;
+  psx::mls_project_point_set<CGAL::Sequential_tag>(few, psx::parameters::neighborhood_reach_map(few_reach));
+  for(const auto item : few)
+    REQUIRE(few_reach[item] == std::numeric_limits<double>::infinity());
+  // The given quantities are checked, naming them; the points stay.
+  Point_set bad = to_point_set(torus.points);
+  for(const double r : {0., -1., std::numeric_limits<double>::quiet_NaN()})
+    REQUIRE_THROWS_WITH(psx::mls_project_point_set<CGAL::Sequential_tag>(bad, psx::parameters::mls_automatic_radius(r)),
+                        Contains("mls_automatic_radius"));
+  REQUIRE_THROWS_WITH(psx::mls_project_point_set<CGAL::Sequential_tag>(
+                        bad, psx::parameters::neighbor_radius(0.1).mls_automatic_radius(0.1)),
+                      Contains("mls_automatic_radius"));
+  REQUIRE_THROWS_WITH(psx::mls_project_point_set<CGAL::Sequential_tag>(
+                        bad, psx::parameters::mls_adaptive_radius(false).mls_noise_level(0.01)),
+                      Contains("mls_noise_level"));
+  REQUIRE_THROWS_WITH(psx::mls_project_point_set<CGAL::Sequential_tag>(bad, psx::parameters::mls_noise_level(-1.)),
+                      Contains("mls_noise_level"));
+  for(std::size_t i = 0; i < torus.size(); ++i)
+    REQUIRE(bad.point(Point_set::Index(std::uint32_t(i))) == torus.points[i]);
+}
+
 TEST_CASE("MLS writes the polynomial normals, oriented like the input normals", "[mls]")
 {
   auto sphere = psx::generate_sphere(3000, 1., 4);

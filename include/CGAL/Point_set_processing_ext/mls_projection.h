@@ -13,6 +13,7 @@
 #include <CGAL/Point_set_processing_ext/Kd_tree_search.h>
 #include <CGAL/Point_set_processing_ext/internal/mls_fitting.h>
 #include <CGAL/Point_set_processing_ext/internal/named_parameters.h>
+#include <CGAL/Point_set_processing_ext/internal/neighborhood_reach.h>
 #include <CGAL/Point_set_processing_ext/internal/validation.h>
 #include <CGAL/Point_set_processing_ext/internal/vector3.h>
 #include <CGAL/Point_set_processing_ext/internal/weighted_covariance.h>
@@ -146,7 +147,41 @@ struct Mls_projection
   std::size_t iterations = 0; ///< iterations of step one
   std::size_t support = 0; ///< samples with θ > 0 around the foot point
   Mls_status status = Mls_status::too_few_neighbors;
+  /// The distance from the projected point to the farthest sample the projection could depend
+  /// on, given its radius: the largest radius tried, or the foot point's distance plus the
+  /// radius where step one re-queried around it (0 where the radius is 0).
+  double reach = 0.;
 };
+
+/// \cond SKIP_IN_MANUAL
+namespace internal {
+
+// mls_support_radii(); `reach`, when not null, receives each radius's reach: the distance to the
+// `min_neighbors`-th nearest, infinite when the set holds fewer others.
+template <typename ConcurrencyTag, typename NeighborSearch>
+std::vector<double> mls_support_radii(const NeighborSearch& search, std::size_t min_neighbors, double min_weight,
+                                      const std::function<bool(double)>& callback, std::vector<double>* reach)
+{
+  require(min_neighbors >= 1, "mls_min_neighbors", ">= 1", min_neighbors);
+  require(min_weight > 0. && min_weight < 1., "min_weight", "in (0, 1)", min_weight);
+  const double weight_reach = mls_weight_reach(min_weight);
+  std::vector<double> radii(search.size(), 0.);
+  if(reach)
+    reach->assign(search.size(), 0.);
+  for_each_neighborhood<ConcurrencyTag>(
+    search, Neighborhood::k_nearest(min_neighbors),
+    [&](std::size_t i, const std::vector<Neighbor>& neighbors) {
+      if(!neighbors.empty())
+        radii[i] = std::sqrt(neighbors.back().squared_distance) / weight_reach;
+      if(reach)
+        (*reach)[i] = k_nearest_reach(neighbors, min_neighbors);
+    },
+    callback);
+  return radii;
+}
+
+} // namespace internal
+/// \endcond
 
 /// \ingroup PkgPointSetProcessingExtMls
 /// The radius r of θ (4.3) that gives point i at least `min_neighbors` other samples with
@@ -163,18 +198,7 @@ std::vector<double> mls_support_radii(const NeighborSearch& search,
                                       double min_weight = defaults::mls_min_weight,
                                       const std::function<bool(double)>& callback = {})
 {
-  internal::require(min_neighbors >= 1, "mls_min_neighbors", ">= 1", min_neighbors);
-  internal::require(min_weight > 0. && min_weight < 1., "min_weight", "in (0, 1)", min_weight);
-  const double reach = internal::mls_weight_reach(min_weight);
-  std::vector<double> radii(search.size(), 0.);
-  for_each_neighborhood<ConcurrencyTag>(
-    search, Neighborhood::k_nearest(min_neighbors),
-    [&](std::size_t i, const std::vector<Neighbor>& neighbors) {
-      if(!neighbors.empty())
-        radii[i] = std::sqrt(neighbors.back().squared_distance) / reach;
-    },
-    callback);
-  return radii;
+  return internal::mls_support_radii<ConcurrencyTag>(search, min_neighbors, min_weight, callback, nullptr);
 }
 
 /// \cond SKIP_IN_MANUAL
@@ -184,6 +208,9 @@ namespace internal {
 struct Mls_options
 {
   std::optional<double> radius; // absent: automatic (§7.3)
+  std::optional<double> automatic_radius; // the automatic rule's global radius, given (a tiled run)
+  std::optional<double> noise_level;      // σ of the adaptive radius, given (a tiled run)
+  bool radius_reach = false;              // keep each sample's radius reach (neighborhood_reach_map)
   std::size_t min_neighbors = defaults::mls_min_neighbors;
   double radius_quantile = defaults::mls_radius_quantile;
   bool per_point_radius = false;
@@ -214,6 +241,19 @@ Mls_options mls_options(const NamedParameters& np)
   const bool fixed_radius = o.radius || o.per_point_radius;
   o.adaptive = bool(parameter_or(np, internal_np::mls_adaptive_radius, defaults::mls_adaptive_radius && !fixed_radius));
   require(!(o.adaptive && fixed_radius), "mls_adaptive_radius", "false with neighbor_radius or mls_per_point_radius", "true");
+  if(has_parameter(np, internal_np::mls_automatic_radius)) {
+    o.automatic_radius = double(parameter_or(np, internal_np::mls_automatic_radius, 0.));
+    require(*o.automatic_radius > 0. && std::isfinite(*o.automatic_radius), "mls_automatic_radius",
+            "positive and finite", *o.automatic_radius);
+    require(!fixed_radius, "mls_automatic_radius", "absent with neighbor_radius or mls_per_point_radius", "given");
+  }
+  if(has_parameter(np, internal_np::mls_noise_level)) {
+    o.noise_level = double(parameter_or(np, internal_np::mls_noise_level, 0.));
+    require(*o.noise_level >= 0. && std::isfinite(*o.noise_level), "mls_noise_level", ">= 0 and finite",
+            *o.noise_level);
+    require(o.adaptive, "mls_noise_level", "given only with the adaptive radius", "given");
+  }
+  o.radius_reach = wants_reach<NamedParameters>();
   o.confidence = double(parameter_or(np, internal_np::mls_adaptive_confidence, defaults::mls_adaptive_confidence));
   require(o.confidence > 0. && std::isfinite(o.confidence), "mls_adaptive_confidence", "positive and finite", o.confidence);
   o.shape_aware = bool(parameter_or(np, internal_np::shape_aware, false));
@@ -296,7 +336,11 @@ public:
   /// \param np `point_map`, `normal_map` (needed with `shape_aware`), `neighbor_radius` (r; default
   ///        automatic), `mls_min_neighbors` (M = 30), `mls_radius_quantile` (0.9, in (0, 1]),
   ///        `mls_per_point_radius` (false), `mls_adaptive_radius` (true with the automatic radius),
-  ///        `mls_adaptive_confidence` (Γ = 1, positive),
+  ///        `mls_adaptive_confidence` (Γ = 1, positive), `mls_automatic_radius` (the global
+  ///        radius of the automatic rule given instead of computed, positive: a tiled run gives
+  ///        every tile the whole set's; the samples whose own radius exceeds it keep theirs),
+  ///        `mls_noise_level` (σ of the adaptive radius given instead of estimated, >= 0; only
+  ///        with the adaptive radius),
   ///        `degree_fitting` (m = 2, 0..4), `shape_aware` (false), `sigmoid_a` (0.75),
   ///        `sigmoid_b` (1), `mls_tolerance` (1e-10: step one stops when q moves less than this
   ///        times r), `number_of_iterations` (100, the limit of step one).
@@ -337,12 +381,14 @@ public:
       m_global_radius = *m_options.radius;
       return;
     }
-    m_radii = mls_support_radii<ConcurrencyTag>(m_search, m_options.min_neighbors);
+    m_radii = internal::mls_support_radii<ConcurrencyTag>(m_search, m_options.min_neighbors, defaults::mls_min_weight, {},
+                                                           m_options.radius_reach ? &m_radius_reach : nullptr);
     if(m_options.per_point_radius) {
       m_global_radius = *std::max_element(m_radii.begin(), m_radii.end());
       return;
     }
-    m_global_radius = internal::quantile_of(m_radii, m_options.radius_quantile);
+    m_global_radius = m_options.automatic_radius ? *m_options.automatic_radius
+                                                 : internal::quantile_of(m_radii, m_options.radius_quantile);
     for(std::size_t i = 0; i < m_radii.size(); ++i)
       if(m_radii[i] > m_global_radius)
         m_beyond.push_back(i);
@@ -351,7 +397,7 @@ public:
     if(m_beyond.empty())
       m_radii.assign(1, m_global_radius);
     if(m_options.adaptive)
-      m_noise = estimate_noise_level();
+      m_noise = m_options.noise_level ? *m_options.noise_level : estimate_noise_level();
   }
 
   /// \endcond
@@ -421,6 +467,9 @@ public:
     return finish(internal::to_vec3(m_search.point(i)), sample_normal(i), r, candidates, false);
   }
   const internal::Mls_options& options() const { return m_options; }
+  // The reach of sample i's radius: its mls_min_neighbors-th neighbor's distance (infinite when
+  // the set holds fewer), 0 for a given radius; kept only with `neighborhood_reach_map`.
+  double radius_reach(std::size_t i) const { return m_radius_reach.empty() ? 0. : m_radius_reach[i]; }
   /// \endcond
 
 private:
@@ -517,6 +566,7 @@ private:
     result.normal = Vector_3(0., 0., 0.);
     result.iterations = fit.iterations;
     result.support = fit.support;
+    result.reach = fit.reach;
     if(!fit.valid)
       return result;
     result.chart = Mls_chart<GeomTraits>(p, fit);
@@ -539,6 +589,7 @@ private:
       return projection_of(p, fit_at(p, normal, r, candidates));
     thread_local std::vector<internal::Mls_candidate> within;
     internal::Mls_fit chosen;
+    double reach = 0.; // of every fit the choice looked at
     internal::Vec3 axis{};
     double low = -std::numeric_limits<double>::infinity(), high = std::numeric_limits<double>::infinity();
     for(const double factor : defaults::mls_adaptive_radius_factors) {
@@ -549,6 +600,7 @@ private:
         if(internal::dot3(c.offset, c.offset) <= radius * radius)
           within.push_back(c);
       const internal::Mls_fit fit = fit_at(p, normal, radius, within);
+      reach = (std::max)(reach, fit.reach);
       if(!fit.valid)
         continue; // too little support at this radius: a larger one may have enough
       if(!chosen.valid)
@@ -563,13 +615,16 @@ private:
         break; // this radius's height disagrees with a smaller one's beyond the noise: bias
       chosen = fit;
     }
-    return projection_of(p, chosen);
+    Mls_projection<GeomTraits> result = projection_of(p, chosen);
+    result.reach = reach;
+    return result;
   }
 
   internal::Mls_options m_options;
   Search m_search;
   std::vector<internal::Vec3> m_normals; // unit, by index; only with shape_aware
   std::vector<double> m_radii;           // one (global) or one per sample
+  std::vector<double> m_radius_reach;    // of each sample's radius; only with neighborhood_reach_map
   double m_global_radius = 0.;
   std::vector<std::size_t> m_beyond;     // samples with their own radius above the global one
   double m_noise = 0.;                   // σ of the adaptive radius
@@ -602,7 +657,12 @@ struct Mls_summary
 /// \param np the parameters of `Mls_surface` plus `callback` (progress in [0, 1]; returning false
 ///        cancels and leaves the points untouched) and `mls_projected_normal_map` (optional output:
 ///        the unit normal of each local polynomial at the projected point, oriented like the
-///        input normal when `normal_map` is given, else of arbitrary sign).
+///        input normal when `normal_map` is given, else of arbitrary sign), and
+///        `neighborhood_reach_map` (optional output, a writable property map from the point to
+///        `double`: the distance to the farthest sample its projection depends on, for the
+///        given global radius and noise level: the radii tried, the foot points step one
+///        re-queried around, and the `mls_min_neighbors`-th neighbor its radius comes from,
+///        infinite when the set holds fewer; a tiled run checks its halo with it).
 /// \returns the radius used and the counts of `Mls_summary`.
 /// \throws std::invalid_argument as `Mls_surface`; the points are then untouched.
 ///
@@ -630,6 +690,7 @@ Mls_summary mls_project_point_set(PointRange& points, const NamedParameters& np 
     Mls_status status;
     unsigned int degree;
     double radius;
+    double reach; // the farthest sample it depends on: its projection's, or its radius's
   };
   std::vector<Outcome> projections(search.size());
   // The orientation hint for the output normals: the input normals when there are any.
@@ -649,7 +710,7 @@ Mls_summary mls_project_point_set(PointRange& points, const NamedParameters& np 
     [&](std::size_t, std::size_t i, const std::vector<Neighbor>& neighbors) {
       const Mls_projection<Kernel> projection = surface.project_sample_with(i, neighbors);
       projections[i] = {projection.point, projection.normal, projection.status, projection.chart.degree(),
-                        projection.chart.radius()};
+                        projection.chart.radius(), (std::max)(projection.reach, surface.radius_reach(i))};
     },
     callback);
   Mls_summary summary;
@@ -690,6 +751,12 @@ Mls_summary mls_project_point_set(PointRange& points, const NamedParameters& np 
     ++i;
   }
   summary.mean_displacement = points.size() ? total / double(points.size()) : 0.;
+  if constexpr(internal::wants_reach<NamedParameters>()) {
+    std::vector<double> reach(projections.size());
+    for(std::size_t j = 0; j < projections.size(); ++j)
+      reach[j] = projections[j].reach;
+    internal::put_reach(points, np, reach);
+  }
   return summary;
 }
 

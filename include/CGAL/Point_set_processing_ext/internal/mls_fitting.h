@@ -79,6 +79,9 @@ struct Mls_fit
   /// (f_j - P(u_j))^2 divided by 1 - p / n_eff (p monomials, n_eff = (Σ w)^2 / Σ w^2).
   double kernel_norm = 0.;
   double residual_variance = 0.;
+  /// The distance from p to the farthest sample the fit could depend on: r, or |q - p| + r for
+  /// the foot points step one re-queried around (a tiled run checks its halo with it).
+  double reach = 0.;
   bool converged = false;
   bool valid = false;              ///< false: fewer than 3 weighted points, or all collinear
 };
@@ -323,6 +326,7 @@ Mls_fit fit_mls(std::vector<Mls_candidate>& candidates, double radius, const Vec
   thread_local std::vector<double> weights;
   Mls_fit fit;
   fit.radius = radius;
+  fit.reach = radius;
   Vec3 center = {0., 0., 0.};
   for(int round = 0;; ++round) {
     fit_mls_plane(candidates, radius, orientation, settings, weights, fit);
@@ -336,6 +340,7 @@ Mls_fit fit_mls(std::vector<Mls_candidate>& candidates, double radius, const Vec
       break;
     }
     center = fit.origin;
+    fit.reach = (std::max)(fit.reach, std::sqrt(dot3(center, center)) + radius);
     requery(center, candidates);
   }
   fit_mls_polynomial(candidates, weights, settings.degree, settings.error_estimate, fit);

@@ -19,6 +19,8 @@ PSX_add_named_parameter(mls_per_point_radius_t, mls_per_point_radius, mls_per_po
 PSX_add_named_parameter(mls_radius_quantile_t, mls_radius_quantile, mls_radius_quantile)
 PSX_add_named_parameter(mls_adaptive_radius_t, mls_adaptive_radius, mls_adaptive_radius)
 PSX_add_named_parameter(mls_adaptive_confidence_t, mls_adaptive_confidence, mls_adaptive_confidence)
+PSX_add_named_parameter(mls_automatic_radius_t, mls_automatic_radius, mls_automatic_radius)
+PSX_add_named_parameter(mls_noise_level_t, mls_noise_level, mls_noise_level)
 PSX_add_named_parameter(shape_aware_t, shape_aware, shape_aware)
 PSX_add_named_parameter(mls_tolerance_t, mls_tolerance, mls_tolerance)
 PSX_add_named_parameter(mls_projected_normal_map_t, mls_projected_normal_map, mls_projected_normal_map)
