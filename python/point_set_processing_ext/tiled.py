@@ -155,6 +155,12 @@ def assemble_task(table, window, source):
 
 # --- stages ----------------------------------------------------------------------------------
 
+def check_k(k):
+    if int(k) < 2:
+        raise ValueError("`k` must be >= 2, got %r" % (k,))
+    return int(k)
+
+
 class Stage:
     """One per-point stage: its passes over the tiles, how far a point's result reaches, and the
     PLY properties it writes (those of the psx command of the same name).
@@ -196,7 +202,11 @@ class Stage:
         raise NotImplementedError
 
     def run(self, tiler):
-        raise NotImplementedError
+        """The stage's passes; returns its global quantities. A stage of one pass with nothing
+        global writes the output in that pass."""
+        (phase,) = self.phases
+        tiler.tile_pass(phase, {}, tiler.output)
+        return {}
 
     def compute(self, phase, points, attributes, context):
         raise NotImplementedError
@@ -222,9 +232,7 @@ class NormalsStage(Stage):
         if orient != "none":
             raise ValueError("`orient` must be none in tiles: a consistent orientation is global "
                              "(orient the assembled result with psx normals --orient components)")
-        if int(k) < 2:
-            raise ValueError("`k` must be >= 2, got %r" % (k,))
-        super().__init__(method=method, k=int(k), orient=orient)
+        super().__init__(method=method, k=check_k(k), orient=orient)
 
     @staticmethod
     def add_arguments(parser):
@@ -322,10 +330,6 @@ class NeighborhoodsStage(Stage):
     def properties(self):
         return [("k_dim", np.int32), ("k_lambda", np.int32), ("e_dim", np.float64), ("e_lambda", np.float64)]
 
-    def run(self, tiler):
-        tiler.tile_pass("sizes", {}, tiler.output)
-        return {}
-
     def compute(self, phase, points, attributes, context):
         result = self.sizes(points, attributes)
         return {name: result[name] for name in ("k_dim", "k_lambda", "e_dim", "e_lambda")}, result["reach"]
@@ -342,12 +346,6 @@ def density_weight_of(name):
     if name not in members:
         raise ValueError("`weights` must be one of uniform, tau, cov, arc, rbf, got %r" % (name,))
     return members[name]
-
-
-def check_k(k):
-    if int(k) < 2:
-        raise ValueError("`k` must be >= 2, got %r" % (k,))
-    return int(k)
 
 
 class WeightedStage(Stage):
@@ -370,10 +368,6 @@ class WeightedStage(Stage):
 
     def first_halo(self, phase, reach_of):
         return reach_of(self.options["k"])
-
-    def run(self, tiler):
-        tiler.tile_pass("weighted", {}, tiler.output)
-        return {}
 
     def bound(self, phase, reach):
         # A tile's relaxed neighborhood starts at its k-th distance, at least the true one.
